@@ -1,0 +1,1 @@
+"""Compiled kernels (numba), one module per pipeline stage; the public API lives outside."""

@@ -1,0 +1,156 @@
+"""The illumination equation, written once: per vertex, per pixel and per ray hit.
+
+Packed layouts (float32 rows), documented once here:
+
+light row (LIGHT_SIZE):
+    0:3 ambient a_cli, 3:6 diffuse d_cli, 6:9 specular s_cli,
+    9:13 position P_pli in view space (w = 0: direction towards the light),
+    13:16 spot direction s_dli (view space, unit), 16 spot exponent s_rli,
+    17 cos(spot cutoff c_rli), 18 1.0 if the light is a spot (c_rli != 180),
+    19:22 constant, linear, quadratic attenuation k0, k1, k2
+model row (MODEL_SIZE):
+    0:3 global ambient a_cs, 3 local viewer, 4 two-sided, 5 separate specular,
+    6 specular form (0 = Blinn-Phong (N·H)^n, GL's; 1 = Phong (R·V)^n), 7 clamp (GL mode)
+material row: see `phong.materials.pack_materials` (ambient, diffuse, specular, emission,
+shininess).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from phong._jit import kernel, prange
+
+LIGHT_SIZE = 22
+MODEL_SIZE = 8
+
+
+@kernel
+def shade_point(px, py, pz, nx, ny, nz, mat, lights, model):
+    """Lit colour at view-space point p with unit normal n: (primary rgb, secondary rgb).
+
+    Notes
+    -----
+    OpenGL 2.1 spec, section 2.14.1::
+
+        c = e_cm + a_cm·a_cs + Σ_i att_i·spot_i·[a_cm·a_cli + max(n·VP_i, 0)·d_cm·d_cli
+                                                 + f_i·max(n·h_i, 0)^s_rm·s_cm·s_cli]
+
+    with h_i = normalize(VP_i + VP_e), or the lecture's Phong term (R·V)^n, R = 2(n·L)n - L,
+    when model[6] == 1. att_i = 1/(k0 + k1·d + k2·d²) and the spot factor apply to positional
+    lights (w != 0) only, as Mesa does. The specular sum is returned apart (secondary) when
+    the light model asks for a separate specular colour, else it is folded into primary.
+    """
+    r = mat[9] + mat[0] * model[0]
+    g = mat[10] + mat[1] * model[1]
+    b = mat[11] + mat[2] * model[2]
+    sr = 0.0
+    sg = 0.0
+    sb = 0.0
+    if model[3] != 0.0:  # local viewer: VP_e = normalize(-p)
+        el = math.sqrt(px * px + py * py + pz * pz)
+        if el > 0.0:
+            ex, ey, ez = -px / el, -py / el, -pz / el
+        else:
+            ex, ey, ez = 0.0, 0.0, 1.0
+    else:
+        ex, ey, ez = 0.0, 0.0, 1.0
+    phong_form = model[6] != 0.0
+    shin = mat[12]
+    for i in range(lights.shape[0]):
+        L = lights[i]
+        lw = L[12]
+        factor = 1.0
+        if lw != 0.0:
+            lx = L[9] / lw - px
+            ly = L[10] / lw - py
+            lz = L[11] / lw - pz
+            d = math.sqrt(lx * lx + ly * ly + lz * lz)
+            if d > 0.0:
+                lx /= d
+                ly /= d
+                lz /= d
+            den = L[19] + L[20] * d + L[21] * d * d
+            factor = 1.0 / den if den > 0.0 else 0.0
+            if L[18] != 0.0:
+                cos_a = -(lx * L[13] + ly * L[14] + lz * L[15])
+                if cos_a < L[17]:
+                    factor = 0.0
+                elif L[16] != 0.0:
+                    factor *= max(cos_a, 0.0) ** L[16]
+        else:
+            lx, ly, lz = L[9], L[10], L[11]
+            d = math.sqrt(lx * lx + ly * ly + lz * lz)
+            if d > 0.0:
+                lx /= d
+                ly /= d
+                lz /= d
+        if factor == 0.0:
+            continue
+        ndl = nx * lx + ny * ly + nz * lz
+        cr = mat[0] * L[0]
+        cg = mat[1] * L[1]
+        cb = mat[2] * L[2]
+        if ndl > 0.0:
+            cr += ndl * mat[3] * L[3]
+            cg += ndl * mat[4] * L[4]
+            cb += ndl * mat[5] * L[5]
+            if phong_form:  # R = 2(n·L)n - L, term (R·V)^n
+                rx = 2.0 * ndl * nx - lx
+                ry = 2.0 * ndl * ny - ly
+                rz = 2.0 * ndl * nz - lz
+                s = rx * ex + ry * ey + rz * ez
+            else:  # h = normalize(L + V), term (n·h)^n
+                hx = lx + ex
+                hy = ly + ey
+                hz = lz + ez
+                hl = math.sqrt(hx * hx + hy * hy + hz * hz)
+                s = (nx * hx + ny * hy + nz * hz) / hl if hl > 0.0 else 0.0
+            s = max(s, 0.0)
+            if shin != 0.0:
+                s = s**shin
+            else:
+                s = 1.0  # GL: 0^0 = 1
+            if model[5] != 0.0:
+                sr += factor * s * mat[6] * L[6]
+                sg += factor * s * mat[7] * L[7]
+                sb += factor * s * mat[8] * L[8]
+            else:
+                cr += s * mat[6] * L[6]
+                cg += s * mat[7] * L[7]
+                cb += s * mat[8] * L[8]
+        r += factor * cr
+        g += factor * cg
+        b += factor * cb
+    return r, g, b, sr, sg, sb
+
+
+@kernel(parallel=True)
+def light_points(points, normals, mat_index, flip, mats, lights, model, out):
+    """Light many points: out[i] = shade_point(points[i], ±normals[i]) as 6 floats.
+
+    points : (N, 3) float32 view space; normals : (N, 3) float32 (normalised here)
+    mat_index : (N,) int32 rows of `mats`; flip : negate the normal (back faces)
+    out : (N, 6) float32 primary rgb, secondary rgb; clamped to [0, 1] in GL mode (model[7]).
+    """
+    sign = -1.0 if flip else 1.0
+    clamp = model[7] != 0.0
+    for i in prange(points.shape[0]):
+        nx, ny, nz = normals[i, 0], normals[i, 1], normals[i, 2]
+        nl = math.sqrt(nx * nx + ny * ny + nz * nz)
+        if nl > 0.0:
+            nl = sign / nl
+        nx, ny, nz = nx * nl, ny * nl, nz * nl
+        c = shade_point(points[i, 0], points[i, 1], points[i, 2], nx, ny, nz,
+                        mats[mat_index[i]], lights, model)
+        for k in range(6):
+            v = c[k]
+            if clamp:
+                v = min(max(v, 0.0), 1.0)
+            out[i, k] = v
+
+
+def empty_lights() -> np.ndarray:
+    return np.zeros((0, LIGHT_SIZE), dtype=np.float32)

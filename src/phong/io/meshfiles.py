@@ -1,0 +1,241 @@
+"""Mesh files in, `MeshPart`s out: OBJ (+MTL) by hand, PLY, STL, OFF, glTF via trimesh.
+
+Notes
+-----
+glTF's metallic-roughness materials become GL materials as follows (an approximation:
+the two models differ):
+
+- diffuse = ambient = baseColorFactor.rgb (GL_AMBIENT_AND_DIFFUSE), default (1, 1, 1);
+- emission = emissiveFactor, default (0, 0, 0);
+- specular = (0.04, 0.04, 0.04), the Fresnel reflectance of a dielectric at normal incidence;
+- shininess = 2 / roughness**4 - 2 clamped to [0, 128], the Blinn-Phong exponent whose
+  lobe matches a Beckmann lobe of the same roughness (Walter et al. 2007, eq. 33, with
+  alpha = roughness**2); roughnessFactor defaults to 1, i.e. shininess 0.
+
+The raw factors (and an embedded base colour image, a PIL image, since
+`Material.texture` is a path) are kept in `Material.extra`.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from phong.errors import InputError
+from phong.materials import Material
+from phong.mesh import Mesh
+
+SUPPORTED_EXTENSIONS: tuple[str, ...] = (".obj", ".ply", ".stl", ".off", ".glb", ".gltf")
+
+
+@dataclass(frozen=True)
+class MeshPart:
+    """The faces of a mesh file that share one material.
+
+    mesh : the part's own vertices (only those its faces use) and CCW triangles
+    material : the file's material for these faces, or None if it gave none
+    name : object, group or material name, for messages
+    """
+
+    mesh: Mesh
+    material: Material | None
+    name: str
+
+
+def load_mesh_file(path: str | os.PathLike) -> list[MeshPart]:
+    """Read a mesh file into one part per material (OBJ) or per geometry (others).
+
+    Parameters
+    ----------
+    path : a .obj (with its .mtl files), .ply, .stl, .off, .glb or .gltf file.
+
+    Returns
+    -------
+    parts : list of MeshPart, at least one, each with at least one triangle. Normals are
+        kept only where the file gives them; triangles repeating a vertex are dropped.
+
+    Raises
+    ------
+    InputError : unknown extension, missing or unreadable file, malformed content, face
+        indices out of range, non-finite coordinates, or no faces; naming the file and,
+        for OBJ/MTL, the line.
+    """
+    p = Path(os.fspath(path))
+    src = str(p)
+    ext = p.suffix.lower()
+    if ext not in SUPPORTED_EXTENSIONS:
+        raise InputError(
+            f'unsupported mesh file extension "{p.suffix}"; expected one of '
+            + ", ".join(SUPPORTED_EXTENSIONS),
+            source=src,
+        )
+    if not p.exists():
+        raise InputError("file not found", source=src)
+    if p.is_dir():
+        raise InputError("is a directory, expected a mesh file", source=src)
+    if not os.access(p, os.R_OK):
+        raise InputError("cannot read file: permission denied", source=src)
+    if ext == ".obj":
+        from phong.io.obj import read_obj
+
+        return [MeshPart(mesh, material, name) for mesh, material, name in read_obj(p)]
+    return _load_with_trimesh(p, ext)
+
+
+def _load_with_trimesh(path: Path, ext: str) -> list[MeshPart]:
+    import trimesh
+
+    src = str(path)
+    try:
+        loaded = trimesh.load(src, force=None, process=False)
+    except Exception as e:  # trimesh raises many types; the user needs the file and reason
+        raise InputError(f"could not read as {ext[1:].upper()}: {e}", source=src) from e
+    if isinstance(loaded, trimesh.Scene):
+        items = []
+        for node in loaded.graph.nodes_geometry:
+            transform, geometry_name = loaded.graph[node]
+            geometry = loaded.geometry.get(geometry_name)
+            if isinstance(geometry, trimesh.Trimesh):
+                items.append((str(node), geometry, np.asarray(transform, dtype=np.float64)))
+    elif isinstance(loaded, trimesh.Trimesh):
+        items = [(path.stem, loaded, None)]
+    else:
+        items = []
+    parts = []
+    for name, geometry, transform in items:
+        mesh = _part_mesh(geometry, transform, merge=ext == ".stl", src=src, name=name)
+        if mesh is not None:
+            parts.append(MeshPart(mesh, _material(geometry), name))
+    if not parts:
+        raise InputError("no faces: expected at least one triangle", source=src)
+    return parts
+
+
+def _file_normals(geometry: Any) -> np.ndarray | None:
+    """Vertex normals the file gave; trimesh computes them lazily, so look in its cache."""
+    try:
+        normals = geometry._cache.cache.get("vertex_normals")
+    except AttributeError:
+        return None
+    if normals is None:
+        return None
+    normals = np.asarray(normals, dtype=np.float64)
+    return normals if normals.shape == (len(geometry.vertices), 3) else None
+
+
+def _part_mesh(geometry: Any, transform: np.ndarray | None, merge: bool, src: str, name: str):
+    positions = np.asarray(geometry.vertices, dtype=np.float64).reshape(-1, 3)
+    faces = np.asarray(geometry.faces, dtype=np.int64).reshape(-1, 3)
+    if len(faces) == 0:
+        return None
+    bad = (faces < 0) | (faces >= len(positions))
+    if bad.any():
+        f = int(np.argmax(bad.any(axis=1)))
+        raise InputError(
+            f"face {f} (counting from 0) refers to vertex {int(faces[f][bad[f]][0])}, but the "
+            f"file defines {len(positions)} vertices (indices 0..{len(positions) - 1})",
+            source=src,
+            where=f"geometry {name}",
+        )
+    normals = _file_normals(geometry)
+    uvs = None
+    visual = getattr(geometry, "visual", None)
+    if getattr(visual, "kind", None) == "texture" and getattr(visual, "uv", None) is not None:
+        uv = np.asarray(visual.uv, dtype=np.float64)
+        if uv.shape == (len(positions), 2):
+            uvs = uv
+    if transform is not None and not np.allclose(transform, np.eye(4)):
+        linear = transform[:3, :3]
+        positions = positions @ linear.T + transform[:3, 3]
+        if normals is not None:
+            normals = normals @ np.linalg.inv(linear)  # the inverse transpose, for rows
+        if np.linalg.det(linear) < 0:  # a mirror turns CCW into CW: restore the winding
+            faces = faces[:, [0, 2, 1]]
+    positions32 = positions.astype(np.float32)
+    finite = np.isfinite(positions32).all(axis=1)
+    if not finite.all():
+        i = int(np.argmin(finite))
+        raise InputError(
+            f"vertex {i} (counting from 0) has a non-finite coordinate {positions[i].tolist()}; "
+            "expected finite numbers within float32 range",
+            source=src,
+            where=f"geometry {name}",
+        )
+    if merge and normals is None and uvs is None:
+        # STL stores each triangle's corners apart: share equal positions so that
+        # computed vertex normals can be smooth across edges.
+        positions32, inverse = np.unique(positions32, axis=0, return_inverse=True)
+        faces = inverse.reshape(-1)[faces]
+    keep = (faces[:, 0] != faces[:, 1]) & (faces[:, 1] != faces[:, 2]) & (faces[:, 0] != faces[:, 2])
+    faces = faces[keep]
+    if len(faces) == 0:
+        return None
+    used, inverse = np.unique(faces, return_inverse=True)
+    if normals is not None:
+        length = np.linalg.norm(normals[used], axis=1)
+        if np.isfinite(length).all() and (length > 0).all():
+            normals = (normals[used] / length[:, None]).astype(np.float32)
+        else:
+            normals = None  # the renderer computes them
+    return Mesh(
+        positions=np.ascontiguousarray(positions32[used]),
+        faces=inverse.reshape(-1, 3).astype(np.int32),
+        normals=normals,
+        uvs=None if uvs is None else np.ascontiguousarray(uvs[used], dtype=np.float32),
+    )
+
+
+def _factor(value: Any, default: Any) -> np.ndarray:
+    return np.asarray(default if value is None else value, dtype=np.float64).reshape(-1)
+
+
+def _material(geometry: Any) -> Material | None:
+    """A GL material from a trimesh PBR (glTF) or simple material; None if there is none."""
+    from trimesh.visual.material import PBRMaterial, SimpleMaterial
+
+    material = getattr(getattr(geometry, "visual", None), "material", None)
+    if isinstance(material, PBRMaterial):
+        # trimesh keeps baseColorFactor as uint8 RGBA (to 1/255)
+        base = _factor(material.baseColorFactor, (255, 255, 255, 255)) / 255.0
+        emissive = _factor(material.emissiveFactor, (0.0, 0.0, 0.0))
+        roughness = float(_factor(material.roughnessFactor, 1.0)[0])
+        metallic = float(_factor(material.metallicFactor, 1.0)[0])
+        shininess = 128.0 if roughness <= 0 else float(np.clip(2.0 / roughness**4 - 2.0, 0.0, 128.0))
+        extra: dict[str, Any] = {
+            "baseColorFactor": tuple(float(x) for x in base),
+            "emissiveFactor": tuple(float(x) for x in emissive),
+            "roughnessFactor": roughness,
+            "metallicFactor": metallic,
+        }
+        for key in ("alphaMode", "alphaCutoff", "doubleSided", "baseColorTexture"):
+            value = getattr(material, key, None)
+            if value is not None:
+                extra[key] = value
+        rgb = tuple(float(x) for x in base[:3])
+        return Material(
+            ambient=rgb,
+            diffuse=rgb,
+            specular=(0.04, 0.04, 0.04),
+            emission=tuple(float(x) for x in emissive[:3]),
+            shininess=shininess,
+            name=material.name or "gltf",
+            extra=extra,
+        )
+    if isinstance(material, SimpleMaterial):
+        def rgb(c: Any) -> tuple[float, float, float]:
+            a = np.asarray(c, dtype=np.float64).reshape(-1)[:3] / 255.0  # uint8 RGBA
+            return (float(a[0]), float(a[1]), float(a[2]))
+
+        return Material(
+            ambient=rgb(material.ambient),
+            diffuse=rgb(material.diffuse),
+            specular=rgb(material.specular),
+            shininess=float(material.glossiness or 0.0),
+            name=material.name or "material",
+            extra={"source": "trimesh SimpleMaterial"},
+        )
+    return None

@@ -1,0 +1,72 @@
+"""Materials: the coefficients of the Phong / OpenGL lighting equation.
+
+Defaults are OpenGL's (glMaterial): ambient (0.2, 0.2, 0.2), diffuse (0.8, 0.8, 0.8),
+specular (0, 0, 0), emission (0, 0, 0), shininess 0.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+RGB = tuple[float, float, float]
+
+
+def _rgb(value: Any) -> RGB:
+    a = np.asarray(value, dtype=np.float64).reshape(-1)
+    if a.size == 1:
+        a = np.repeat(a, 3)
+    return (float(a[0]), float(a[1]), float(a[2]))
+
+
+@dataclass(frozen=True)
+class Material:
+    """Material colours (linear RGB) and exponents.
+
+    ambient, diffuse, specular, emission : RGB, the a_cm, d_cm, s_cm, e_cm of GL 2.1 §2.14.1
+    shininess : s_rm, the specular exponent n (any value >= 0)
+    reflective, transmissive : kr·C_r and kt·C_t of the global model (ray tracing)
+    ior : index of refraction for transmission
+    texture : path of a diffuse texture image, or None
+    name : for messages and `phong info`
+    extra : every other key a file gave (MTL's Ni, d, Tr, Tf, illum, map_*), kept as read
+    """
+
+    ambient: RGB = (0.2, 0.2, 0.2)
+    diffuse: RGB = (0.8, 0.8, 0.8)
+    specular: RGB = (0.0, 0.0, 0.0)
+    emission: RGB = (0.0, 0.0, 0.0)
+    shininess: float = 0.0
+    reflective: RGB = (0.0, 0.0, 0.0)
+    transmissive: RGB = (0.0, 0.0, 0.0)
+    ior: float = 1.0
+    texture: str | None = None
+    name: str = "default"
+    extra: dict[str, Any] = field(default_factory=dict, compare=False)
+
+    def __post_init__(self) -> None:
+        for key in ("ambient", "diffuse", "specular", "emission", "reflective", "transmissive"):
+            object.__setattr__(self, key, _rgb(getattr(self, key)))
+        object.__setattr__(self, "shininess", float(self.shininess))
+        object.__setattr__(self, "ior", float(self.ior))
+
+
+DEFAULT_MATERIAL = Material()
+
+# Packed layout of one material row for the kernels (float32).
+MAT_AMBIENT, MAT_DIFFUSE, MAT_SPECULAR, MAT_EMISSION, MAT_SHININESS = 0, 3, 6, 9, 12
+MAT_SIZE = 13
+
+
+def pack_materials(materials: list[Material]) -> np.ndarray:
+    """(M, MAT_SIZE) float32 rows: ambient, diffuse, specular, emission, shininess."""
+    out = np.zeros((max(len(materials), 1), MAT_SIZE), dtype=np.float32)
+    for i, m in enumerate(materials):
+        out[i, 0:3] = m.ambient
+        out[i, 3:6] = m.diffuse
+        out[i, 6:9] = m.specular
+        out[i, 9:12] = m.emission
+        out[i, 12] = m.shininess
+    return out
