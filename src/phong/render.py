@@ -111,14 +111,18 @@ def vertex_stage(scene: Scene, view_from_world: np.ndarray, clip_from_view: np.n
     )
 
 
-def clip_stage(geo: ViewGeometry, ws: int, hs: int, cull: int, front_ccw: bool = True):
-    """Clip against the frustum (guard band in x, y), project, snap, set up triangles."""
+def clip_stage(clip: np.ndarray, faces: np.ndarray, ws: int, hs: int, cull: int,
+               front_ccw: bool = True):
+    """Clip against the frustum (guard band in x, y), project, snap, set up triangles.
+
+    clip : (V, 4) float64 clip coordinates; faces : (F, 3) int32; ws, hs : sample grid.
+    """
     guard = float(max(2.0, 2.0 * MAX_SAMPLE_EXTENT / max(ws, hs)))
-    counts = count_clipped(geo.clip, geo.faces, guard)
+    counts = count_clipped(clip, faces, guard)
     offsets = np.zeros(counts.shape[0] + 1, dtype=np.int64)
     np.cumsum(counts, out=offsets[1:])
     setup = allocate_setup(int(offsets[-1]))
-    clip_and_setup(geo.clip, geo.faces, offsets, guard, ws, hs, cull, front_ccw, setup)
+    clip_and_setup(clip, faces, offsets, guard, ws, hs, cull, front_ccw, setup)
     return setup
 
 
@@ -226,7 +230,7 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
 
     geo = vertex_stage(scene, view_from_world, clip_from_view)
     colors = prelight(code, geo, lights, model)
-    setup = clip_stage(geo, ws, hs, cull=1 if cull else 0)
+    setup = clip_stage(geo.clip, geo.faces, ws, hs, cull=1 if cull else 0)
     bg = np.asarray(background, dtype=np.float32).reshape(3)
     surface = (geo.pos, geo.nrm, geo.faces, geo.face_obj, geo.obj_mat, colors, geo.mats,
                lights, model, bg)

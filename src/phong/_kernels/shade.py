@@ -136,3 +136,44 @@ def render_tiles(tile_lo, tile_hi, setup, start, items, surface, mode, frame, rg
                 rgb[row, px, 1] = g * inv_n
                 rgb[row, px, 2] = b * inv_n
                 depth[row, px] = dmin
+
+
+@kernel(parallel=True)
+def visibility_tiles(setup, start, items, frame, face_id, depth, bary):
+    """Rasterize every tile and write the visibility buffer at sample resolution.
+
+    face_id (Hs, Ws) int32 original face (-1 empty); depth (Hs, Ws) float32;
+    bary (Hs, Ws, 3) float32 perspective-correct barycentrics of the original face; top row first.
+    """
+    ws, hs, tiles_x = frame[0], frame[1], frame[3]
+    _xy, _z, invw, obary, face, _back, _bbox = setup
+    n_tiles = tiles_x * ((hs + TILE - 1) // TILE)
+    for tile in prange(n_tiles):
+        ty = tile // tiles_x
+        tx = tile - ty * tiles_x
+        x0 = tx * TILE
+        y0 = ty * TILE
+        x1 = min(x0 + TILE, ws)
+        y1 = min(y0 + TILE, hs)
+        zbuf = np.ones((TILE, TILE), dtype=np.float32)
+        tri = np.full((TILE, TILE), -1, dtype=np.int32)
+        bw = np.empty((TILE, TILE, 2), dtype=np.float32)
+        rasterize_tile(setup, items, start[tile], start[tile + 1], x0, y0, x1, y1, zbuf, tri, bw)
+        for sy in range(y0, y1):
+            row = hs - 1 - sy
+            for sx in range(x0, x1):
+                t = tri[sy - y0, sx - x0]
+                depth[row, sx] = zbuf[sy - y0, sx - x0]
+                if t < 0:
+                    face_id[row, sx] = -1
+                    continue
+                face_id[row, sx] = face[t]
+                w1 = bw[sy - y0, sx - x0, 0]
+                w2 = bw[sy - y0, sx - x0, 1]
+                q0 = (1.0 - w1 - w2) * invw[t, 0]
+                q1 = w1 * invw[t, 1]
+                q2 = w2 * invw[t, 2]
+                qs = q0 + q1 + q2
+                for j in range(3):
+                    bary[row, sx, j] = (q0 * obary[t, j] + q1 * obary[t, 3 + j]
+                                        + q2 * obary[t, 6 + j]) / qs

@@ -93,21 +93,23 @@ def _load_with_trimesh(path: Path, ext: str) -> list[MeshPart]:
     try:
         loaded = trimesh.load(src, force=None, process=False)
     except Exception as e:  # trimesh raises many types; the user needs the file and reason
-        raise InputError(f"could not read as {ext[1:].upper()}: {e}", source=src) from e
+        reason = f"{type(e).__name__}: {e}" if isinstance(e, KeyError | OSError) else str(e)
+        raise InputError(f"could not read as {ext[1:].upper()}: {reason}", source=src) from e
     if isinstance(loaded, trimesh.Scene):
         items = []
         for node in loaded.graph.nodes_geometry:
             transform, geometry_name = loaded.graph[node]
             geometry = loaded.geometry.get(geometry_name)
             if isinstance(geometry, trimesh.Trimesh):
-                items.append((str(node), geometry, np.asarray(transform, dtype=np.float64)))
+                transform = np.asarray(transform, dtype=np.float64)
+                items.append((str(node), geometry, transform, f'node "{node}"'))
     elif isinstance(loaded, trimesh.Trimesh):
-        items = [(path.stem, loaded, None)]
+        items = [(path.stem, loaded, None, None)]
     else:
         items = []
     parts = []
-    for name, geometry, transform in items:
-        mesh = _part_mesh(geometry, transform, merge=ext == ".stl", src=src, name=name)
+    for name, geometry, transform, where in items:
+        mesh = _part_mesh(geometry, transform, merge=ext == ".stl", src=src, where=where)
         if mesh is not None:
             parts.append(MeshPart(mesh, _material(geometry), name))
     if not parts:
@@ -127,7 +129,9 @@ def _file_normals(geometry: Any) -> np.ndarray | None:
     return normals if normals.shape == (len(geometry.vertices), 3) else None
 
 
-def _part_mesh(geometry: Any, transform: np.ndarray | None, merge: bool, src: str, name: str):
+def _part_mesh(
+    geometry: Any, transform: np.ndarray | None, merge: bool, src: str, where: str | None
+):
     positions = np.asarray(geometry.vertices, dtype=np.float64).reshape(-1, 3)
     faces = np.asarray(geometry.faces, dtype=np.int64).reshape(-1, 3)
     if len(faces) == 0:
@@ -139,7 +143,7 @@ def _part_mesh(geometry: Any, transform: np.ndarray | None, merge: bool, src: st
             f"face {f} (counting from 0) refers to vertex {int(faces[f][bad[f]][0])}, but the "
             f"file defines {len(positions)} vertices (indices 0..{len(positions) - 1})",
             source=src,
-            where=f"geometry {name}",
+            where=where,
         )
     normals = _file_normals(geometry)
     uvs = None
@@ -155,7 +159,8 @@ def _part_mesh(geometry: Any, transform: np.ndarray | None, merge: bool, src: st
             normals = normals @ np.linalg.inv(linear)  # the inverse transpose, for rows
         if np.linalg.det(linear) < 0:  # a mirror turns CCW into CW: restore the winding
             faces = faces[:, [0, 2, 1]]
-    positions32 = positions.astype(np.float32)
+    with np.errstate(over="ignore"):  # out of float32 range: inf, reported below
+        positions32 = positions.astype(np.float32)
     finite = np.isfinite(positions32).all(axis=1)
     if not finite.all():
         i = int(np.argmin(finite))
@@ -163,14 +168,16 @@ def _part_mesh(geometry: Any, transform: np.ndarray | None, merge: bool, src: st
             f"vertex {i} (counting from 0) has a non-finite coordinate {positions[i].tolist()}; "
             "expected finite numbers within float32 range",
             source=src,
-            where=f"geometry {name}",
+            where=where,
         )
     if merge and normals is None and uvs is None:
         # STL stores each triangle's corners apart: share equal positions so that
         # computed vertex normals can be smooth across edges.
         positions32, inverse = np.unique(positions32, axis=0, return_inverse=True)
         faces = inverse.reshape(-1)[faces]
-    keep = (faces[:, 0] != faces[:, 1]) & (faces[:, 1] != faces[:, 2]) & (faces[:, 0] != faces[:, 2])
+    keep = (
+        (faces[:, 0] != faces[:, 1]) & (faces[:, 1] != faces[:, 2]) & (faces[:, 0] != faces[:, 2])
+    )
     faces = faces[keep]
     if len(faces) == 0:
         return None
@@ -204,7 +211,9 @@ def _material(geometry: Any) -> Material | None:
         emissive = _factor(material.emissiveFactor, (0.0, 0.0, 0.0))
         roughness = float(_factor(material.roughnessFactor, 1.0)[0])
         metallic = float(_factor(material.metallicFactor, 1.0)[0])
-        shininess = 128.0 if roughness <= 0 else float(np.clip(2.0 / roughness**4 - 2.0, 0.0, 128.0))
+        shininess = (
+            128.0 if roughness <= 0 else float(np.clip(2.0 / roughness**4 - 2.0, 0.0, 128.0))
+        )
         extra: dict[str, Any] = {
             "baseColorFactor": tuple(float(x) for x in base),
             "emissiveFactor": tuple(float(x) for x in emissive),
@@ -226,6 +235,7 @@ def _material(geometry: Any) -> Material | None:
             extra=extra,
         )
     if isinstance(material, SimpleMaterial):
+
         def rgb(c: Any) -> tuple[float, float, float]:
             a = np.asarray(c, dtype=np.float64).reshape(-1)[:3] / 255.0  # uint8 RGBA
             return (float(a[0]), float(a[1]), float(a[2]))

@@ -18,6 +18,7 @@ from __future__ import annotations
 import math
 import os
 import re
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -30,13 +31,9 @@ from phong.mesh import Mesh
 # Statements a polygon renderer may skip without changing what it draws: names, smoothing
 # groups, points, lines, and the free-form curve/surface statements.
 _IGNORED_OBJ = frozenset(
-    {
-        "o", "g", "s", "mg", "l", "p", "vp", "cstype", "deg", "bmat", "step", "curv",
-        "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con", "bevel",
-        "c_interp", "d_interp", "lod", "shadow_obj", "trace_obj", "ctech", "stech",
-        "maplib", "usemap", "csh",
-    }
-)  # fmt: skip
+    "o g s mg l p vp cstype deg bmat step curv curv2 surf parm trim hole scrv sp end con "
+    "bevel c_interp d_interp lod shadow_obj trace_obj ctech stech maplib usemap csh".split()
+)
 
 _INT = r"[+-]?\d+"
 # Face vertex forms, by kind: 0 "v", 1 "v/vt", 2 "v//vn", 3 "v/vt/vn".
@@ -120,7 +117,9 @@ def _floats(rest: str, keyword: str, counts: tuple[int, ...], what: str, src: st
     except ValueError:
         values = None
     if values is None or len(values) not in counts:
-        raise InputError(f'expected {what} after "{keyword}", got "{rest.strip()}"', src, f"line {line}")
+        raise InputError(
+            f'expected {what} after "{keyword}", got "{rest.strip()}"', src, f"line {line}"
+        )
     if not all(math.isfinite(x) for x in values):
         raise InputError(
             f'expected finite numbers after "{keyword}", got "{rest.strip()}"', src, f"line {line}"
@@ -130,19 +129,18 @@ def _floats(rest: str, keyword: str, counts: tuple[int, ...], what: str, src: st
 
 # --------------------------------------------------------------------------- MTL
 
+# The MTL keywords read, in their usual spelling (matched without regard to case).
 _MTL_COLOURS = ("Ka", "Kd", "Ks", "Ke", "Tf")
-_MTL_SCALARS = ("Ns", "Ni", "d", "Tr", "sharpness", "Pr", "Pm", "Ps", "Pc", "Pcr", "aniso", "anisor")
-_MTL_MAPS = (
-    "map_Ka", "map_Kd", "map_Ks", "map_Ke", "map_Ns", "map_d", "map_bump", "bump", "disp",
-    "decal", "refl", "map_refl", "map_Pr", "map_Pm", "map_Ps", "norm", "map_Tf",
-)  # fmt: skip
+_MTL_SCALARS = tuple("Ns Ni d Tr sharpness Pr Pm Ps Pc Pcr aniso anisor".split())
+_MTL_MAPS = tuple(
+    "map_Ka map_Kd map_Ks map_Ke map_Ns map_d map_bump bump disp decal refl map_refl map_Pr "
+    "map_Pm map_Ps norm map_Tf".split()
+)
 _MTL_CANONICAL = {k.lower(): k for k in (*_MTL_COLOURS, *_MTL_SCALARS, *_MTL_MAPS, "illum")}
 # Map options and how many values each takes: (least, most).
-_MAP_OPTIONS = {
-    "-blendu": (1, 1), "-blendv": (1, 1), "-bm": (1, 1), "-boost": (1, 1), "-cc": (1, 1),
-    "-clamp": (1, 1), "-imfchan": (1, 1), "-mm": (2, 2), "-o": (1, 3), "-s": (1, 3),
-    "-t": (1, 3), "-texres": (1, 1), "-type": (1, 1),
-}  # fmt: skip
+_MAP_OPTIONS = {name: (1, 1) for name in "-blendu -blendv -bm -boost -cc -clamp -imfchan".split()}
+_MAP_OPTIONS.update({"-mm": (2, 2), "-o": (1, 3), "-s": (1, 3), "-t": (1, 3), "-texres": (1, 1)})
+_MAP_OPTIONS["-type"] = (1, 1)
 _ON_OFF = {"on": True, "off": False}
 _TOKEN = re.compile(r"\S+")
 
@@ -161,7 +159,9 @@ def _parse_map(keyword: str, rest: str, mtl_dir: Path, src: str, line: int) -> d
     tokens = list(_TOKEN.finditer(rest))
     options: dict[str, Any] = {}
     i = 0
-    while i < len(tokens) and tokens[i].group().startswith("-") and not _is_number(tokens[i].group()):
+    while (
+        i < len(tokens) and tokens[i].group().startswith("-") and not _is_number(tokens[i].group())
+    ):
         name = tokens[i].group().lower()
         if name not in _MAP_OPTIONS:
             known = ", ".join(_MAP_OPTIONS)
@@ -202,7 +202,9 @@ def _parse_map(keyword: str, rest: str, mtl_dir: Path, src: str, line: int) -> d
         options[name[1:]] = tuple(parsed) if name in ("-o", "-s", "-t", "-mm") else parsed[0]
         i += 1 + len(values)
     if i >= len(tokens):
-        raise InputError(f'expected a file name after "{keyword}", got "{rest.strip()}"', src, where)
+        raise InputError(
+            f'expected a file name after "{keyword}", got "{rest.strip()}"', src, where
+        )
     name = rest[tokens[i].start() :].strip()
     path = Path(name) if os.path.isabs(name) else mtl_dir / name
     if not path.exists() and "\\" in name:  # a path written on Windows
@@ -241,7 +243,7 @@ def read_mtl(path: Path) -> dict[str, Material]:
         if current is not None:
             materials[name] = _make_material(name, current)
 
-    for line_no, line in zip(numbers, lines):
+    for line_no, line in zip(numbers, lines, strict=True):
         if "#" in line:
             line = _strip_comment(line)
         parts = line.split(None, 1)
@@ -283,11 +285,15 @@ def read_mtl(path: Path) -> dict[str, Material]:
                 rest = rest.split(None, 1)[1] if len(tokens) > 1 else ""
             current[kw] = _floats(rest, raw_kw, (1,), "1 number", src, line_no)[0]
             if kw == "Ns" and current[kw] < 0:
-                raise InputError(f'expected a number >= 0 after "Ns", got "{rest.strip()}"', src, where)
+                raise InputError(
+                    f'expected a number >= 0 after "Ns", got "{rest.strip()}"', src, where
+                )
         elif kw == "illum":
             token = rest.strip()
             if not re.fullmatch(r"\d+", token) or int(token) > 10:
-                raise InputError(f'expected an integer 0..10 after "illum", got "{token}"', src, where)
+                raise InputError(
+                    f'expected an integer 0..10 after "illum", got "{token}"', src, where
+                )
             current[kw] = int(token)
         else:
             entry = _parse_map(raw_kw, rest, mtl_dir, src, line_no)
@@ -307,7 +313,12 @@ def _make_material(name: str, keys: dict[str, Any]) -> Material:
     if "Tr" in keys and "d" not in keys:
         extra["d"] = 1.0 - keys["Tr"]  # Tr is the transparency, d the dissolve (opacity)
     fields: dict[str, Any] = {"name": name, "extra": extra}
-    for key, field in (("Ka", "ambient"), ("Kd", "diffuse"), ("Ks", "specular"), ("Ke", "emission")):
+    for key, field in (
+        ("Ka", "ambient"),
+        ("Kd", "diffuse"),
+        ("Ks", "specular"),
+        ("Ke", "emission"),
+    ):
         if key in keys:
             fields[field] = keys[key]
     if "Ns" in keys:
@@ -355,7 +366,7 @@ def _scan(lines: list[str], numbers, src: str, obj_dir: Path, libraries: dict[st
     material = -1
     group = ""
     dirty = True
-    for line_no, line in zip(numbers, lines):
+    for line_no, line in zip(numbers, lines, strict=True):
         if "#" in line:
             line = _strip_comment(line)
         parts = line.split(None, 1)
@@ -453,6 +464,16 @@ def _read_libraries(rest: str, obj_dir: Path, src: str, line: int, out: dict[str
         out.update(read_mtl(path))
 
 
+def _parse_block(text: str, dtype: type) -> np.ndarray | None:
+    """All the white-space separated numbers of `text`, or None if one does not parse."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", DeprecationWarning)  # NumPy 1.x: warns, stops early
+        try:
+            return np.fromstring(text, dtype=dtype, sep=" ")
+        except (ValueError, DeprecationWarning):
+            return None
+
+
 def _numbers(
     texts: list[str], lines: list[int], keyword: str, width: int, regular: bool, src: str
 ) -> np.ndarray:
@@ -462,8 +483,8 @@ def _numbers(
     try:
         if not regular:
             raise ValueError(keyword)
-        flat = np.fromstring(" ".join(texts), dtype=np.float64, sep=" ")
-        if flat.size == width * len(texts):
+        flat = _parse_block(" ".join(texts), np.float64)
+        if flat is not None and flat.size == width * len(texts):
             out = flat.reshape(-1, width)
             if np.isfinite(out).all() or keyword == "v":  # "v" names its bad vertex later
                 return out
@@ -477,17 +498,21 @@ def _numbers(
     else:
         counts, what = (3,), "3 numbers"
     out = np.zeros((len(texts), width))
-    for i, (text, line) in enumerate(zip(texts, lines)):
+    for i, (text, line) in enumerate(zip(texts, lines, strict=True)):
         tokens = text.split()
         try:
             values = [float(t) for t in tokens]
         except ValueError:
             values = None
         if values is None or len(values) not in counts:
-            raise InputError(f'expected {what} after "{keyword}", got "{text.strip()}"', src, f"line {line}")
+            raise InputError(
+                f'expected {what} after "{keyword}", got "{text.strip()}"', src, f"line {line}"
+            )
         if keyword != "v" and not all(math.isfinite(x) for x in values):
             raise InputError(
-                f'expected finite numbers after "{keyword}", got "{text.strip()}"', src, f"line {line}"
+                f'expected finite numbers after "{keyword}", got "{text.strip()}"',
+                src,
+                f"line {line}",
             )
         m = min(width, len(values))
         out[i, :m] = values[:m]
@@ -509,11 +534,7 @@ def _face_indices(st: _Statements, src: str) -> tuple[np.ndarray, np.ndarray]:
         block = " ".join(texts)
         values = None
         if k == 0 or _FACE_BLOCK[k].fullmatch(block):
-            try:
-                text = block if k == 0 else block.replace("/", " ")
-                values = np.fromstring(text, dtype=np.int64, sep=" ")
-            except ValueError:
-                values = None
+            values = _parse_block(block if k == 0 else block.replace("/", " "), np.int64)
         sel = np.flatnonzero(kind == k)
         count = int(n[sel].sum())
         if values is None or values.size != count * _FACE_WIDTH[k]:
@@ -526,20 +547,20 @@ def _face_indices(st: _Statements, src: str) -> tuple[np.ndarray, np.ndarray]:
         cols = {0: [0], 1: [0, 1], 2: [0, 2], 3: [0, 1, 2]}[k]
         raw[rows[:, None], cols] = values
     if bad_lines:
-        raise min(bad_lines, key=lambda e: int(e.where.split()[1]) if e.where else 1 << 62)
+        raise min(bad_lines, key=_line_of)
     return raw, offsets
 
 
 def _first_bad_face(st: _Statements, k: int, src: str) -> InputError:
-    lines = [line for line, kind in zip(st.f_line, st.f_kind) if kind == k]
-    for text, line in zip(st.f_text[k], lines):
+    lines = [line for line, kind in zip(st.f_line, st.f_kind, strict=True) if kind == k]
+    for text, line in zip(st.f_text[k], lines, strict=True):
         tokens = text.split()
         for t in tokens:
             if _FACE_TOKEN[k].fullmatch(t):
                 continue
             if any(p.fullmatch(t) for p in _FACE_TOKEN):
                 msg = (
-                    f'expected every vertex of the face in the form {_FACE_FORMS[k]} like the '
+                    f"expected every vertex of the face in the form {_FACE_FORMS[k]} like the "
                     f'first ("{tokens[0]}"), got "{t}"'
                 )
             else:
@@ -548,8 +569,17 @@ def _first_bad_face(st: _Statements, k: int, src: str) -> InputError:
     return InputError(f"could not read the faces written as {_FACE_FORMS[k]}", src)  # unreachable
 
 
-def _resolve(raw: np.ndarray, present: np.ndarray, defined_before: np.ndarray, total: int,
-             what: str, keyword: str, st: _Statements, corner_face: np.ndarray, src: str) -> np.ndarray:
+def _resolve(
+    raw: np.ndarray,
+    present: np.ndarray,
+    defined_before: np.ndarray,
+    total: int,
+    what: str,
+    keyword: str,
+    st: _Statements,
+    corner_face: np.ndarray,
+    src: str,
+) -> np.ndarray:
     """1-based or negative (relative) OBJ indices to 0-based ones; -1 where absent."""
     idx = np.where(raw > 0, raw - 1, raw + defined_before)
     bad = present & ((raw == 0) | (idx < 0) | (idx >= total))
@@ -565,9 +595,44 @@ def _resolve(raw: np.ndarray, present: np.ndarray, defined_before: np.ndarray, t
                 f'{int(defined_before[c])} "{keyword}" lines precede it'
             )
         else:
-            msg = f'{what} index {value} in a face points past the {total} "{keyword}" lines defined'
+            msg = (
+                f'{what} index {value} in a face points past the {total} "{keyword}" lines defined'
+            )
         raise InputError(msg, src, f"line {line}")
     return np.where(present, idx, -1)
+
+
+def _line_of(error: InputError) -> int:
+    where = error.where or ""
+    return int(where.split()[1]) if where.startswith("line ") else 1 << 62
+
+
+def _check_materials(st: _Statements, libraries: dict[str, Material], src: str) -> None:
+    for name, line in st.usemtl:
+        if name not in libraries:
+            known = ", ".join(f'"{k}"' for k in libraries) or "none (no mtllib read)"
+            raise InputError(
+                f'unknown material "{name}" in usemtl; known materials: {known}',
+                src,
+                f"line {line}",
+            )
+
+
+def _positions(st: _Statements, src: str) -> np.ndarray:
+    """(V, 3) float32 positions, all finite, else InputError naming the first bad vertex."""
+    positions = _numbers(st.v, st.v_line, "v", 3, "v" not in st.irregular, src)
+    with np.errstate(over="ignore"):  # out of float32 range: inf, reported below
+        positions32 = positions.astype(np.float32)
+    finite = np.isfinite(positions32).all(axis=1)
+    if not finite.all():
+        i = int(np.argmin(finite))
+        raise InputError(
+            f"vertex {i + 1} has a non-finite coordinate ({st.v[i].strip()}); expected finite "
+            "numbers within float32 range",
+            src,
+            f"line {st.v_line[i]}",
+        )
+    return positions32
 
 
 def read_obj(path: Path) -> list[tuple[Mesh, Material | None, str]]:
@@ -592,43 +657,46 @@ def read_obj(path: Path) -> list[tuple[Mesh, Material | None, str]]:
     lines, numbers = logical_lines(read_text(path))
     libraries: dict[str, Material] = {}
     st = _scan(lines, numbers, src, path.parent, libraries)
-    for name, line in st.usemtl:
-        if name not in libraries:
-            known = ", ".join(f'"{k}"' for k in libraries) or "none (no mtllib read)"
-            raise InputError(f'unknown material "{name}" in usemtl; known materials: {known}', src, f"line {line}")
+
+    # The checks below look at whole arrays; collect their errors to report the first line.
+    errors: list[InputError] = []
+
+    def attempt(function, *args):
+        try:
+            return function(*args)
+        except InputError as e:
+            errors.append(e)
+            return None
+
+    attempt(_check_materials, st, libraries, src)
+    positions = attempt(_positions, st, src)
+    uvs = attempt(_numbers, st.vt, st.vt_line, "vt", 2, "vt" not in st.irregular, src)
+    normals = attempt(_numbers, st.vn, st.vn_line, "vn", 3, "vn" not in st.irregular, src)
+    indices = attempt(_face_indices, st, src) if st.f_n else None
+    if indices is not None:
+        raw, offsets = indices
+        n = np.diff(offsets)
+        face_state = np.asarray(st.f_state, dtype=np.int64)
+        states = np.asarray([s[:4] for s in st.states], dtype=np.int64).reshape(-1, 4)
+        corner_face = np.repeat(np.arange(len(n)), n)
+        corner_state = states[face_state[corner_face]]
+        kind = np.asarray(st.f_kind, dtype=np.int8)[corner_face]
+        present = (np.ones(len(raw), bool), (kind == 1) | (kind == 3), kind >= 2)
+        names = (("vertex", "v"), ("texture coordinate", "vt"), ("normal", "vn"))
+        totals = (len(st.v), len(st.vt), len(st.vn))
+        v, vt, vn = (
+            attempt(_resolve, raw[:, i], present[i], corner_state[:, i], totals[i], *names[i],
+                    st, corner_face, src)
+            for i in range(3)
+        )  # fmt: skip
+    if errors:
+        raise min(errors, key=_line_of)
     if not st.f_n:
         raise InputError('no faces: expected at least one "f" line', src)
-
-    positions = _numbers(st.v, st.v_line, "v", 3, "v" not in st.irregular, src)
-    positions32 = positions.astype(np.float32)
-    finite = np.isfinite(positions32).all(axis=1)
-    if not finite.all():
-        i = int(np.argmin(finite))
-        raise InputError(
-            f"vertex {i + 1} has a non-finite coordinate ({st.v[i].strip()}); expected finite "
-            "numbers within float32 range",
-            src,
-            f"line {st.v_line[i]}",
-        )
-    uvs = _numbers(st.vt, st.vt_line, "vt", 2, "vt" not in st.irregular, src).astype(np.float32)
-    normals = _numbers(st.vn, st.vn_line, "vn", 3, "vn" not in st.irregular, src)
+    uvs = uvs.astype(np.float32)
     length = np.linalg.norm(normals, axis=1)
     normal_ok = length > 0
     normals = (normals / np.where(normal_ok, length, 1.0)[:, None]).astype(np.float32)
-
-    raw, offsets = _face_indices(st, src)
-    n = np.diff(offsets)
-    face_state = np.asarray(st.f_state, dtype=np.int64)
-    states = np.asarray([s[:4] for s in st.states], dtype=np.int64).reshape(-1, 4)
-    corner_face = np.repeat(np.arange(len(n)), n)
-    corner_state = states[face_state[corner_face]]
-    kind = np.asarray(st.f_kind, dtype=np.int8)[corner_face]
-    v = _resolve(raw[:, 0], np.ones(len(raw), bool), corner_state[:, 0], len(st.v),
-                 "vertex", "v", st, corner_face, src)  # fmt: skip
-    vt = _resolve(raw[:, 1], (kind == 1) | (kind == 3), corner_state[:, 1], len(st.vt),
-                  "texture coordinate", "vt", st, corner_face, src)  # fmt: skip
-    vn = _resolve(raw[:, 2], kind >= 2, corner_state[:, 2], len(st.vn),
-                  "normal", "vn", st, corner_face, src)  # fmt: skip
 
     # Fan triangulation: face (c0, c1, ..., c_{n-1}) -> (c0, c_j, c_{j+1}), j = 1..n-2.
     tris_per_face = n - 2
@@ -655,8 +723,13 @@ def read_obj(path: Path) -> list[tuple[Mesh, Material | None, str]]:
         else:
             material = None
             name = st.states[int(face_state[first_face])][4] or path.stem
-        parts.append((_part_mesh(part_corners, v, vt, vn, positions32, uvs, normals, normal_ok),
-                      material, name))  # fmt: skip
+        parts.append(
+            (
+                _part_mesh(part_corners, v, vt, vn, positions, uvs, normals, normal_ok),
+                material,
+                name,
+            )
+        )
     return parts
 
 
@@ -677,7 +750,9 @@ def _part_mesh(corners, v, vt, vn, positions, uvs, normals, normal_ok) -> Mesh:
             scale *= max(count, 1)
     if key is None:
         cols = [pv] + ([pvt] if use_vt else []) + ([pvn] if use_vn else [])
-        _, first, inverse = np.unique(np.stack(cols, 1), axis=0, return_index=True, return_inverse=True)
+        _, first, inverse = np.unique(
+            np.stack(cols, 1), axis=0, return_index=True, return_inverse=True
+        )
     else:
         _, first, inverse = np.unique(key, return_index=True, return_inverse=True)
     return Mesh(

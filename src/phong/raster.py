@@ -1,0 +1,80 @@
+"""The rasterizer on its own: clip-space triangles in, a visibility buffer out.
+
+`rasterize` is the visibility stage of `phong.render` exposed as a function (the same
+kernels), for users who want fragments rather than colours, and for tests.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+
+from phong._kernels.raster import TILE, bin_triangles
+from phong._kernels.shade import visibility_tiles
+from phong.errors import InputError
+
+
+@dataclass(frozen=True)
+class Fragments:
+    """What the shader reads from the rasterizer, one entry per sample, top row first.
+
+    face_id : (H, W) int32 index of the visible face, -1 where empty
+    depth : (H, W) float32 window depth in [0, 1] (1.0 where empty)
+    bary : (H, W, 3) float32 perspective-correct barycentrics of the visible face
+    """
+
+    face_id: np.ndarray
+    depth: np.ndarray
+    bary: np.ndarray
+
+
+CULL = {"none": 0, "back": 1, "front": 2, "front_and_back": 3}
+
+
+def rasterize(clip: np.ndarray, faces: np.ndarray, width: int, height: int,
+              cull: str = "none", front_ccw: bool = True) -> Fragments:
+    """Clip, set up and rasterize triangles given in clip coordinates.
+
+    Parameters
+    ----------
+    clip : (V, 4) float clip-space vertices (x, y, z, w), as after the projection matrix
+    faces : (F, 3) int vertex indices, drawn in order (GL_LESS: the first drawn wins ties)
+    width, height : the sample grid (viewport covering NDC [-1, 1]^2)
+    cull : 'none' | 'back' | 'front' | 'front_and_back'; front faces are CCW in window space
+        unless front_ccw is False
+
+    Notes
+    -----
+    Vertices snap to 1/256 of a sample; pixel centres sit at half-integers; coverage uses
+    exact integer edge functions with the top-left rule, so a shared edge is drawn once.
+    """
+    from phong.render import MAX_SAMPLE_EXTENT, clip_stage
+
+    clip = np.ascontiguousarray(clip, dtype=np.float64)
+    faces = np.ascontiguousarray(faces, dtype=np.int32)
+    if clip.ndim != 2 or clip.shape[1] != 4:
+        raise InputError(f"clip has shape {clip.shape}; expected (V, 4)", where="argument clip")
+    if faces.ndim != 2 or faces.shape[1] != 3:
+        raise InputError(f"faces has shape {faces.shape}; expected (F, 3)", where="argument faces")
+    if faces.size and (faces.min() < 0 or faces.max() >= clip.shape[0]):
+        raise InputError("faces index missing vertices", where="argument faces")
+    if not np.isfinite(clip).all():
+        raise InputError("clip has NaN or infinite coordinates", where="argument clip")
+    if not (1 <= width <= MAX_SAMPLE_EXTENT and 1 <= height <= MAX_SAMPLE_EXTENT):
+        raise InputError(f"size {width}x{height}; expected 1..{MAX_SAMPLE_EXTENT} per axis")
+    if cull not in CULL:
+        raise InputError(f"cull {cull!r}; expected one of {', '.join(CULL)}", where="argument cull")
+
+    setup = clip_stage(clip, faces, width, height, CULL[cull], front_ccw)
+    tiles_x = (width + TILE - 1) // TILE
+    tiles_y = (height + TILE - 1) // TILE
+    start, items = bin_triangles(setup[4], setup[6], tiles_x, tiles_y,
+                                 max(1, numba.get_num_threads() * 4))
+    face_id = np.empty((height, width), dtype=np.int32)
+    depth = np.empty((height, width), dtype=np.float32)
+    bary = np.zeros((height, width, 3), dtype=np.float32)
+    frame = np.array([width, height, 1, tiles_x], dtype=np.int64)
+    visibility_tiles(setup, start, items, frame, face_id, depth, bary)
+    return Fragments(face_id, depth, bary)
