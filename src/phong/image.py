@@ -84,7 +84,7 @@ class Image:
         return buf.getvalue()
 
     def save(self, path: str | os.PathLike, bits: int = 8, srgb: bool = False) -> Path:
-        """Write a .png (8- or 16-bit RGB) or a .npy (float32 (H, W, 4): rgb + depth), atomically."""
+        """Write .png (8/16-bit RGB) or .npy (float32 (H, W, 4): rgb + depth), atomically."""
         path = Path(path)
         ext = path.suffix.lower()
         if ext == ".png":

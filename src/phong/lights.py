@@ -61,7 +61,8 @@ class Light:
             raise InputError(f"spot_exponent = {e}; expected a value in [0, 128]",
                              where="key spot_exponent")
         if self.type == "directional" and not np.any(self.direction):
-            raise InputError("direction [0, 0, 0]; expected a non-zero vector", where="key direction")
+            raise InputError("direction [0, 0, 0]; expected a non-zero vector",
+                             where="key direction")
         if self.type == "spot" and not np.any(self.spot_direction):
             raise InputError("spot_direction [0, 0, 0]; expected a non-zero vector",
                              where="key spot_direction")
