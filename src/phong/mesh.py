@@ -45,9 +45,12 @@ def with_normals(mesh: Mesh, crease_angle: float = 30.0) -> Mesh:
     n_faces = faces.shape[0]
     fn, ang = face_normals_angles(pos, faces)
     corners = faces.reshape(-1).astype(np.int64)
-    order = np.argsort(corners, kind="stable")
+    # faces meet where positions coincide, even across UV seams or repeated vertices
+    _, welded = np.unique(pos, axis=0, return_inverse=True)
+    welded = welded.reshape(-1)[corners]
+    order = np.argsort(welded, kind="stable")
     start = np.zeros(pos.shape[0] + 1, dtype=np.int64)
-    np.cumsum(np.bincount(corners, minlength=pos.shape[0]), out=start[1:])
+    np.cumsum(np.bincount(welded, minlength=pos.shape[0]), out=start[1:])
     cos_crease = float(np.cos(np.radians(min(max(crease_angle, 0.0), 180.0))))
     cn = corner_normals(fn, ang, start, order, cos_crease - 1e-9, 3 * n_faces)
     # one output vertex per distinct (vertex, normal) pair

@@ -325,7 +325,9 @@ def _make_material(name: str, keys: dict[str, Any]) -> Material:
         fields["shininess"] = keys["Ns"]
     if "Ni" in keys:
         fields["ior"] = keys["Ni"]
-    if "Tf" in keys:
+    if "Tf" in keys and keys.get("illum") in (4, 6, 7, 9):
+        # Tf is a transmission filter only under the refracting illumination models;
+        # exporters write "Tf 1 1 1" for opaque materials too
         fields["transmissive"] = keys["Tf"]
     if keys.get("illum") in (3, 5, 7):
         fields["reflective"] = keys.get("Ks", (0.0, 0.0, 0.0))
