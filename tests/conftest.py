@@ -45,3 +45,13 @@ def render_wall(lights, material, n=121, size=4.0, shading="phong", model=NO_AMB
 @pytest.fixture
 def diffuse_only():
     return Material(ambient=(0, 0, 0), diffuse=(0.8, 0.6, 0.4), specular=(0, 0, 0))
+
+
+def pytest_addoption(parser):
+    parser.addoption("--update-golden", action="store_true", default=False,
+                     help="rewrite tests/data/golden/*.png from the current renderer")
+
+
+@pytest.fixture
+def update_golden(request) -> bool:
+    return bool(request.config.getoption("--update-golden"))
