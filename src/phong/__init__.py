@@ -11,7 +11,7 @@ from phong.image import Image
 from phong.lights import Light, LightModel
 from phong.materials import Material
 from phong.mesh import Mesh
-from phong.render import render
+from phong.pipeline import render
 from phong.scene import Object, RenderSettings, Scene, transform_matrix
 from phong.shading import SHADING_MODELS
 

@@ -14,11 +14,17 @@ import numba
 FASTMATH = {"contract", "arcp", "reassoc", "afn", "nsz"}
 
 
-def kernel(fn=None, *, parallel: bool = False):
-    """Compile `fn` with the project's numba settings (``cache=True``, one fastmath policy)."""
+def kernel(fn=None, *, parallel: bool = False, inline: bool = False):
+    """Compile `fn` with the project's numba settings (``cache=True``, one fastmath policy).
+
+    inline : inline into callers at the IR level; used for the per-sample helpers, so that
+        numba can prune the reference counting of the arrays they touch (atomic updates that
+        threads would otherwise contend on).
+    """
 
     def wrap(f):
-        return numba.njit(cache=True, nogil=True, fastmath=FASTMATH, parallel=parallel)(f)
+        return numba.njit(cache=True, nogil=True, fastmath=FASTMATH, parallel=parallel,
+                          inline="always" if inline else "never")(f)
 
     return wrap(fn) if fn is not None else wrap
 

@@ -262,7 +262,7 @@ def load_scene(path) -> Scene:
     if method == "trace":
         rr.fail("method 'trace' (ray tracing) is not available in this version; "
                 "expected 'raster'", "method")
-    from phong.render import SAMPLES
+    from phong.pipeline import SAMPLES
     from phong.shading import SHADING_MODELS
 
     samples = rr.integer("samples", 1)

@@ -25,7 +25,7 @@ HALF = SUBPIXEL // 2
 MAX_POLY = 9  # a triangle clipped by 6 planes has at most 3 + 6 vertices
 
 
-@kernel
+@kernel(inline=True)
 def _plane_distance(p, x, y, z, w, guard):
     # Inside when >= 0: near z >= -w, far z <= w, then a guard band |x|, |y| <= guard·w
     # that keeps snapped coordinates well inside int64 edge-function range.
@@ -42,14 +42,15 @@ def _plane_distance(p, x, y, z, w, guard):
     return guard * w - y
 
 
-@kernel
-def _classify(c, guard):
-    """0 = outside (culled), 1 = fully inside, 2 = needs clipping."""
+@kernel(inline=True)
+def _classify(clip, faces, f, guard):
+    """0 = outside one plane (culled), 1 = inside all (no clipping), 2 = needs clipping."""
     inside_all = True
     for p in range(6):
         n_out = 0
         for k in range(3):
-            if _plane_distance(p, c[k, 0], c[k, 1], c[k, 2], c[k, 3], guard) < 0.0:
+            v = faces[f, k]
+            if _plane_distance(p, clip[v, 0], clip[v, 1], clip[v, 2], clip[v, 3], guard) < 0.0:
                 n_out += 1
         if n_out == 3:
             return 0
@@ -114,12 +115,12 @@ def count_clipped(clip, faces, guard):
     n_faces = faces.shape[0]
     counts = np.zeros(n_faces, dtype=np.int64)
     for f in prange(n_faces):
-        c = np.empty((3, 4), dtype=np.float64)
-        _gather(clip, faces, f, c)
-        cls = _classify(c, guard)
+        cls = _classify(clip, faces, f, guard)
         if cls == 1:
             counts[f] = 1
         elif cls == 2:
+            c = np.empty((3, 4), dtype=np.float64)
+            _gather(clip, faces, f, c)
             poly = np.empty((MAX_POLY, 4), dtype=np.float64)
             bary = np.empty((MAX_POLY, 3), dtype=np.float64)
             tp = np.empty((MAX_POLY, 4), dtype=np.float64)
@@ -130,12 +131,14 @@ def count_clipped(clip, faces, guard):
 
 
 @kernel
-def _emit(out, t, f, p, b, i0, i1, i2, width, height, cull, front_ccw):
-    """Perspective divide, viewport, snap and set up output triangle t (vertices i0, i1, i2)."""
-    xy, z, invw, bary, face, back, bbox = out
-    idx = (i0, i1, i2)
+def _emit(xy, z, invw, bary, face, back, bbox, t, f, p, b, i0, i1, i2, width, height, cull,
+          front_ccw, identity):
+    """Perspective divide, viewport, snap and set up output triangle t from rows i0, i1, i2
+    of p (clip coordinates) with barycentrics b (identity: the face's own vertices).
+    The output arrays are passed one by one, not as a tuple: unpacking a tuple per
+    triangle costs reference-count updates that the threads contend on."""
     for k in range(3):
-        v = idx[k]
+        v = i0 if k == 0 else (i1 if k == 1 else i2)
         iw = 1.0 / p[v, 3]
         xw = (p[v, 0] * iw + 1.0) * 0.5 * width
         yw = (p[v, 1] * iw + 1.0) * 0.5 * height
@@ -145,7 +148,10 @@ def _emit(out, t, f, p, b, i0, i1, i2, width, height, cull, front_ccw):
         z[t, k] = min(max(zw, 0.0), 1.0)
         invw[t, k] = iw
         for j in range(3):
-            bary[t, 3 * k + j] = b[v, j]
+            if identity:
+                bary[t, 3 * k + j] = 1.0 if j == k else 0.0
+            else:
+                bary[t, 3 * k + j] = b[v, j]
     x0, y0, x1, y1, x2, y2 = xy[t, 0], xy[t, 1], xy[t, 2], xy[t, 3], xy[t, 4], xy[t, 5]
     area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
     face[t] = -1
@@ -197,26 +203,25 @@ def clip_and_setup(clip, faces, offsets, guard, width, height, cull, front_ccw, 
     clip : (V, 4) float64 clip coordinates; faces : (F, 3) int32; offsets : (F+1,) int64
     width, height : sample grid size; cull : bit 1 back faces, bit 2 front faces
     """
+    xy, z, invw, bary, face, back, bbox = out
     for f in prange(faces.shape[0]):
         t = offsets[f]
         if offsets[f + 1] == t:
             continue
+        if offsets[f + 1] - t == 1 and _classify(clip, faces, f, guard) == 1:
+            _emit(xy, z, invw, bary, face, back, bbox, t, f, clip, clip, faces[f, 0],
+                  faces[f, 1], faces[f, 2], width, height, cull, front_ccw, True)
+            continue
         c = np.empty((3, 4), dtype=np.float64)
         _gather(clip, faces, f, c)
         poly = np.empty((MAX_POLY, 4), dtype=np.float64)
-        bary = np.zeros((MAX_POLY, 3), dtype=np.float64)
-        if offsets[f + 1] - t == 1 and _classify(c, guard) == 1:
-            for k in range(3):
-                for j in range(4):
-                    poly[k, j] = c[k, j]
-                bary[k, k] = 1.0
-            _emit(out, t, f, poly, bary, 0, 1, 2, width, height, cull, front_ccw)
-            continue
+        pbary = np.zeros((MAX_POLY, 3), dtype=np.float64)
         tp = np.empty((MAX_POLY, 4), dtype=np.float64)
         tb = np.empty((MAX_POLY, 3), dtype=np.float64)
-        n = _clip_polygon(c, guard, poly, bary, tp, tb)
+        n = _clip_polygon(c, guard, poly, pbary, tp, tb)
         for k in range(1, n - 1):  # fan from vertex 0
-            _emit(out, t, f, poly, bary, 0, k, k + 1, width, height, cull, front_ccw)
+            _emit(xy, z, invw, bary, face, back, bbox, t, f, poly, pbary, 0, k, k + 1, width,
+                  height, cull, front_ccw, False)
             t += 1
 
 

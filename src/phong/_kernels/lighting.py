@@ -27,8 +27,8 @@ LIGHT_SIZE = 22
 MODEL_SIZE = 8
 
 
-@kernel
-def shade_point(px, py, pz, nx, ny, nz, mat, lights, model):
+@kernel(inline=True)
+def shade_point(px, py, pz, nx, ny, nz, mats, m, lights, model):
     """Lit colour at view-space point p with unit normal n: (primary rgb, secondary rgb).
 
     Notes
@@ -39,13 +39,14 @@ def shade_point(px, py, pz, nx, ny, nz, mat, lights, model):
                                                  + f_i·max(n·h_i, 0)^s_rm·s_cm·s_cli]
 
     with h_i = normalize(VP_i + VP_e), or the lecture's Phong term (R·V)^n, R = 2(n·L)n - L,
-    when model[6] == 1. att_i = 1/(k0 + k1·d + k2·d²) and the spot factor apply to positional
-    lights (w != 0) only, as Mesa does. The specular sum is returned apart (secondary) when
-    the light model asks for a separate specular colour, else it is folded into primary.
+    when model[6] == 1; `m` is the material's row in `mats`. att_i = 1/(k0 + k1·d + k2·d²)
+    and the spot factor apply to positional lights (w != 0) only, as Mesa does. The specular
+    sum is returned apart (secondary) when the light model asks for a separate specular
+    colour, else it is folded into primary.
     """
-    r = mat[9] + mat[0] * model[0]
-    g = mat[10] + mat[1] * model[1]
-    b = mat[11] + mat[2] * model[2]
+    r = mats[m, 9] + mats[m, 0] * model[0]
+    g = mats[m, 10] + mats[m, 1] * model[1]
+    b = mats[m, 11] + mats[m, 2] * model[2]
     sr = 0.0
     sg = 0.0
     sb = 0.0
@@ -58,30 +59,29 @@ def shade_point(px, py, pz, nx, ny, nz, mat, lights, model):
     else:
         ex, ey, ez = 0.0, 0.0, 1.0
     phong_form = model[6] != 0.0
-    shin = mat[12]
+    shin = mats[m, 12]
     for i in range(lights.shape[0]):
-        L = lights[i]
-        lw = L[12]
+        lw = lights[i, 12]
         factor = 1.0
         if lw != 0.0:
-            lx = L[9] / lw - px
-            ly = L[10] / lw - py
-            lz = L[11] / lw - pz
+            lx = lights[i, 9] / lw - px
+            ly = lights[i, 10] / lw - py
+            lz = lights[i, 11] / lw - pz
             d = math.sqrt(lx * lx + ly * ly + lz * lz)
             if d > 0.0:
                 lx /= d
                 ly /= d
                 lz /= d
-            den = L[19] + L[20] * d + L[21] * d * d
+            den = lights[i, 19] + lights[i, 20] * d + lights[i, 21] * d * d
             factor = 1.0 / den if den > 0.0 else 0.0
-            if L[18] != 0.0:
-                cos_a = -(lx * L[13] + ly * L[14] + lz * L[15])
-                if cos_a < L[17]:
+            if lights[i, 18] != 0.0:
+                cos_a = -(lx * lights[i, 13] + ly * lights[i, 14] + lz * lights[i, 15])
+                if cos_a < lights[i, 17]:
                     factor = 0.0
-                elif L[16] != 0.0:
-                    factor *= max(cos_a, 0.0) ** L[16]
+                elif lights[i, 16] != 0.0:
+                    factor *= max(cos_a, 0.0) ** lights[i, 16]
         else:
-            lx, ly, lz = L[9], L[10], L[11]
+            lx, ly, lz = lights[i, 9], lights[i, 10], lights[i, 11]
             d = math.sqrt(lx * lx + ly * ly + lz * lz)
             if d > 0.0:
                 lx /= d
@@ -90,13 +90,13 @@ def shade_point(px, py, pz, nx, ny, nz, mat, lights, model):
         if factor == 0.0:
             continue
         ndl = nx * lx + ny * ly + nz * lz
-        cr = mat[0] * L[0]
-        cg = mat[1] * L[1]
-        cb = mat[2] * L[2]
+        cr = mats[m, 0] * lights[i, 0]
+        cg = mats[m, 1] * lights[i, 1]
+        cb = mats[m, 2] * lights[i, 2]
         if ndl > 0.0:
-            cr += ndl * mat[3] * L[3]
-            cg += ndl * mat[4] * L[4]
-            cb += ndl * mat[5] * L[5]
+            cr += ndl * mats[m, 3] * lights[i, 3]
+            cg += ndl * mats[m, 4] * lights[i, 4]
+            cb += ndl * mats[m, 5] * lights[i, 5]
             if phong_form:  # R = 2(n·L)n - L, term (R·V)^n
                 rx = 2.0 * ndl * nx - lx
                 ry = 2.0 * ndl * ny - ly
@@ -114,13 +114,13 @@ def shade_point(px, py, pz, nx, ny, nz, mat, lights, model):
             else:
                 s = 1.0  # GL: 0^0 = 1
             if model[5] != 0.0:
-                sr += factor * s * mat[6] * L[6]
-                sg += factor * s * mat[7] * L[7]
-                sb += factor * s * mat[8] * L[8]
+                sr += factor * s * mats[m, 6] * lights[i, 6]
+                sg += factor * s * mats[m, 7] * lights[i, 7]
+                sb += factor * s * mats[m, 8] * lights[i, 8]
             else:
-                cr += s * mat[6] * L[6]
-                cg += s * mat[7] * L[7]
-                cb += s * mat[8] * L[8]
+                cr += s * mats[m, 6] * lights[i, 6]
+                cg += s * mats[m, 7] * lights[i, 7]
+                cb += s * mats[m, 8] * lights[i, 8]
         r += factor * cr
         g += factor * cg
         b += factor * cb
@@ -144,7 +144,7 @@ def light_points(points, normals, mat_index, flip, mats, lights, model, out):
             nl = sign / nl
         nx, ny, nz = nx * nl, ny * nl, nz * nl
         c = shade_point(points[i, 0], points[i, 1], points[i, 2], nx, ny, nz,
-                        mats[mat_index[i]], lights, model)
+                        mats, mat_index[i], lights, model)
         for k in range(6):
             v = c[k]
             if clamp:

@@ -56,7 +56,7 @@ def bin_triangles(face, bbox, tiles_x, tiles_y, n_chunks):
     return start, items
 
 
-@kernel
+@kernel(inline=True)
 def _is_top_left(dx, dy):
     # counter-clockwise in y-up window space: a left edge runs downwards, a top edge is
     # horizontal and runs towards -x; pixels exactly on such edges belong to the triangle

@@ -25,7 +25,7 @@ from phong._kernels.raster import TILE, rasterize_tile
 CONSTANT, FLAT, GOURAUD, PHONG = 0, 1, 2, 3
 
 
-@kernel
+@kernel(inline=True)
 def _final(c0, c1, c2, c3, c4, c5, clamp):
     """Primary + secondary colour; GL clamps each, then the sum (GL 2.1 §3.9, §2.14.1)."""
     if clamp:
@@ -36,7 +36,7 @@ def _final(c0, c1, c2, c3, c4, c5, clamp):
     return c0 + c3, c1 + c4, c2 + c5
 
 
-@kernel
+@kernel(inline=True)
 def shade_sample(setup, surface, mode, t, w1, w2):
     """Colour of set-up triangle t at screen barycentrics (1 - w1 - w2, w1, w2)."""
     _xy, _z, invw, bary, face, back, _bbox = setup
@@ -45,12 +45,10 @@ def shade_sample(setup, surface, mode, t, w1, w2):
     two_side = model[4] != 0.0
     side = 1 if (two_side and back[t] != 0) else 0
     clamp = model[7] != 0.0
-    if mode == CONSTANT:
-        c = colors[face_obj[f], side]
-        return _final(c[0], c[1], c[2], c[3], c[4], c[5], clamp)
-    if mode == FLAT:
-        c = colors[f, side]
-        return _final(c[0], c[1], c[2], c[3], c[4], c[5], clamp)
+    if mode == CONSTANT or mode == FLAT:
+        k = face_obj[f] if mode == CONSTANT else f
+        return _final(colors[k, side, 0], colors[k, side, 1], colors[k, side, 2],
+                      colors[k, side, 3], colors[k, side, 4], colors[k, side, 5], clamp)
     # perspective-correct weights of the set-up vertices, then of the original face's
     q0 = (1.0 - w1 - w2) * invw[t, 0]
     q1 = w1 * invw[t, 1]
@@ -64,13 +62,13 @@ def shade_sample(setup, surface, mode, t, w1, w2):
     o2 = q0 * bary[t, 2] + q1 * bary[t, 5] + q2 * bary[t, 8]
     i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
     if mode == GOURAUD:
-        a = colors[i0, side]
-        b = colors[i1, side]
-        c = colors[i2, side]
-        return _final(o0 * a[0] + o1 * b[0] + o2 * c[0], o0 * a[1] + o1 * b[1] + o2 * c[1],
-                      o0 * a[2] + o1 * b[2] + o2 * c[2], o0 * a[3] + o1 * b[3] + o2 * c[3],
-                      o0 * a[4] + o1 * b[4] + o2 * c[4], o0 * a[5] + o1 * b[5] + o2 * c[5],
-                      clamp)
+        c0 = o0 * colors[i0, side, 0] + o1 * colors[i1, side, 0] + o2 * colors[i2, side, 0]
+        c1 = o0 * colors[i0, side, 1] + o1 * colors[i1, side, 1] + o2 * colors[i2, side, 1]
+        c2 = o0 * colors[i0, side, 2] + o1 * colors[i1, side, 2] + o2 * colors[i2, side, 2]
+        c3 = o0 * colors[i0, side, 3] + o1 * colors[i1, side, 3] + o2 * colors[i2, side, 3]
+        c4 = o0 * colors[i0, side, 4] + o1 * colors[i1, side, 4] + o2 * colors[i2, side, 4]
+        c5 = o0 * colors[i0, side, 5] + o1 * colors[i1, side, 5] + o2 * colors[i2, side, 5]
+        return _final(c0, c1, c2, c3, c4, c5, clamp)
     # Phong shading: interpolate position and normal, renormalise, light per sample
     px = o0 * pos[i0, 0] + o1 * pos[i1, 0] + o2 * pos[i2, 0]
     py = o0 * pos[i0, 1] + o1 * pos[i1, 1] + o2 * pos[i2, 1]
@@ -84,7 +82,7 @@ def shade_sample(setup, surface, mode, t, w1, w2):
     if side == 1:
         nl = -nl
     c = shade_point(px, py, pz, nx * nl, ny * nl, nz * nl,
-                    mats[obj_mat[face_obj[f], side]], lights, model)
+                    mats, obj_mat[face_obj[f], side], lights, model)
     return _final(c[0], c[1], c[2], c[3], c[4], c[5], clamp)
 
 

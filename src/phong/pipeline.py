@@ -19,6 +19,7 @@ import numpy as np
 from phong._kernels.clip import allocate_setup, clip_and_setup, count_clipped
 from phong._kernels.raster import TILE, bin_triangles
 from phong._kernels.shade import render_tiles
+from phong._kernels.vertex import transform_vertices
 from phong.errors import InputError, ResourceError
 from phong.image import Image
 from phong.lights import SPECULAR_FORMS, pack_lights, pack_model
@@ -75,32 +76,31 @@ def vertex_stage(scene: Scene, view_from_world: np.ndarray, clip_from_view: np.n
             materials.append(m)
         return index[id(m)]
 
-    pos, nrm, faces, face_obj, vert_obj, obj_mat, centre = [], [], [], [], [], [], []
+    meshes = [mesh_with_normals(o.mesh, o.crease_angle) for o in scene.objects]
+    n_vertices = sum(m.positions.shape[0] for m in meshes)
+    pos = np.empty((n_vertices, 3), dtype=np.float32)
+    nrm = np.empty((n_vertices, 3), dtype=np.float32)
+    clip = np.empty((n_vertices, 4), dtype=np.float64)
+    faces, face_obj, vert_obj, obj_mat, centre = [], [], [], [], []
     base = 0
-    for i, obj in enumerate(scene.objects):
-        mesh = mesh_with_normals(obj.mesh, obj.crease_angle)
+    for i, (obj, mesh) in enumerate(zip(scene.objects, meshes, strict=True)):
         m = view_from_world @ obj.transform
-        p = mesh.positions.astype(np.float64) @ m[:3, :3].T + m[:3, 3]
-        n = mesh.normals.astype(np.float64) @ np.linalg.inv(m[:3, :3])
-        pos.append(p)
-        nrm.append(n)
+        n = mesh.positions.shape[0]
+        transform_vertices(mesh.positions, mesh.normals, m, np.linalg.inv(m[:3, :3]).T,
+                           clip_from_view, base, pos, nrm, clip)
         faces.append(mesh.faces.astype(np.int64) + base)
         face_obj.append(np.full(mesh.faces.shape[0], i, dtype=np.int32))
-        vert_obj.append(np.full(p.shape[0], i, dtype=np.int32))
+        vert_obj.append(np.full(n, i, dtype=np.int32))
         obj_mat.append((mat_row(obj.material), mat_row(obj.back_material or obj.material)))
-        centre.append(p.mean(axis=0) if p.size else np.zeros(3))
-        base += p.shape[0]
+        centre.append(pos[base:base + n].mean(axis=0, dtype=np.float64) if n else np.zeros(3))
+        base += n
     if not scene.objects:
-        pos, nrm = [np.zeros((0, 3))], [np.zeros((0, 3))]
-        faces, face_obj, vert_obj = [np.zeros((0, 3), np.int64)], [np.zeros(0, np.int32)], []
+        faces, face_obj = [np.zeros((0, 3), np.int64)], [np.zeros(0, np.int32)]
         vert_obj, centre = [np.zeros(0, np.int32)], [np.zeros(3)]
         obj_mat = [(mat_row(None), 0)]
-    p = np.concatenate(pos)
-    clip = np.empty((p.shape[0], 4))
-    clip[:] = p @ clip_from_view[:, :3].T + clip_from_view[:, 3]
     return ViewGeometry(
-        pos=np.ascontiguousarray(p, dtype=np.float32),
-        nrm=np.ascontiguousarray(np.concatenate(nrm), dtype=np.float32),
+        pos=pos,
+        nrm=nrm,
         clip=clip,
         faces=np.ascontiguousarray(np.concatenate(faces), dtype=np.int32),
         face_obj=np.concatenate(face_obj),
