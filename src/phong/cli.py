@@ -1,9 +1,11 @@
 """The `phong` command: render scene files, describe them.
 
-    phong render SCENE -o OUT [--width W --height H --shading S --specular F --samples N --srgb]
+    phong render SCENE -o OUT [--width W --height H --shading S --specular F --samples N
+                               --srgb --bits 8|16 --cull -q]
     phong info SCENE
 
-Bad input prints one line on stderr (file, line or key, what was expected) and exits 2.
+Bad input prints one line on stderr (file, line or key, what was expected) and exits 2;
+the output file is written only when the render succeeded (atomically).
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ import sys
 import time
 from pathlib import Path
 
-from phong.errors import PhongError
+from phong.errors import InputError, PhongError
 
 EXIT_BAD_INPUT = 2
 
@@ -26,7 +28,7 @@ def _parser() -> argparse.ArgumentParser:
         description="Render scenes with the classic local illumination model "
                     "(Phong / OpenGL fixed-function), headless, on the CPU.",
         epilog="Examples:\n  phong render examples/teapot.toml -o teapot.png\n"
-               "  phong render examples/spheres.toml -o s.png --shading phong --samples 4\n"
+               "  phong render examples/sphere.toml -o s.png --shading phong --samples 4\n"
                "  phong info examples/bunny.toml",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
@@ -36,7 +38,8 @@ def _parser() -> argparse.ArgumentParser:
                                    "or .npy (float32 H x W x 4: linear rgb + depth). "
                                    "Options override the scene's [render] table.")
     r.add_argument("scene", metavar="SCENE", help="scene file (.toml or .json)")
-    r.add_argument("-o", "--output", required=True, metavar="OUT", help="output .png or .npy")
+    r.add_argument("-o", "--output", required=True, metavar="OUT",
+                   help="output file, .png or .npy (its folder must exist)")
     r.add_argument("--width", type=int, metavar="W", help="image width in pixels")
     r.add_argument("--height", type=int, metavar="H", help="image height in pixels")
     r.add_argument("--shading", choices=list(SHADING_MODELS),
@@ -44,12 +47,16 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--specular", choices=["blinn", "phong"],
                    help="blinn: (N·H)^n as OpenGL; phong: (R·V)^n as the lecture")
     r.add_argument("--samples", type=int, choices=[1, 4, 16], help="supersamples per pixel")
-    r.add_argument("--srgb", action="store_true", help="sRGB-encode the output (GL applies none)")
-    r.add_argument("--bits", type=int, choices=[8, 16], default=8, help="PNG bit depth")
+    r.add_argument("--srgb", action="store_true",
+                   help="sRGB-encode a PNG (GL applies none; .npy stays linear)")
+    r.add_argument("--bits", type=int, choices=[8, 16], default=8,
+                   help="PNG bit depth (default: 8)")
     r.add_argument("--cull", action="store_true", default=None, help="cull back faces")
     r.add_argument("-q", "--quiet", action="store_true", help="no progress display")
-    i = sub.add_parser("info", help="describe a scene: triangles, lights, materials, bounds")
-    i.add_argument("scene", metavar="SCENE")
+    i = sub.add_parser("info", help="describe a scene: triangles, lights, materials, bounds",
+                       description="Describe SCENE: its render settings, camera, objects, "
+                                   "triangles, bounds, lights and materials.")
+    i.add_argument("scene", metavar="SCENE", help="scene file (.toml or .json)")
     return p
 
 
@@ -74,15 +81,34 @@ class _Progress:
             sys.stderr.write("\n")
 
 
+def _check_arguments(args) -> Path:
+    """Refuse bad options and an unwritable output before any work is done."""
+    from phong.image import check_output_path
+
+    out = Path(args.output)
+    if out.resolve() == Path(args.scene).resolve():
+        raise InputError("the output would overwrite the scene file; expected another "
+                         "output path", source=str(out))
+    check_output_path(out)
+    for name in ("width", "height"):
+        v = getattr(args, name)
+        if v is not None and v < 1:
+            raise InputError(f"{v} is out of range; expected a whole number of pixels >= 1",
+                             source=f"argument --{name}")
+    if out.suffix.lower() == ".npy":
+        if args.srgb:
+            raise InputError("--srgb applies to PNG output; a .npy file holds linear values, "
+                             "expected no --srgb or a .png output", source=str(out))
+        if args.bits != 8:
+            raise InputError(f"--bits {args.bits} applies to PNG output; a .npy file holds "
+                             "float32, expected no --bits or a .png output", source=str(out))
+    return out
+
+
 def _render(args) -> int:
     import phong
 
-    out = Path(args.output)
-    if out.suffix.lower() not in (".png", ".npy"):
-        raise phong.InputError(f"unknown output format {out.suffix or '(none)'!r}; expected "
-                               ".png or .npy", source=str(out))
-    if out.resolve() == Path(args.scene).resolve():
-        raise phong.InputError("the output would overwrite the scene file", source=str(out))
+    out = _check_arguments(args)
     t0 = time.perf_counter()
     scene = phong.load_scene(args.scene)
     progress = _Progress(not args.quiet)
@@ -90,6 +116,15 @@ def _render(args) -> int:
         img = phong.render(scene, width=args.width, height=args.height, shading=args.shading,
                            specular=args.specular, samples=args.samples, cull=args.cull,
                            progress=progress)
+    except InputError as e:
+        if e.source:
+            raise
+        raise InputError(e.message, source=args.scene, where=e.where) from None
+    except PhongError as e:  # a ResourceError: name the scene it was asked for
+        raise type(e)(f"{args.scene}: {e}") from None
+    except MemoryError:
+        raise phong.ResourceError(f"{args.scene}: not enough memory for this render; expected "
+                                  "a smaller size or fewer samples") from None
     finally:
         progress.close()
     img.save(out, bits=args.bits, srgb=args.srgb)
@@ -99,32 +134,49 @@ def _render(args) -> int:
     return 0
 
 
+def _vec(v) -> str:
+    return "[" + ", ".join(f"{x:.4g}" for x in v) + "]"
+
+
 def _info(args) -> int:
     import phong
 
     scene = phong.load_scene(args.scene)
-    lo, hi = scene.bounds()
-    st = scene.settings
+    st, cam = scene.settings, scene.camera
     print(f"scene      {args.scene}")
     print(f"render     {st.width}x{st.height}, shading {st.shading}, specular {st.specular}, "
           f"samples {st.samples}")
+    lens = (f"fov_y {cam.fov_y:.4g}" if cam.projection == "perspective"
+            else f"ortho, height {cam.height:.4g}")
+    print(f"camera     eye {_vec(cam.eye)}, target {_vec(cam.target)}, {lens}, "
+          f"near {cam.near:.4g}, far {cam.far:.4g}")
     print(f"objects    {len(scene.objects)}")
     print(f"triangles  {scene.triangle_count()}")
     print(f"vertices   {sum(o.mesh.positions.shape[0] for o in scene.objects)}")
-    print(f"bounds     [{lo[0]:.4g}, {lo[1]:.4g}, {lo[2]:.4g}] .. "
-          f"[{hi[0]:.4g}, {hi[1]:.4g}, {hi[2]:.4g}]")
+    if scene.triangle_count():
+        lo, hi = scene.bounds()
+        print(f"bounds     {_vec(lo)} .. {_vec(hi)}")
+    else:
+        print("bounds     none (no geometry)")
     print(f"lights     {len(scene.lights)}")
     for i, li in enumerate(scene.lights):
-        where = (f"direction {li.direction}" if li.type == "directional"
-                 else f"position {li.position}")
-        extra = (f", cutoff {li.spot_cutoff}, exponent {li.spot_exponent}"
+        where = (f"direction {_vec(li.direction)}" if li.type == "directional"
+                 else f"position {_vec(li.position)}")
+        extra = (f", cutoff {li.spot_cutoff:.4g}, exponent {li.spot_exponent:.4g}"
                  if li.type == "spot" else "")
-        print(f"  [{i}] {li.type}, {where}, attenuation {li.attenuation}{extra}")
+        att = f", attenuation {_vec(li.attenuation)}" if li.type != "directional" else ""
+        print(f"  [{i}] {li.type}, {where}, diffuse {_vec(li.diffuse)}{att}{extra}")
     mats = {id(m): m for o in scene.objects for m in (o.material, o.back_material) if m}
     print(f"materials  {len(mats)}")
     for m in mats.values():
-        print(f"  {m.name}: diffuse {m.diffuse}, specular {m.specular}, shininess {m.shininess}")
+        print(f"  {m.name}: diffuse {_vec(m.diffuse)}, specular {_vec(m.specular)}, "
+              f"shininess {m.shininess:.4g}")
     return 0
+
+
+def _one_line(text: str) -> str:
+    """`text` with line breaks and other control characters escaped: one line on stderr."""
+    return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -132,7 +184,11 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return _render(args) if args.command == "render" else _info(args)
     except PhongError as e:
-        print(f"phong: error: {e}", file=sys.stderr)
+        print(f"phong: error: {_one_line(str(e))}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except MemoryError:
+        print(f"phong: error: {args.scene}: out of memory; expected a smaller scene or image",
+              file=sys.stderr)
         return EXIT_BAD_INPUT
     except KeyboardInterrupt:
         print("phong: interrupted", file=sys.stderr)

@@ -4,9 +4,12 @@ from __future__ import annotations
 
 import io
 import os
+import stat
 import tempfile
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import BinaryIO
 
 import numpy as np
 
@@ -21,26 +24,93 @@ def srgb_encode(linear: np.ndarray) -> np.ndarray:
     return np.where(c <= 0.0031308, 12.92 * c, 1.055 * np.power(c, 1.0 / 2.4) - 0.055)
 
 
-def write_atomic(path: str | os.PathLike, data: bytes) -> None:
-    """Write `data` to a temporary file beside `path`, then rename it into place.
+def _umask() -> int:
+    try:
+        with open("/proc/self/status") as f:
+            for line in f:
+                if line.startswith("Umask:"):
+                    return int(line.split()[1], 8)
+    except (OSError, ValueError):
+        pass
+    mask = os.umask(0o022)  # no portable way to read it without setting it
+    os.umask(mask)
+    return mask
 
-    A failure leaves any existing file at `path` untouched and no partial file behind.
+
+def check_output_path(path: str | os.PathLike) -> Path:
+    """Raise InputError unless `path` names a .png/.npy file that can be written.
+
+    Checks the extension, that the path is not a folder, and that its folder exists and is
+    writable, so a render can be refused before it starts.
     """
     path = Path(path)
-    directory = path.parent if str(path.parent) else Path(".")
+    ext = path.suffix.lower()
+    if ext not in FORMATS:
+        raise InputError(f"unknown output format {ext or '(none)'!r}; expected one of "
+                         f"{', '.join(FORMATS)}", source=str(path))
+    if path.is_dir():
+        raise InputError("is a folder; expected an output file name", source=str(path))
+    directory = path.parent
     if not directory.is_dir():
-        raise InputError(f"folder {str(directory)!r} does not exist", source=str(path))
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
+        raise InputError(f"folder {str(directory)!r} does not exist; expected an existing folder",
+                         source=str(path))
+    if not os.access(directory, os.W_OK | os.X_OK):
+        raise InputError(f"folder {str(directory)!r} is not writable; expected a folder you can "
+                         "write to", source=str(path))
+    return path
+
+
+def write_atomic(path: str | os.PathLike, data: bytes | Callable[[BinaryIO], None]) -> None:
+    """Write `data` to a temporary file beside `path`, then rename it into place.
+
+    `data` is the bytes, or a function that writes them to the open file (so large images
+    need not be held in memory twice). A failure leaves any existing file at `path`
+    untouched and no temporary file behind; an OSError becomes an InputError naming `path`.
+    The file gets the permissions of the file it replaces, else those of a new file.
+    """
+    path = Path(path)
+    directory = path.parent
+    if path.is_dir():
+        raise InputError("is a folder; expected an output file name", source=str(path))
+    if not directory.is_dir():
+        raise InputError(f"folder {str(directory)!r} does not exist; expected an existing folder",
+                         source=str(path))
+    try:
+        mode = stat.S_IMODE(os.stat(path).st_mode) if path.is_file() else 0o666 & ~_umask()
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
+    except OSError as e:
+        raise InputError(f"cannot create a file in {str(directory)!r}: {e.strerror or e}",
+                         source=str(path)) from None
     try:
         with os.fdopen(fd, "wb") as f:
-            f.write(data)
+            if callable(data):
+                data(f)
+            else:
+                f.write(data)
             f.flush()
             os.fsync(f.fileno())
+        os.chmod(tmp, mode)  # mkstemp makes files private (0600)
         os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
+    except BaseException as e:
+        try:
             os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        if isinstance(e, OSError):
+            raise InputError(f"cannot write the file: {e.strerror or e}",
+                             source=str(path)) from None
         raise
+
+
+def _encode(rgb: np.ndarray, scale: float, dtype, srgb: bool, rows: int = 256) -> np.ndarray:
+    """Clamp to [0, 1] (sRGB-encode), scale and round to nearest, a block of rows at a time
+    (so a large image needs no full-size float temporaries)."""
+    out = np.empty(rgb.shape, dtype=dtype)
+    for r0 in range(0, rgb.shape[0], rows):
+        block = rgb[r0:r0 + rows]
+        c = srgb_encode(block) if srgb else np.clip(block, 0.0, 1.0)
+        out[r0:r0 + rows] = np.floor(c * scale + 0.5)
+    return out
 
 
 @dataclass(frozen=True)
@@ -64,59 +134,83 @@ class Image:
 
     def to_uint8(self, srgb: bool = False) -> np.ndarray:
         """(H, W, 3) uint8, clamped to [0, 1] and rounded to nearest (GL's conversion)."""
-        c = srgb_encode(self.rgb) if srgb else np.clip(self.rgb, 0.0, 1.0)
-        return np.floor(c * 255.0 + 0.5).astype(np.uint8)
+        return _encode(self.rgb, 255.0, np.uint8, srgb)
 
     def to_uint16(self, srgb: bool = False) -> np.ndarray:
-        c = srgb_encode(self.rgb) if srgb else np.clip(self.rgb, 0.0, 1.0)
-        return np.floor(c * 65535.0 + 0.5).astype(np.uint16)
+        """(H, W, 3) uint16, clamped to [0, 1] and rounded to nearest."""
+        return _encode(self.rgb, 65535.0, np.uint16, srgb)
+
+    def _writer(self, ext: str, bits: int, srgb: bool) -> Callable[[BinaryIO], None]:
+        """A function writing this image as `ext` to an open binary file."""
+        if ext == ".npy":
+            return self._write_npy
+        if ext != ".png":
+            raise InputError(f"unknown output format {ext or '(none)'!r}; expected one of "
+                             f"{', '.join(FORMATS)}")
+        if bits == 8:
+            def write(f: BinaryIO) -> None:
+                from PIL import Image as PILImage
+
+                PILImage.fromarray(self.to_uint8(srgb), "RGB").save(f, format="PNG")
+            return write
+        if bits == 16:
+            return lambda f: _save_png16(self.to_uint16(srgb), f)
+        raise InputError(f"bits = {bits!r}; expected 8 or 16", where="argument bits")
+
+    def _write_npy(self, f: BinaryIO, rows: int = 256) -> None:
+        """float32 (H, W, 4): linear rgb + depth, in .npy format, a block of rows at a time."""
+        h, w = self.height, self.width
+        np.lib.format.write_array_header_1_0(
+            f, {"descr": "<f4", "fortran_order": False, "shape": (h, w, 4)})
+        for r0 in range(0, h, rows):
+            block = np.empty((min(rows, h - r0), w, 4), dtype="<f4")
+            block[..., :3] = self.rgb[r0:r0 + rows]
+            block[..., 3] = self.depth[r0:r0 + rows]
+            f.write(block.tobytes())
 
     def png_bytes(self, bits: int = 8, srgb: bool = False) -> bytes:
-        from PIL import Image as PILImage
-
         buf = io.BytesIO()
-        if bits == 8:
-            PILImage.fromarray(self.to_uint8(srgb), "RGB").save(buf, format="PNG")
-        elif bits == 16:
-            _save_png16(self.to_uint16(srgb), buf)
-        else:
-            raise InputError(f"bits = {bits}; expected 8 or 16", where="argument bits")
+        self._writer(".png", bits, srgb)(buf)
         return buf.getvalue()
 
     def save(self, path: str | os.PathLike, bits: int = 8, srgb: bool = False) -> Path:
-        """Write .png (8/16-bit RGB) or .npy (float32 (H, W, 4): rgb + depth), atomically."""
+        """Write .png (8/16-bit RGB) or .npy (float32 (H, W, 4): rgb + depth), atomically.
+
+        `srgb` and `bits` apply to PNG only: a .npy file holds the linear values.
+        """
         path = Path(path)
         ext = path.suffix.lower()
-        if ext == ".png":
-            data = self.png_bytes(bits, srgb)
-        elif ext == ".npy":
-            buf = io.BytesIO()
-            np.save(buf, np.dstack([self.rgb, self.depth]).astype(np.float32))
-            data = buf.getvalue()
-        else:
+        if ext not in FORMATS:
             raise InputError(f"unknown output format {ext or '(none)'!r}; expected one of "
                              f"{', '.join(FORMATS)}", source=str(path))
-        write_atomic(path, data)
+        write_atomic(path, self._writer(ext, bits, srgb))
         return path
 
     def _repr_png_(self) -> bytes:
         return self.png_bytes()
 
 
-def _save_png16(rgb16: np.ndarray, buf) -> None:
-    """16-bit RGB PNG (Pillow has no 16-bit RGB mode): written with zlib directly."""
+def _save_png16(rgb16: np.ndarray, f: BinaryIO, rows: int = 256) -> None:
+    """16-bit RGB PNG (Pillow has no 16-bit RGB mode): written with zlib, a block of rows
+    per IDAT chunk."""
     import struct
     import zlib
 
     h, w, _ = rgb16.shape
-    raw = np.zeros((h, 1 + w * 6), dtype=np.uint8)
-    raw[:, 1:] = rgb16.astype(">u2").view(np.uint8).reshape(h, w * 6)
 
     def chunk(tag: bytes, data: bytes) -> bytes:
         return (struct.pack(">I", len(data)) + tag + data
                 + struct.pack(">I", zlib.crc32(tag + data) & 0xFFFFFFFF))
 
-    buf.write(b"\x89PNG\r\n\x1a\n")
-    buf.write(chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 16, 2, 0, 0, 0)))
-    buf.write(chunk(b"IDAT", zlib.compress(raw.tobytes(), 6)))
-    buf.write(chunk(b"IEND", b""))
+    f.write(b"\x89PNG\r\n\x1a\n")
+    f.write(chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 16, 2, 0, 0, 0)))
+    z = zlib.compressobj(6)
+    for r0 in range(0, h, rows):
+        block = rgb16[r0:r0 + rows]
+        raw = np.zeros((block.shape[0], 1 + w * 6), dtype=np.uint8)  # filter byte 0: none
+        raw[:, 1:] = block.astype(">u2").view(np.uint8).reshape(block.shape[0], w * 6)
+        data = z.compress(raw.tobytes())
+        if data:
+            f.write(chunk(b"IDAT", data))
+    f.write(chunk(b"IDAT", z.flush()))
+    f.write(chunk(b"IEND", b""))

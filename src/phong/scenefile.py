@@ -9,12 +9,14 @@ from __future__ import annotations
 
 import json
 import math
+import os
+import re
 import tomllib
 from pathlib import Path
 from typing import Any
 
 from phong.camera import Camera
-from phong.errors import InputError
+from phong.errors import InputError, ResourceError
 from phong.lights import LIGHT_TYPES, Light, LightModel
 from phong.materials import Material
 from phong.scene import Object, RenderSettings, Scene, transform_matrix
@@ -32,6 +34,55 @@ OBJECT_KEYS = {"mesh", "segments", "material", "back_material", "translate", "ro
 PRIMITIVE_PARAMS = {"segments", "radius", "size", "height", "major_radius", "minor_radius",
                     "subdivision", "caps"}
 TOP_KEYS = {"render", "camera", "light_model", "lights", "materials", "objects"}
+MESH_EXTENSIONS = (".obj", ".ply", ".stl", ".off", ".glb", ".gltf")
+# Default counts of the primitives that take `segments` (for the size check before building).
+_DEFAULT_COUNTS = {"sphere": (64, 32), "cylinder": (64, 1), "cone": (64, 1), "torus": (64, 32),
+                   "plane": (1, 1), "teapot": (8,)}
+_BYTES_PER_VERTEX = 512  # building a primitive (float64 temporaries) and rendering it, roughly
+
+
+class _Table(dict):
+    """A JSON object that remembers the keys it was given more than once."""
+
+    duplicates: tuple[str, ...] = ()
+
+
+def _json_object(pairs: list[tuple[str, Any]]) -> _Table:
+    table = _Table()
+    dups = []
+    for key, value in pairs:
+        if key in table:
+            dups.append(key)
+        table[key] = value
+    table.duplicates = tuple(dups)
+    return table
+
+
+def _finite(x) -> float | None:
+    """float(x) if finite (integers beyond float range included), else None."""
+    try:
+        v = float(x)
+    except OverflowError:
+        return None
+    return v if math.isfinite(v) else None
+
+
+def _show(value, limit: int = 60) -> str:
+    """repr(value), shortened for a one-line message."""
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _is_number(x) -> bool:
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def _qualify(e: InputError, source: str, prefix: str) -> InputError:
+    """`e`, from a constructor that knows no file, with the file and the full key path."""
+    where = e.where
+    if where and where.startswith("key ") and not where.startswith(f"key {prefix}."):
+        where = f"key {prefix}.{where.removeprefix('key ').split('.')[-1]}"
+    return InputError(e.message, source=e.source or source, where=where)
 
 
 class _Reader:
@@ -42,6 +93,8 @@ class _Reader:
         if not isinstance(table, dict):
             self.fail(f"expected a table, got {type(table).__name__}")
         self.table = table
+        for key in getattr(table, "duplicates", ()):
+            self.fail(f"duplicate key {key!r}; expected each key once per table", key)
         for key in table:
             if key not in allowed:
                 self.fail(f"unknown key {key!r}; expected one of {', '.join(sorted(allowed))}",
@@ -61,11 +114,12 @@ class _Reader:
         if key not in self.table:
             return default
         v = self.table[key]
-        if isinstance(v, bool) or not isinstance(v, (int, float)):
-            self.fail(f"expected a number, got {v!r}", key)
-        v = float(v)
-        if not math.isfinite(v):
-            self.fail(f"expected a finite number, got {v}", key)
+        if not _is_number(v):
+            self.fail(f"expected a number, got {_show(v)}", key)
+        f = _finite(v)
+        if f is None:
+            self.fail(f"{_show(v)} is not a finite number; expected a finite number", key)
+        v = f
         if lo is not None and (v < lo or (lo_open and v == lo)):
             self.fail(f"{v} is out of range; expected {'>' if lo_open else '>='} {lo}", key)
         if hi is not None and v > hi:
@@ -77,9 +131,9 @@ class _Reader:
             return default
         v = self.table[key]
         if isinstance(v, bool) or not isinstance(v, int):
-            self.fail(f"expected a whole number, got {v!r}", key)
+            self.fail(f"expected a whole number, got {_show(v)}", key)
         if lo is not None and v < lo:
-            self.fail(f"{v} is out of range; expected >= {lo}", key)
+            self.fail(f"{_show(v)} is out of range; expected a whole number >= {lo}", key)
         return v
 
     def boolean(self, key: str, default=None) -> bool:
@@ -87,7 +141,7 @@ class _Reader:
             return default
         v = self.table[key]
         if not isinstance(v, bool):
-            self.fail(f"expected true or false, got {v!r}", key)
+            self.fail(f"expected true or false, got {_show(v)}", key)
         return v
 
     def string(self, key: str, default=None, choices=None) -> str:
@@ -95,54 +149,89 @@ class _Reader:
             return default
         v = self.table[key]
         if not isinstance(v, str):
-            self.fail(f"expected a string, got {v!r}", key)
+            self.fail(f"expected a string, got {_show(v)}", key)
         if choices is not None and v not in choices:
-            self.fail(f"{v!r}; expected one of {', '.join(choices)}", key)
+            self.fail(f"unknown {key} {_show(v)}; expected one of {', '.join(choices)}", key)
         return v
 
     def vector(self, key: str, default=None, n: int = 3, lo=None) -> tuple[float, ...]:
         if key not in self.table:
             return default
         v = self.table[key]
-        if not (isinstance(v, list) and len(v) == n and all(
-                isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)):
-            self.fail(f"expected a list of {n} numbers, got {v!r}", key)
-        if not all(math.isfinite(x) for x in v):
-            self.fail(f"expected finite numbers, got {v!r}", key)
-        if lo is not None and min(v) < lo:
-            self.fail(f"{v} has a value below {lo}; expected values >= {lo}", key)
-        return tuple(float(x) for x in v)
+        if not (isinstance(v, list) and len(v) == n and all(_is_number(x) for x in v)):
+            self.fail(f"expected a list of {n} numbers, got {_show(v)}", key)
+        f = [_finite(x) for x in v]
+        if None in f:
+            self.fail(f"{_show(v)} has a value that is not finite; expected finite numbers", key)
+        if lo is not None and min(f) < lo:
+            self.fail(f"{_show(v)} has a value below {lo}; expected values >= {lo}", key)
+        return tuple(f)
 
-    def file(self, key: str, base: Path) -> str | None:
+    def image(self, key: str, base: Path) -> str | None:
+        """An image file's resolved path; it must exist and be readable as an image."""
         name = self.string(key)
         if name is None:
             return None
+        if not name.strip():
+            self.fail("empty file name; expected an image file path", key)
         p = (base / name).resolve()
+        if not p.exists():
+            self.fail(f"image file {name!r} not found (looked for {p})", key)
         if not p.is_file():
-            self.fail(f"file {name!r} not found (looked for {p})", key)
+            self.fail(f"{name!r} is not a file (looked at {p}); expected an image file", key)
+        try:
+            from PIL import Image as PILImage
+
+            with PILImage.open(p) as im:
+                im.verify()
+        except Exception as e:  # Pillow raises many types; the user needs the file and reason
+            reason = getattr(e, "strerror", None) or str(e) or type(e).__name__
+            self.fail(f"cannot read image file {name!r}: {reason}; expected a PNG, JPEG or "
+                      "other image Pillow reads", key)
         return str(p)
 
 
+_TOML_POSITION = re.compile(r"\s*\(at line (\d+), column (\d+)\)\s*$")
+
+
 def _read(path: Path) -> dict:
+    src = str(path)
     try:
-        text = path.read_text(encoding="utf-8")
+        text = path.read_text(encoding="utf-8-sig")
     except FileNotFoundError:
-        raise InputError("scene file not found", source=str(path)) from None
-    except (OSError, UnicodeDecodeError) as e:
-        raise InputError(f"cannot read scene file: {e}", source=str(path)) from None
+        raise InputError("scene file not found; expected a .toml or .json file",
+                         source=src) from None
+    except IsADirectoryError:
+        raise InputError("is a folder; expected a .toml or .json scene file", source=src) from None
+    except UnicodeDecodeError as e:
+        raise InputError(f"not UTF-8 text (byte {e.start}); expected a TOML or JSON text file",
+                         source=src) from None
+    except OSError as e:
+        raise InputError(f"cannot read scene file: {e.strerror or e}", source=src) from None
     if path.suffix.lower() == ".json":
         try:
-            data = json.loads(text)
+            data = json.loads(text, object_pairs_hook=_json_object)
         except json.JSONDecodeError as e:
-            raise InputError(f"invalid JSON: {e.msg}", source=str(path),
+            raise InputError(f"invalid JSON: {e.msg} (column {e.colno})", source=src,
                              where=f"line {e.lineno}") from None
+        except RecursionError:
+            raise InputError("invalid JSON: nested too deeply", source=src) from None
     else:
         try:
             data = tomllib.loads(text)
         except tomllib.TOMLDecodeError as e:
-            raise InputError(f"invalid TOML: {e}", source=str(path)) from None
+            message = str(e)
+            m = _TOML_POSITION.search(message)
+            where = None
+            if m:
+                message = f"{message[:m.start()]} (column {m.group(2)})"
+                where = f"line {m.group(1)}"
+            raise InputError(f"invalid TOML: {message}", source=src, where=where) from None
+        except RecursionError:
+            raise InputError("invalid TOML: nested too deeply", source=src) from None
     if not isinstance(data, dict):
-        raise InputError("expected a table of sections at the top level", source=str(path))
+        raise InputError(f"expected an object of sections at the top level, got "
+                         f"{type(data).__name__}", source=src)
     return data
 
 
@@ -156,7 +245,7 @@ def _material(r: _Reader, base: Path, name: str) -> Material:
         reflective=r.vector("reflective", (0.0, 0.0, 0.0), lo=0.0),
         transmissive=r.vector("transmissive", (0.0, 0.0, 0.0), lo=0.0),
         ior=r.number("ior", 1.0, lo=0.0, lo_open=True),
-        texture=r.file("texture", base),
+        texture=r.image("texture", base),
         name=name,
     )
 
@@ -184,32 +273,96 @@ def _light(r: _Reader, index: int) -> Light:
         r.fail("[0, 0, 0] divides by zero; expected at least one term > 0", "attenuation")
     direction = r.vector("direction", (0.0, 0.0, 1.0))
     if not any(direction):
-        r.fail("expected a non-zero vector", "direction")
+        r.fail("[0, 0, 0] has no direction; expected a non-zero vector", "direction")
     spot_direction = r.vector("spot_direction", (0.0, 0.0, -1.0))
     if not any(spot_direction):
-        r.fail("expected a non-zero vector", "spot_direction")
-    return Light(
-        type=kind,
-        position=r.vector("position", (0.0, 0.0, 1.0)),
-        direction=direction,
-        ambient=r.vector("ambient", (0.0, 0.0, 0.0)),
-        diffuse=r.vector("diffuse", on),
-        specular=r.vector("specular", on),
-        attenuation=att,
-        spot_direction=spot_direction,
-        spot_cutoff=cutoff,
-        spot_exponent=r.number("spot_exponent", 0.0, lo=0.0, hi=128.0),
-        shadows=r.boolean("shadows", False),
-    )
+        r.fail("[0, 0, 0] has no direction; expected a non-zero vector", "spot_direction")
+    try:
+        return Light(
+            type=kind,
+            position=r.vector("position", (0.0, 0.0, 1.0)),
+            direction=direction,
+            ambient=r.vector("ambient", (0.0, 0.0, 0.0)),
+            diffuse=r.vector("diffuse", on),
+            specular=r.vector("specular", on),
+            attenuation=att,
+            spot_direction=spot_direction,
+            spot_cutoff=cutoff,
+            spot_exponent=r.number("spot_exponent", 0.0, lo=0.0, hi=128.0),
+            shadows=r.boolean("shadows", False),
+        )
+    except InputError as e:
+        raise _qualify(e, r.source, r.path) from None
+
+
+def _counts(value) -> list[int] | None:
+    """The whole numbers in a `segments` value (a number or a list), or None if any is not."""
+    items = value if isinstance(value, list) else [value]
+    if not items or not all(isinstance(x, int) and not isinstance(x, bool) for x in items):
+        return None
+    return [max(int(x), 0) for x in items]
+
+
+def _primitive_vertices(name: str, params: dict) -> tuple[str, int] | None:
+    """(key, vertices) roughly, for the count key that sizes primitive `name`, if given."""
+    key = "subdivision" if name == "teapot" and "subdivision" in params else "segments"
+    if key not in params:
+        return None
+    counts = _counts(params[key])
+    if counts is None or len(counts) > 2:
+        return None  # make_primitive says what is wrong
+    if name == "teapot":
+        return key, 32 * (counts[0] + 1) ** 2
+    if name == "plane" and len(counts) == 1:
+        counts = counts * 2
+    default = _DEFAULT_COUNTS.get(name, (1, 1))
+    counts = counts + list(default[len(counts):])
+    return key, (counts[0] + 1) * (counts[-1] + 1) + 2 * (counts[0] + 1)
+
+
+def _primitive(r: _Reader, name: str, params: dict):
+    """make_primitive, refusing sizes beyond memory and naming the key of a bad parameter."""
+    from phong.pipeline import available_bytes
+    from phong.primitives import make_primitive
+
+    if "caps" in params:
+        r.boolean("caps")
+    sized = _primitive_vertices(name, params)
+    if sized is not None:
+        key, vertices = sized
+        need, have = vertices * _BYTES_PER_VERTEX, available_bytes()
+        if need > have:
+            raise ResourceError(
+                f"{r.source}: {r.where(key)}: {params[key]} makes a {name} of about "
+                f"{vertices:,} vertices, which needs about {need / 2**30:.1f} GiB; "
+                f"{have / 2**30:.1f} GiB free; expected fewer segments")
+    try:
+        return make_primitive(name, **params)
+    except InputError as e:
+        m = re.search(r"unknown parameter\(s\) (\w+)", e.message)
+        word = m.group(1) if m else (re.match(r"\w+", e.message) or [""])[0]
+        if word in params:
+            key = word
+        elif "segments" in params and (word in ("slices", "stacks", "divisions", "subdivision")
+                                       or "segments" in e.message):
+            key = "segments"
+        else:
+            key = next(iter(params)) if len(params) == 1 else "mesh"
+        r.fail(e.message, key)
+    except MemoryError:
+        raise ResourceError(f"{r.source}: {r.where('mesh')}: not enough memory to build the "
+                            f"{name}; expected fewer segments") from None
 
 
 def _objects(r: _Reader, base: Path, materials: dict[str, Material], index: int) -> list[Object]:
     from phong.io import load_mesh_file
-    from phong.primitives import PRIMITIVES, make_primitive
+    from phong.primitives import PRIMITIVES
 
     mesh_name = r.string("mesh")
     if mesh_name is None:
         r.fail("missing key 'mesh'; expected a primitive name or a mesh file path", "mesh")
+    if not mesh_name.strip():
+        r.fail("empty mesh name; expected a primitive name or a mesh file path", "mesh")
 
     def pick(key: str) -> Material | None:
         if not r.has(key):
@@ -217,9 +370,11 @@ def _objects(r: _Reader, base: Path, materials: dict[str, Material], index: int)
         v = r.table[key]
         if isinstance(v, str):
             if v not in materials:
-                r.fail(f"unknown material {v!r}; defined: {', '.join(materials) or 'none'}", key)
+                r.fail(f"unknown material {v!r}; expected one of the [materials] tables: "
+                       f"{', '.join(materials) or 'none defined'}", key)
             return materials[v]
-        return _material(_Reader(r.source, f"{r.path}.{key}", v, MATERIAL_KEYS), base, key)
+        path = f"{r.path}.{key}"
+        return _material(_Reader(r.source, path, v, MATERIAL_KEYS), base, path)
 
     front, back = pick("material"), pick("back_material")
     scale = r.table.get("scale", 1.0)
@@ -231,33 +386,59 @@ def _objects(r: _Reader, base: Path, materials: dict[str, Material], index: int)
     crease = r.number("crease_angle", 30.0, lo=0.0, hi=180.0)
     name = r.string("name", f"objects[{index}]")
     params = {k: r.table[k] for k in PRIMITIVE_PARAMS if k in r.table}
-    if mesh_name in PRIMITIVES:
-        try:
-            mesh = make_primitive(mesh_name, **params)
-        except InputError as e:
-            r.fail(e.message, e.where.removeprefix("key ") if e.where else "mesh")
+    primitive = mesh_name.strip().lower()
+    if primitive in PRIMITIVES:
+        mesh = _primitive(r, primitive, params)
         return [Object(mesh, front or Material(), back, transform, crease, name)]
     if params:
-        r.fail(f"{', '.join(params)} apply to built-in primitives only; {mesh_name!r} is a file",
+        verb = "applies" if len(params) == 1 else "apply"
+        r.fail(f"{', '.join(params)} {verb} to built-in primitives only; {mesh_name!r} is a file",
                next(iter(params)))
     p = base / mesh_name
     if not p.exists():
         r.fail(f"mesh file {mesh_name!r} not found (looked for {p.resolve()}); expected a file "
                f"or a primitive: {', '.join(PRIMITIVES)}", "mesh")
-    parts = load_mesh_file(p)
+    if not p.is_file():
+        r.fail(f"{mesh_name!r} is not a file (looked at {p.resolve()}); expected a mesh file",
+               "mesh")
+    if p.suffix.lower() not in MESH_EXTENSIONS:
+        r.fail(f"unsupported mesh file extension {p.suffix or '(none)'!r}; expected one of "
+               f"{', '.join(MESH_EXTENSIONS)} or a primitive: {', '.join(PRIMITIVES)}", "mesh")
+    if not os.access(p, os.R_OK):
+        r.fail(f"mesh file {mesh_name!r} is not readable (permission denied)", "mesh")
+    try:
+        parts = load_mesh_file(p)
+    except MemoryError:
+        raise ResourceError(f"{p}: not enough memory to load this mesh file") from None
     return [Object(part.mesh, front or part.material or Material(), back, transform, crease,
                    f"{name}:{part.name}") for part in parts]
 
 
+def _section(src: str, data: dict, key: str, kind: type, expected: str):
+    value = data.get(key, kind())
+    if not isinstance(value, kind):
+        raise InputError(f"expected {expected}, got {type(value).__name__}", source=src,
+                         where=f"key {key}")
+    return value
+
+
 def load_scene(path) -> Scene:
-    """Read a scene file into a `Scene` (its [render] table becomes `scene.settings`)."""
+    """Read a scene file into a `Scene` (its [render] table becomes `scene.settings`).
+
+    Raises
+    ------
+    InputError : a bad file, key or value; `.source` is the file, `.where` the key
+        (``key lights[1].spot_cutoff``) or the line (``line 12``).
+    ResourceError : a primitive too large for the memory available.
+    """
     path = Path(path)
     src = str(path)
     base = path.parent
     data = _read(path)
     _Reader(src, "", data, TOP_KEYS)
 
-    rr = _Reader(src, "render", data.get("render", {}), RENDER_KEYS)
+    rr = _Reader(src, "render", _section(src, data, "render", dict, "a table [render]"),
+                 RENDER_KEYS)
     method = rr.string("method", "raster", ("raster", "trace"))
     if method == "trace":
         rr.fail("method 'trace' (ray tracing) is not available in this version; "
@@ -267,7 +448,8 @@ def load_scene(path) -> Scene:
 
     samples = rr.integer("samples", 1)
     if samples not in SAMPLES:
-        rr.fail(f"{samples}; expected one of 1, 4, 16", "samples")
+        rr.fail(f"{samples} samples per pixel is not supported; expected one of "
+                f"{', '.join(map(str, SAMPLES))}", "samples")
     settings = RenderSettings(
         width=rr.integer("width", 800, lo=1),
         height=rr.integer("height", 600, lo=1),
@@ -279,45 +461,44 @@ def load_scene(path) -> Scene:
         method=method,
     )
 
-    cr = _Reader(src, "camera", data.get("camera", {}), CAMERA_KEYS)
+    cr = _Reader(src, "camera", _section(src, data, "camera", dict, "a table [camera]"),
+                 CAMERA_KEYS)
+    projection = cr.string("projection", "perspective", ("perspective", "ortho"))
     near, far = cr.number("near", 0.1), cr.number("far", 100.0)
     if not near < far:
-        cr.fail(f"near ({near}) must be less than far ({far})", "near")
-    projection = cr.string("projection", "perspective", ("perspective", "ortho"))
+        cr.fail(f"near ({near}) is not less than far ({far}); expected near < far", "near")
     if projection == "perspective" and near <= 0.0:
-        cr.fail(f"{near}; expected near > 0 for a perspective camera", "near")
+        cr.fail(f"{near} is out of range; expected near > 0 for a perspective camera", "near")
+    fov_y = cr.number("fov_y", 45.0)
+    if not 0.0 < fov_y < 180.0:
+        cr.fail(f"{fov_y} is out of range; expected degrees in (0, 180)", "fov_y")
     try:
         camera = Camera(eye=cr.vector("eye", (0.0, 0.0, 5.0)),
                         target=cr.vector("target", (0.0, 0.0, 0.0)),
                         up=cr.vector("up", (0.0, 1.0, 0.0)),
-                        fov_y=cr.number("fov_y", 45.0, lo=0.0, hi=180.0, lo_open=True),
-                        near=near, far=far, projection=projection,
+                        fov_y=fov_y, near=near, far=far, projection=projection,
                         height=cr.number("height", 2.0, lo=0.0, lo_open=True))
     except InputError as e:
-        raise InputError(e.message, source=src, where=e.where) from None
+        raise _qualify(e, src, "camera") from None
 
-    mr = _Reader(src, "light_model", data.get("light_model", {}), MODEL_KEYS)
+    mr = _Reader(src, "light_model",
+                 _section(src, data, "light_model", dict, "a table [light_model]"), MODEL_KEYS)
     model = LightModel(ambient=mr.vector("ambient", (0.2, 0.2, 0.2)),
                        local_viewer=mr.boolean("local_viewer", False),
                        two_side=mr.boolean("two_side", False),
                        separate_specular=mr.boolean("separate_specular", False))
 
-    lights_data = data.get("lights", [])
-    if not isinstance(lights_data, list):
-        raise InputError("expected an array of tables [[lights]]", source=src, where="key lights")
+    lights_data = _section(src, data, "lights", list, "an array of tables [[lights]]")
     lights = [_light(_Reader(src, f"lights[{i}]", t, LIGHT_KEYS), i)
               for i, t in enumerate(lights_data)]
 
-    mats_data = data.get("materials", {})
-    if not isinstance(mats_data, dict):
-        raise InputError("expected a table of named materials", source=src, where="key materials")
+    mats_data = _section(src, data, "materials", dict, "a table of named materials "
+                         "[materials.NAME]")
+    _Reader(src, "materials", mats_data, set(mats_data))  # duplicate names in JSON
     materials = {name: _material(_Reader(src, f"materials.{name}", t, MATERIAL_KEYS), base, name)
                  for name, t in mats_data.items()}
 
-    objs_data = data.get("objects", [])
-    if not isinstance(objs_data, list):
-        raise InputError("expected an array of tables [[objects]]", source=src,
-                         where="key objects")
+    objs_data = _section(src, data, "objects", list, "an array of tables [[objects]]")
     objects: list[Object] = []
     for i, t in enumerate(objs_data):
         objects += _objects(_Reader(src, f"objects[{i}]", t, OBJECT_KEYS), base, materials, i)

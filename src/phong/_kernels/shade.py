@@ -37,10 +37,13 @@ def _final(c0, c1, c2, c3, c4, c5, clamp):
 
 
 @kernel(inline=True)
-def shade_sample(setup, surface, mode, t, w1, w2):
-    """Colour of set-up triangle t at screen barycentrics (1 - w1 - w2, w1, w2)."""
-    _xy, _z, invw, bary, face, back, _bbox = setup
-    pos, nrm, faces, face_obj, obj_mat, colors, mats, lights, model, _bg = surface
+def shade_sample(invw, bary, face, back, pos, nrm, faces, face_obj, obj_mat, colors, mats,
+                 lights, model, mode, t, w1, w2):
+    """Colour of set-up triangle t at screen barycentrics (1 - w1 - w2, w1, w2).
+
+    Takes the arrays one by one (callers unpack the setup and surface tuples once, outside
+    their loops: unpacking per sample would update reference counts per sample).
+    """
     f = face[t]
     two_side = model[4] != 0.0
     side = 1 if (two_side and back[t] != 0) else 0
@@ -98,7 +101,8 @@ def render_tiles(tile_lo, tile_hi, setup, start, items, surface, mode, frame, rg
     ws, hs, s, tiles_x = frame[0], frame[1], frame[2], frame[3]
     height = rgb.shape[0]
     inv_n = 1.0 / (s * s)
-    bg = surface[9]
+    _xy, _z, invw, bary, face, back, _bbox = setup
+    pos, nrm, faces, face_obj, obj_mat, colors, mats, lights, model, bg = surface
     for tile in prange(tile_lo, tile_hi):
         ty = tile // tiles_x
         tx = tile - ty * tiles_x
@@ -124,7 +128,9 @@ def render_tiles(tile_lo, tile_hi, setup, start, items, surface, mode, frame, rg
                             g += bg[1]
                             b += bg[2]
                             continue
-                        c = shade_sample(setup, surface, mode, t, bw[sy, sx, 0], bw[sy, sx, 1])
+                        c = shade_sample(invw, bary, face, back, pos, nrm, faces, face_obj,
+                                         obj_mat, colors, mats, lights, model, mode, t,
+                                         bw[sy, sx, 0], bw[sy, sx, 1])
                         r += c[0]
                         g += c[1]
                         b += c[2]

@@ -1,0 +1,67 @@
+"""Clipping and robustness through the whole pipeline: the eye inside or next to geometry."""
+
+from __future__ import annotations
+
+import numpy as np
+
+import phong
+from phong import Camera, Light, LightModel, Material, Mesh, Object, Scene
+from phong.primitives import plane, sphere
+
+LIT = Material(ambient=(0, 0, 0), diffuse=(1, 1, 1))
+
+
+def test_camera_inside_a_sphere_sees_its_inside_everywhere():
+    scene = Scene(camera=Camera(eye=(0.0, 0.0, 0.0), target=(0.0, 0.0, -1.0), near=0.05),
+                  lights=[Light(type="point", position=(0.0, 0.0, 0.0))],
+                  light_model=LightModel(ambient=(0, 0, 0), two_side=True),
+                  objects=[Object(sphere(radius=2.0, slices=64, stacks=32), LIT)])
+    img = phong.render(scene, 64, 48, shading="phong")
+    assert (img.depth < 1.0).all()  # every pixel sees the inner wall
+    # two-sided: the inner (back) faces are lit by the light at the eye, N·L = 1 at 1/(d=2)^0
+    assert np.allclose(img.rgb, 1.0, atol=0.01)
+    culled = phong.render(scene, 64, 48, shading="phong", cull=True)
+    assert (culled.depth == 1.0).all()  # from inside, every face is a back face
+
+
+def test_floor_through_the_near_plane_and_behind_the_eye():
+    # a huge floor that extends behind the camera: only what is in front is drawn
+    scene = Scene(camera=Camera(eye=(0.0, 0.5, 0.0), target=(0.0, 0.5, -1.0), near=0.1),
+                  lights=[Light(direction=(0.0, 1.0, 0.0))],
+                  light_model=LightModel(ambient=(0, 0, 0)),
+                  objects=[Object(plane(size=1000.0, divisions=1), LIT)])
+    img = phong.render(scene, 80, 60, shading="gouraud")
+    covered = img.depth < 1.0
+    assert covered[-1].all() and not covered[0].any()  # bottom half floor, top half sky
+    assert covered[31:].all() and not covered[:29].any()  # horizon at the middle row
+    assert np.allclose(img.rgb[covered], 1.0, atol=1e-5)
+    # depth grows towards the horizon
+    col = img.depth[31:, 40]
+    assert (np.diff(col) <= 0).all()
+
+
+def test_degenerate_and_non_finite_free_meshes_render():
+    p = np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0], [0, 1, 0], [1e-9, 1, 0]], dtype=np.float32)
+    f = np.array([[0, 1, 2], [0, 0, 3], [0, 1, 3], [3, 4, 3]], dtype=np.int32)
+    n = np.tile(np.float32([0, 0, 1]), (5, 1))
+    scene = Scene(camera=Camera(eye=(0.5, 0.5, 3.0), target=(0.5, 0.5, 0.0)),
+                  lights=[Light()], objects=[Object(Mesh(p, f, n), LIT)])
+    for shading in phong.SHADING_MODELS:
+        img = phong.render(scene, 40, 40, shading=shading)
+        assert np.isfinite(img.rgb).all()
+        assert (img.depth < 1.0).sum() > 50  # the one good triangle
+
+
+def test_empty_scene_is_background():
+    img = phong.render(Scene(), 16, 8, background=(0.1, 0.2, 0.3))
+    assert np.allclose(img.rgb, (0.1, 0.2, 0.3)) and (img.depth == 1.0).all()
+
+
+def test_non_square_and_odd_sizes_cross_tile_borders():
+    scene = Scene(camera=Camera(eye=(0, 0, 4)), lights=[Light()],
+                  objects=[Object(sphere(), LIT)])
+    for w, h in ((1, 1), (63, 65), (130, 7), (257, 129)):
+        for samples in (1, 4, 16):
+            img = phong.render(scene, w, h, samples=samples)
+            assert img.rgb.shape == (h, w, 3) and img.depth.shape == (h, w)
+            assert np.isfinite(img.rgb).all()
