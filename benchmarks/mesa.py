@@ -53,8 +53,8 @@ void main() {
         vec4 t = gl_FrontLightProduct[i].ambient;
         if (ndl > 0.0) {
             vec3 H = normalize(L + vec3(0.0, 0.0, 1.0));
-            t += ndl * gl_FrontLightProduct[i].diffuse
-               + pow(max(dot(N, H), 0.0), gl_FrontMaterial.shininess) * gl_FrontLightProduct[i].specular;
+            float s = pow(max(dot(N, H), 0.0), gl_FrontMaterial.shininess);
+            t += ndl * gl_FrontLightProduct[i].diffuse + s * gl_FrontLightProduct[i].specular;
         }
         c += att * t;
     }
