@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import sys
 import time
+import warnings
 from pathlib import Path
 
 from phong.errors import InputError, PhongError
@@ -105,12 +106,32 @@ def _check_arguments(args) -> Path:
     return out
 
 
+def _check_memory(args, scene, out: Path) -> None:
+    """Refuse a render whose image, with its encoded copy, would not fit in memory."""
+    from phong.errors import ResourceError
+    from phong.pipeline import available_bytes, estimate_bytes
+
+    st = scene.settings
+    width = st.width if args.width is None else args.width
+    height = st.height if args.height is None else args.height
+    encoded = 0 if out.suffix.lower() == ".npy" else 6 * args.bits // 8  # uint + encoder copy
+    need = (estimate_bytes(scene.triangle_count(),
+                           sum(o.mesh.positions.shape[0] for o in scene.objects), width, height)
+            + width * height * encoded)
+    have = available_bytes()
+    if need > have:
+        raise ResourceError(f"{args.scene}: a {width}x{height} render saved as {out.suffix} "
+                            f"needs about {need / 2**30:.1f} GiB; {have / 2**30:.1f} GiB free; "
+                            "expected a smaller size")
+
+
 def _render(args) -> int:
     import phong
 
     out = _check_arguments(args)
     t0 = time.perf_counter()
     scene = phong.load_scene(args.scene)
+    _check_memory(args, scene, out)
     progress = _Progress(not args.quiet)
     try:
         img = phong.render(scene, width=args.width, height=args.height, shading=args.shading,
@@ -179,8 +200,13 @@ def _one_line(text: str) -> str:
     return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
 
 
+def _show_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    print(f"phong: warning: {_one_line(str(message))}", file=sys.stderr)
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
+    warnings.showwarning = _show_warning
     try:
         return _render(args) if args.command == "render" else _info(args)
     except PhongError as e:
@@ -193,6 +219,9 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("phong: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # `phong info SCENE | head -1`
+        sys.stdout = None  # nothing more to flush at exit
+        return 141
 
 
 if __name__ == "__main__":

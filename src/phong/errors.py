@@ -28,3 +28,7 @@ class InputError(PhongError, ValueError):
 
 class ResourceError(PhongError, MemoryError):
     """A request that would need more memory (or other resource) than the machine has."""
+
+
+class PhongWarning(UserWarning):
+    """Something in the input this version does not draw (it is kept, not silently dropped)."""

@@ -24,6 +24,11 @@ def srgb_encode(linear: np.ndarray) -> np.ndarray:
     return np.where(c <= 0.0031308, 12.92 * c, 1.055 * np.power(c, 1.0 / 2.4) - 0.055)
 
 
+def _unknown_format(ext: str) -> str:
+    return (f"unknown output format {repr(ext) if ext else '(no extension)'}; expected one of "
+            f"{', '.join(FORMATS)}")
+
+
 def _umask() -> int:
     try:
         with open("/proc/self/status") as f:
@@ -46,8 +51,7 @@ def check_output_path(path: str | os.PathLike) -> Path:
     path = Path(path)
     ext = path.suffix.lower()
     if ext not in FORMATS:
-        raise InputError(f"unknown output format {ext or '(none)'!r}; expected one of "
-                         f"{', '.join(FORMATS)}", source=str(path))
+        raise InputError(_unknown_format(ext), source=str(path))
     if path.is_dir():
         raise InputError("is a folder; expected an output file name", source=str(path))
     directory = path.parent
@@ -145,8 +149,7 @@ class Image:
         if ext == ".npy":
             return self._write_npy
         if ext != ".png":
-            raise InputError(f"unknown output format {ext or '(none)'!r}; expected one of "
-                             f"{', '.join(FORMATS)}")
+            raise InputError(_unknown_format(ext))
         if bits == 8:
             def write(f: BinaryIO) -> None:
                 from PIL import Image as PILImage
@@ -181,8 +184,7 @@ class Image:
         path = Path(path)
         ext = path.suffix.lower()
         if ext not in FORMATS:
-            raise InputError(f"unknown output format {ext or '(none)'!r}; expected one of "
-                             f"{', '.join(FORMATS)}", source=str(path))
+            raise InputError(_unknown_format(ext), source=str(path))
         write_atomic(path, self._writer(ext, bits, srgb))
         return path
 

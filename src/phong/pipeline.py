@@ -9,6 +9,7 @@ packs arrays, then makes one call into a compiled kernel (`phong._kernels`).
 from __future__ import annotations
 
 import os
+import warnings
 import weakref
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -20,7 +21,7 @@ from phong._kernels.clip import allocate_setup, clip_and_setup, count_clipped
 from phong._kernels.raster import TILE, bin_triangles
 from phong._kernels.shade import render_tiles
 from phong._kernels.vertex import transform_vertices
-from phong.errors import InputError, ResourceError
+from phong.errors import InputError, PhongWarning, ResourceError
 from phong.image import Image
 from phong.lights import SPECULAR_FORMS, pack_lights, pack_model
 from phong.materials import pack_materials
@@ -187,6 +188,22 @@ def check_request(width: int, height: int, samples: int, shading: str, specular:
     return s
 
 
+def _warn_unsupported(scene: Scene) -> None:
+    """Say so when the scene asks for what this version does not draw yet."""
+    unused = []
+    if any(o.material.texture or (o.back_material and o.back_material.texture)
+           for o in scene.objects):
+        unused.append("textures")
+    if any(li.shadows for li in scene.lights):
+        unused.append("shadows")
+    if any(any(m.reflective) or any(m.transmissive) for o in scene.objects
+           for m in (o.material, o.back_material) if m):
+        unused.append("reflection/transmission (ray tracing)")
+    if unused:
+        warnings.warn(f"{', '.join(unused)} are not drawn by this version's rasterizer; "
+                      "the image shows local illumination only", PhongWarning, stacklevel=3)
+
+
 def render(scene: Scene, width: int | None = None, height: int | None = None,
            shading: str | None = None, specular: str | None = None, samples: int | None = None,
            background=None, cull: bool | None = None, clamp: bool = False,
@@ -221,6 +238,7 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     if need > have:
         raise ResourceError(f"a {width}x{height} render of {scene.triangle_count()} triangles "
                             f"needs about {need / 2**30:.1f} GiB; {have / 2**30:.1f} GiB free")
+    _warn_unsupported(scene)
     ws, hs = width * s, height * s
     view_from_world = scene.camera.view_from_world()
     clip_from_view = scene.camera.clip_from_view(width / height)

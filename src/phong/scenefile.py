@@ -176,7 +176,8 @@ class _Reader:
             self.fail("empty file name; expected an image file path", key)
         p = (base / name).resolve()
         if not p.exists():
-            self.fail(f"image file {name!r} not found (looked for {p})", key)
+            self.fail(f"image file {name!r} not found (looked for {p}); expected a path "
+                      "relative to the scene file", key)
         if not p.is_file():
             self.fail(f"{name!r} is not a file (looked at {p}); expected an image file", key)
         try:
@@ -191,6 +192,7 @@ class _Reader:
         return str(p)
 
 
+_MUST_BE = re.compile(r"(.+?) must be (.+), got (.+)")
 _TOML_POSITION = re.compile(r"\s*\(at line (\d+), column (\d+)\)\s*$")
 
 
@@ -212,8 +214,8 @@ def _read(path: Path) -> dict:
         try:
             data = json.loads(text, object_pairs_hook=_json_object)
         except json.JSONDecodeError as e:
-            raise InputError(f"invalid JSON: {e.msg} (column {e.colno})", source=src,
-                             where=f"line {e.lineno}") from None
+            raise InputError(f"invalid JSON: {e.msg} (column {e.colno}); expected JSON syntax",
+                             source=src, where=f"line {e.lineno}") from None
         except RecursionError:
             raise InputError("invalid JSON: nested too deeply", source=src) from None
     else:
@@ -222,11 +224,14 @@ def _read(path: Path) -> dict:
         except tomllib.TOMLDecodeError as e:
             message = str(e)
             m = _TOML_POSITION.search(message)
-            where = None
             if m:
                 message = f"{message[:m.start()]} (column {m.group(2)})"
                 where = f"line {m.group(1)}"
-            raise InputError(f"invalid TOML: {message}", source=src, where=where) from None
+            else:  # "(at end of document)"
+                message = message.replace("(at end of document)", "(at the end of the file)")
+                where = f"line {max(1, len(text.splitlines()))}"
+            raise InputError(f"invalid TOML: {message}; expected TOML syntax (toml.io)",
+                             source=src, where=where) from None
         except RecursionError:
             raise InputError("invalid TOML: nested too deeply", source=src) from None
     if not isinstance(data, dict):
@@ -257,15 +262,17 @@ def _light(r: _Reader, index: int) -> Light:
                 else "point" if r.has("position") else "directional")
     on = (1.0, 1.0, 1.0) if index == 0 else (0.0, 0.0, 0.0)  # GL: only light 0 is white
     if kind == "directional" and r.has("position"):
-        r.fail("a directional light has a direction (towards the light), not a position",
-               "position")
+        r.fail("a directional light has a direction (towards the light), not a position; "
+               "expected direction = [x, y, z] or type = \"point\"", "position")
     if kind != "directional" and r.has("direction"):
-        r.fail(f"a {kind} light has a position, not a direction", "direction")
+        r.fail(f"a {kind} light has a position, not a direction; expected position = "
+               "[x, y, z] or type = \"directional\"", "direction")
     if kind != "spot":
         for key in ("spot_direction", "spot_cutoff", "spot_exponent"):
             if r.has(key):
-                r.fail(f"{key} belongs to spot lights; this light is {kind}", key)
-    cutoff = r.number("spot_cutoff", 180.0 if kind != "spot" else 45.0)
+                r.fail(f"{key} belongs to spot lights, but this light is {kind}; expected "
+                       "type = \"spot\" or no spot keys", key)
+    cutoff = r.number("spot_cutoff", 180.0)  # GL's default, for spots too
     if not (0.0 <= cutoff <= 90.0 or cutoff == 180.0):
         r.fail(f"{cutoff} is out of range; expected degrees in [0, 90] or 180", "spot_cutoff")
     att = r.vector("attenuation", (1.0, 0.0, 0.0), lo=0.0)
@@ -348,7 +355,11 @@ def _primitive(r: _Reader, name: str, params: dict):
             key = "segments"
         else:
             key = next(iter(params)) if len(params) == 1 else "mesh"
-        r.fail(e.message, key)
+        m = _MUST_BE.fullmatch(e.message)  # primitives say "x must be ..., got v"
+        message = f"{m[3]} is not valid for {m[1]}; expected {m[2]}" if m else e.message
+        if "expected" not in message:
+            message += f"; expected the parameters of a {name} (see DESIGN.md)"
+        r.fail(message, key)
     except MemoryError:
         raise ResourceError(f"{r.source}: {r.where('mesh')}: not enough memory to build the "
                             f"{name}; expected fewer segments") from None
@@ -392,8 +403,8 @@ def _objects(r: _Reader, base: Path, materials: dict[str, Material], index: int)
         return [Object(mesh, front or Material(), back, transform, crease, name)]
     if params:
         verb = "applies" if len(params) == 1 else "apply"
-        r.fail(f"{', '.join(params)} {verb} to built-in primitives only; {mesh_name!r} is a file",
-               next(iter(params)))
+        r.fail(f"{', '.join(params)} {verb} to built-in primitives only, and {mesh_name!r} is a "
+               "file; expected no primitive parameters", next(iter(params)))
     p = base / mesh_name
     if not p.exists():
         r.fail(f"mesh file {mesh_name!r} not found (looked for {p.resolve()}); expected a file "
@@ -402,7 +413,8 @@ def _objects(r: _Reader, base: Path, materials: dict[str, Material], index: int)
         r.fail(f"{mesh_name!r} is not a file (looked at {p.resolve()}); expected a mesh file",
                "mesh")
     if p.suffix.lower() not in MESH_EXTENSIONS:
-        r.fail(f"unsupported mesh file extension {p.suffix or '(none)'!r}; expected one of "
+        ext = repr(p.suffix) if p.suffix else "(none)"
+        r.fail(f"unsupported mesh file extension {ext}; expected one of "
                f"{', '.join(MESH_EXTENSIONS)} or a primitive: {', '.join(PRIMITIVES)}", "mesh")
     if not os.access(p, os.R_OK):
         r.fail(f"mesh file {mesh_name!r} is not readable (permission denied)", "mesh")

@@ -92,9 +92,10 @@ def rasterize_tile(setup, items, lo, hi, x0, y0, x1, y1, depth, tri, bw):
         b2 = 0 if _is_top_left(X1 - X0, Y1 - Y0) else 1
         px = bx0 * SUBPIXEL + HALF
         py = by0 * SUBPIXEL + HALF
-        e0_row = (X2 - X1) * (py - Y1) - (Y2 - Y1) * (px - X1)
-        e1_row = (X0 - X2) * (py - Y2) - (Y0 - Y2) * (px - X2)
-        e2_row = (X1 - X0) * (py - Y0) - (Y1 - Y0) * (px - X0)
+        # biased edge values: inside <=> all three >= 0 <=> (e0 | e1 | e2) >= 0
+        e0_row = (X2 - X1) * (py - Y1) - (Y2 - Y1) * (px - X1) - b0
+        e1_row = (X0 - X2) * (py - Y2) - (Y0 - Y2) * (px - X2) - b1
+        e2_row = (X1 - X0) * (py - Y0) - (Y1 - Y0) * (px - X0) - b2
         e0_dx = -(Y2 - Y1) * SUBPIXEL
         e1_dx = -(Y0 - Y2) * SUBPIXEL
         e2_dx = -(Y1 - Y0) * SUBPIXEL
@@ -110,9 +111,9 @@ def rasterize_tile(setup, items, lo, hi, x0, y0, x1, y1, depth, tri, bw):
             e2 = e2_row
             ly = sy - y0
             for sx in range(bx0, bx1 + 1):
-                if e0 - b0 >= 0 and e1 - b1 >= 0 and e2 - b2 >= 0:
-                    w1 = e1 * inv_area
-                    w2 = e2 * inv_area
+                if (e0 | e1 | e2) >= 0:
+                    w1 = (e1 + b1) * inv_area
+                    w2 = (e2 + b2) * inv_area
                     zz = np.float32(z0 + w1 * dz1 + w2 * dz2)
                     lx = sx - x0
                     if zz < depth[ly, lx]:
