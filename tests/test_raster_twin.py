@@ -62,10 +62,11 @@ def lattice_scene(rng, n, width, height):
     return clip, faces
 
 
-def mismatch_report(k: Fragments, f, d, b, cov):
+def mismatch_report(k: Fragments, f):
     bad = k.face_id != f
-    return (f"{int(bad.sum())} face_id mismatches at (row, col) "
-            f"{list(zip(*np.nonzero(bad), strict=True))[:5]}; kernel {k.face_id[bad][:5]}, ref {f[bad][:5]}")
+    where = list(zip(*np.nonzero(bad), strict=True))[:5]
+    return (f"{int(bad.sum())} face_id mismatches at (row, col) {where}; "
+            f"kernel {k.face_id[bad][:5]}, ref {f[bad][:5]}")
 
 
 def assert_twin(clip, faces, width, height, cull="none", front_ccw=True, depth_tol=1e-6,
@@ -93,7 +94,7 @@ def assert_twin(clip, faces, width, height, cull="none", front_ccw=True, depth_t
                 _, dd, _ = ref.rasterize(clip, faces[face:face + 1], width, height, cull,
                                          front_ccw)
                 depths.append(float(dd[r, c]))
-            assert abs(depths[0] - depths[1]) <= 2 * F32_ULP1, mismatch_report(k, f, d, b, bad)
+            assert abs(depths[0] - depths[1]) <= 2 * F32_ULP1, mismatch_report(k, f)
     same = ~bad
     cov = same & (f >= 0)
     np.testing.assert_allclose(k.depth[same], d[same], rtol=0, atol=depth_tol)
@@ -215,7 +216,7 @@ def test_reference_itself_on_hand_computed_cases():
 
 
 @pytest.mark.parametrize("width,height", SIZES)
-@pytest.mark.parametrize("seed", range(12))
+@pytest.mark.parametrize("seed", range(25))
 def test_random_scenes_match_reference(seed, width, height):
     rng = np.random.default_rng(1000 * seed + width * 7 + height)
     n = int(rng.integers(1, 41))
@@ -224,7 +225,7 @@ def test_random_scenes_match_reference(seed, width, height):
 
 
 @pytest.mark.parametrize("width,height", [(16, 8), (64, 64), (100, 37), (129, 65), (1, 40)])
-@pytest.mark.parametrize("seed", range(8))
+@pytest.mark.parametrize("seed", range(15))
 def test_lattice_scenes_match_reference_exactly(seed, width, height):
     """Vertices on sample centres / pixel edges: edge values of exactly 0 and depth ties."""
     rng = np.random.default_rng(seed * 31 + width)
@@ -232,7 +233,7 @@ def test_lattice_scenes_match_reference_exactly(seed, width, height):
     assert_twin(clip, faces, width, height)
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=150, deadline=None)
 @given(data=st.data())
 def test_hypothesis_triangles_match_reference(data):
     width, height = data.draw(st.sampled_from([(17, 13), (64, 64), (100, 37), (70, 130)]))
@@ -458,13 +459,23 @@ NEAR_CASES = {
 }
 
 
-@pytest.mark.parametrize("case", list(NEAR_CASES))
+CLIP_CASES = {
+    # given in clip space: a vertex at infinity (w = 0) in the +y direction
+    "vertex_at_infinity": [[-0.5, -0.5, 0.0, 1.0], [0.5, -0.6, 0.2, 1.0], [0.1, 0.3, 0.0, 0.0]],
+    # w = 0 with z < 0: outside the near plane, the triangle is clipped short of it
+    "w_zero_outside_near": [[-0.5, -0.5, 0.0, 1.0], [0.5, -0.6, 0.2, 1.0], [0.1, 0.3, -0.2, 0.0]],
+}
+
+
+@pytest.mark.parametrize("case", list(NEAR_CASES) + list(CLIP_CASES))
 @pytest.mark.parametrize("width,height", [(64, 48), (100, 37)])
-def test_near_plane_crossing(case, width, height, capsys):
-    proj = perspective(60.0, width / height, 0.5, 20.0)
-    eye = np.array(NEAR_CASES[case])
-    clip = eye_to_clip(eye, proj)
-    assert (clip[:, 3] < 0).any() or (clip[:, 2] < -clip[:, 3]).any()
+def test_near_plane_crossing(case, width, height):
+    if case in NEAR_CASES:
+        proj = perspective(60.0, width / height, 0.5, 20.0)
+        clip = eye_to_clip(np.array(NEAR_CASES[case]), proj)
+        assert (clip[:, 3] < 0).any() or (clip[:, 2] < -clip[:, 3]).any()
+    else:
+        clip = np.array(CLIP_CASES[case])
     faces = [[0, 1, 2]]
     k = rasterize(clip, faces, width, height)
     f, d, b = ref.rasterize(clip, faces, width, height)
@@ -491,10 +502,21 @@ def test_near_plane_crossing(case, width, height, capsys):
     agree = drawn & cast
     np.testing.assert_allclose(k.depth[agree], z[agree], atol=snap_depth_tol(z, agree))
     np.testing.assert_allclose(k.bary[agree], t[agree], atol=2e-3)
-    with capsys.disabled():
-        print(f"\n  near[{case} {width}x{height}]: {int(drawn.sum())} drawn; differ from "
-              f"reference {int(vs_ref.sum())}, from ray cast {int(vs_cast.sum())} (all within "
-              f"1 sample of a clipped edge)", end="")
+    print(f"near[{case} {width}x{height}]: {int(drawn.sum())} drawn; differ from reference "
+          f"{int(vs_ref.sum())}, from ray cast {int(vs_cast.sum())} (all within 1 sample of "
+          "a clipped edge)")
+
+
+def test_triangle_behind_the_eye_draws_nothing():
+    """The mirror image (-V) of an on-screen triangle lies behind the eye: x/w, y/w are
+    on screen but w < 0, so dividing without clipping would draw it; nothing must be drawn."""
+    rng = np.random.default_rng(2)
+    clip, faces = random_scene(rng, 20, 48, 32, margin=0.0)
+    assert (rasterize(clip, faces, 48, 32).face_id >= 0).any()
+    for cull in CULLS:
+        k = rasterize(-clip, faces, 48, 32, cull=cull)
+        assert (k.face_id == -1).all() and (k.depth == 1.0).all()
+        assert (ref.rasterize(-clip, faces, 48, 32, cull=cull)[0] == -1).all()
 
 
 def test_near_plane_clipped_scene_matches_reference():
@@ -548,6 +570,19 @@ def test_huge_triangle_covers_everything_with_plane_depth(size, width, height, g
         np.testing.assert_allclose(k.depth, d, rtol=0, atol=1e-6)
         # barycentrics: affine (w = 1), x = sum b_k x_k
         np.testing.assert_allclose(k.bary.sum(axis=2), 1.0, atol=1e-5)
+
+
+@pytest.mark.parametrize("width,height", [(32768, 1), (1, 32768), (1, 1)])
+def test_extreme_sizes(width, height):
+    """The largest grids (guard band 2) and a single sample, small and huge triangles."""
+    rng = np.random.default_rng(width)
+    clip, faces = random_scene(rng, 30, width, height)
+    assert_twin(clip, faces, width, height)
+    for size in (1e4, 1e7):
+        ndc = np.array([[-size, -size], [size, -size], [0.0, size]])
+        clip = np.column_stack([ndc, 0.3 * ndc[:, 0] / size, np.ones(3)])
+        k, _, _ = assert_twin(clip, [[0, 1, 2]], width, height)
+        assert (k.face_id == 0).all()
 
 
 def test_huge_ground_plane_perspective():
@@ -704,15 +739,18 @@ def test_empty_inputs():
         assert (k.face_id == -1).all() and (k.depth == 1.0).all() and (k.bary == 0).all()
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: faces are cast to int32 before the range check;"
-                   " 2**32 wraps to 0 and is accepted")
 @pytest.mark.parametrize("index", [2**32, 2**32 + 1, -(2**32) + 2])
 def test_face_index_beyond_int32_raises(index):
     with pytest.raises(InputError):
         rasterize(GOOD_CLIP, np.array([[index, 1, 2]], dtype=np.int64), 8, 8)
 
 
-@pytest.mark.xfail(strict=True, reason="BUG: non-integer face indices are truncated silently")
 def test_fractional_face_index_raises():
     with pytest.raises(InputError):
         rasterize(GOOD_CLIP, np.array([[0.7, 1.2, 2.9]]), 8, 8)
+
+
+@pytest.mark.parametrize("size", [8.5, True, "8"])
+def test_non_integer_size_raises(size):
+    with pytest.raises(InputError):
+        rasterize(GOOD_CLIP, np.array([[0, 1, 2]]), size, 8)

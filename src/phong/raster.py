@@ -52,16 +52,25 @@ def rasterize(clip: np.ndarray, faces: np.ndarray, width: int, height: int,
     """
     from phong.pipeline import MAX_SAMPLE_EXTENT, clip_stage
 
+    clip = np.asarray(clip)
+    faces = np.asarray(faces)
+    if clip.ndim != 2 or clip.shape[1] != 4 or not np.issubdtype(clip.dtype, np.number):
+        raise InputError(f"clip has shape {clip.shape}, dtype {clip.dtype}; expected (V, 4) "
+                         "numbers", where="argument clip")
+    if faces.ndim != 2 or faces.shape[1] != 3 or not (
+            np.issubdtype(faces.dtype, np.integer) or faces.size == 0):
+        raise InputError(f"faces has shape {faces.shape}, dtype {faces.dtype}; expected (F, 3) "
+                         "integers", where="argument faces")
+    if faces.size and (faces.min() < 0 or faces.max() >= clip.shape[0]):
+        raise InputError(f"faces index missing vertices (indices {faces.min()}..{faces.max()}, "
+                         f"{clip.shape[0]} vertices)", where="argument faces")
     clip = np.ascontiguousarray(clip, dtype=np.float64)
     faces = np.ascontiguousarray(faces, dtype=np.int32)
-    if clip.ndim != 2 or clip.shape[1] != 4:
-        raise InputError(f"clip has shape {clip.shape}; expected (V, 4)", where="argument clip")
-    if faces.ndim != 2 or faces.shape[1] != 3:
-        raise InputError(f"faces has shape {faces.shape}; expected (F, 3)", where="argument faces")
-    if faces.size and (faces.min() < 0 or faces.max() >= clip.shape[0]):
-        raise InputError("faces index missing vertices", where="argument faces")
     if not np.isfinite(clip).all():
         raise InputError("clip has NaN or infinite coordinates", where="argument clip")
+    for key, v in (("width", width), ("height", height)):
+        if not isinstance(v, (int, np.integer)) or isinstance(v, bool):
+            raise InputError(f"{key} = {v!r}; expected a whole number", where=f"argument {key}")
     if not (1 <= width <= MAX_SAMPLE_EXTENT and 1 <= height <= MAX_SAMPLE_EXTENT):
         raise InputError(f"size {width}x{height}; expected 1..{MAX_SAMPLE_EXTENT} per axis")
     if cull not in CULL:

@@ -137,8 +137,11 @@ def _emit(xy, z, invw, bary, face, back, bbox, t, f, p, b, i0, i1, i2, width, he
     of p (clip coordinates) with barycentrics b (identity: the face's own vertices).
     The output arrays are passed one by one, not as a tuple: unpacking a tuple per
     triangle costs reference-count updates that the threads contend on."""
+    face[t] = -1
     for k in range(3):
         v = i0 if k == 0 else (i1 if k == 1 else i2)
+        if not p[v, 3] > 0.0:
+            return  # only the clip-space origin passes every plane with w <= 0: no area
         iw = 1.0 / p[v, 3]
         xw = (p[v, 0] * iw + 1.0) * 0.5 * width
         yw = (p[v, 1] * iw + 1.0) * 0.5 * height
@@ -154,7 +157,6 @@ def _emit(xy, z, invw, bary, face, back, bbox, t, f, p, b, i0, i1, i2, width, he
                 bary[t, 3 * k + j] = b[v, j]
     x0, y0, x1, y1, x2, y2 = xy[t, 0], xy[t, 1], xy[t, 2], xy[t, 3], xy[t, 4], xy[t, 5]
     area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
-    face[t] = -1
     if area == 0:
         return  # degenerate after snapping: skipped, never fatal
     is_back = area < 0
