@@ -125,13 +125,15 @@ def main() -> None:
         for shading in ("gouraud", "phong"):
             rows.append((f"sphere {n_tri // 1000}k", sphere_scene(n_tri, n), 1920, 1080, n,
                          shading))
-    for name, scene, w, h, n, shading in rows:
-        ours = time_phong(scene, w, h, shading, repeats)
-        theirs = time_mesa(scene, w, h, shading, repeats)
-        mesa_txt = f"{theirs:.1f}" if theirs else "-"
-        ratio = f"{ours / theirs:.2f}" if theirs else "-"
+    # all phong rows first, then all Mesa rows: llvmpipe's worker threads outlive its
+    # contexts and would otherwise share the cores with phong's
+    ours = [time_phong(scene, w, h, shading, repeats) for _, scene, w, h, _, shading in rows]
+    theirs = [time_mesa(scene, w, h, shading, repeats) for _, scene, w, h, _, shading in rows]
+    for (name, _, w, h, n, shading), a, b in zip(rows, ours, theirs, strict=True):
+        mesa_txt = f"{b:.1f}" if b else "-"
+        ratio = f"{a / b:.2f}" if b else "-"
         mesa_kind = " (GLSL)" if shading == "phong" else ""
-        print(f"| {name} | {w}x{h} | {n} | {shading}{mesa_kind} | {ours:.1f} | {mesa_txt} | "
+        print(f"| {name} | {w}x{h} | {n} | {shading}{mesa_kind} | {a:.1f} | {mesa_txt} | "
               f"{ratio} |", flush=True)
 
     secs, gib = peak_4k(16)

@@ -91,7 +91,12 @@ def pack_light(light: Light, view_from_world: np.ndarray) -> np.ndarray:
     """One kernel light row (see `phong._kernels.lighting`), in view space."""
     row = np.zeros(LIGHT_SIZE, dtype=np.float64)
     row[0:3], row[3:6], row[6:9] = light.ambient, light.diffuse, light.specular
-    row[9:13] = view_from_world @ light.position4()
+    p = view_from_world @ light.position4()
+    if p[3] != 0.0:
+        row[9:12], row[12] = p[:3] / p[3], 1.0
+    else:
+        n = np.linalg.norm(p[:3])
+        row[9:12], row[12] = (p[:3] / n if n > 0 else p[:3]), 0.0
     is_spot = light.type == "spot" and light.spot_cutoff != 180.0
     d = view_from_world[:3, :3] @ np.asarray(light.spot_direction, dtype=np.float64)
     n = np.linalg.norm(d)

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
+from phong._arena import scratch
 from phong._kernels.clip import allocate_setup, clip_and_setup, count_clipped
 from phong._kernels.raster import TILE, bin_triangles
 from phong._kernels.shade import render_tiles
@@ -67,7 +68,10 @@ def mesh_with_normals(mesh: Mesh, crease_angle: float) -> Mesh:
 
 
 def vertex_stage(scene: Scene, view_from_world: np.ndarray, clip_from_view: np.ndarray):
-    """Object -> view -> clip space for every object; normals by the inverse transpose."""
+    """Object -> view -> clip space for every object; normals by the inverse transpose.
+
+    The arrays are this thread's scratch buffers (`phong._arena`), valid until its next render.
+    """
     materials: list = []
     index: dict[int, int] = {}
 
@@ -79,33 +83,36 @@ def vertex_stage(scene: Scene, view_from_world: np.ndarray, clip_from_view: np.n
 
     meshes = [mesh_with_normals(o.mesh, o.crease_angle) for o in scene.objects]
     n_vertices = sum(m.positions.shape[0] for m in meshes)
-    pos = np.empty((n_vertices, 3), dtype=np.float32)
-    nrm = np.empty((n_vertices, 3), dtype=np.float32)
-    clip = np.empty((n_vertices, 4), dtype=np.float64)
-    faces, face_obj, vert_obj, obj_mat, centre = [], [], [], [], []
-    base = 0
+    n_faces = sum(m.faces.shape[0] for m in meshes)
+    pos = scratch("geo.pos", (n_vertices, 3), np.float32)
+    nrm = scratch("geo.nrm", (n_vertices, 3), np.float32)
+    clip = scratch("geo.clip", (n_vertices, 4), np.float64)
+    faces = scratch("geo.faces", (n_faces, 3), np.int32)
+    face_obj = scratch("geo.face_obj", n_faces, np.int32)
+    vert_obj = scratch("geo.vert_obj", n_vertices, np.int32)
+    obj_mat, centre = [], []
+    base = fbase = 0
     for i, (obj, mesh) in enumerate(zip(scene.objects, meshes, strict=True)):
         m = view_from_world @ obj.transform
-        n = mesh.positions.shape[0]
+        n, nf = mesh.positions.shape[0], mesh.faces.shape[0]
         transform_vertices(mesh.positions, mesh.normals, m, np.linalg.inv(m[:3, :3]).T,
                            clip_from_view, base, pos, nrm, clip)
-        faces.append(mesh.faces.astype(np.int64) + base)
-        face_obj.append(np.full(mesh.faces.shape[0], i, dtype=np.int32))
-        vert_obj.append(np.full(n, i, dtype=np.int32))
+        np.add(mesh.faces, base, out=faces[fbase:fbase + nf])
+        face_obj[fbase:fbase + nf] = i
+        vert_obj[base:base + n] = i
         obj_mat.append((mat_row(obj.material), mat_row(obj.back_material or obj.material)))
         centre.append(pos[base:base + n].mean(axis=0, dtype=np.float64) if n else np.zeros(3))
         base += n
+        fbase += nf
     if not scene.objects:
-        faces, face_obj = [np.zeros((0, 3), np.int64)], [np.zeros(0, np.int32)]
-        vert_obj, centre = [np.zeros(0, np.int32)], [np.zeros(3)]
-        obj_mat = [(mat_row(None), 0)]
+        obj_mat, centre = [(mat_row(None), 0)], [np.zeros(3)]
     return ViewGeometry(
         pos=pos,
         nrm=nrm,
         clip=clip,
-        faces=np.ascontiguousarray(np.concatenate(faces), dtype=np.int32),
-        face_obj=np.concatenate(face_obj),
-        vert_obj=np.concatenate(vert_obj),
+        faces=faces,
+        face_obj=face_obj,
+        vert_obj=vert_obj,
         obj_mat=np.asarray(obj_mat, dtype=np.int32).reshape(-1, 2),
         mats=pack_materials([m for m in materials if m is not None]),
         obj_centre=np.asarray(centre, dtype=np.float64).reshape(-1, 3),
@@ -122,7 +129,7 @@ def clip_stage(clip: np.ndarray, faces: np.ndarray, ws: int, hs: int, cull: int,
     counts = count_clipped(clip, faces, guard)
     offsets = np.zeros(counts.shape[0] + 1, dtype=np.int64)
     np.cumsum(counts, out=offsets[1:])
-    setup = allocate_setup(int(offsets[-1]))
+    setup = allocate_setup(int(offsets[-1]), scratch)
     clip_and_setup(clip, faces, offsets, guard, ws, hs, cull, front_ccw, setup)
     return setup
 

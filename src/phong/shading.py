@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from phong._arena import scratch
 from phong._kernels.lighting import light_points
 from phong._kernels.shade import CONSTANT, FLAT, GOURAUD, PHONG
 
@@ -60,15 +61,10 @@ def prelight(code: int, geo, lights: np.ndarray, model: np.ndarray) -> np.ndarra
         points, normals, obj = geo.pos, geo.nrm, geo.vert_obj
     else:
         return np.zeros((1, 2, 6), dtype=np.float32)
-    out = np.zeros((points.shape[0], 2, 6), dtype=np.float32)
-    front = np.empty((points.shape[0], 6), dtype=np.float32)
-    light_points(np.ascontiguousarray(points), np.ascontiguousarray(normals),
-                 np.ascontiguousarray(geo.obj_mat[obj, 0]), False, geo.mats, lights, model, front)
-    out[:, 0] = front
-    if model[4] != 0.0:  # two-sided: back faces take the back material and -n
-        back = np.empty_like(front)
-        light_points(np.ascontiguousarray(points), np.ascontiguousarray(normals),
-                     np.ascontiguousarray(geo.obj_mat[obj, 1]), True, geo.mats, lights, model,
-                     back)
-        out[:, 1] = back
+    out = scratch("prelight.colors", (points.shape[0], 2, 6), np.float32)
+    points = np.ascontiguousarray(points)
+    normals = np.ascontiguousarray(normals)
+    for side in (0, 1) if model[4] != 0.0 else (0,):  # two-sided: back material and -n
+        light_points(points, normals, np.ascontiguousarray(geo.obj_mat[obj, side]), side == 1,
+                     geo.mats, lights, model, out[:, side])
     return out

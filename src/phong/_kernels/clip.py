@@ -227,14 +227,15 @@ def clip_and_setup(clip, faces, offsets, guard, width, height, cull, front_ccw, 
             t += 1
 
 
-def allocate_setup(n: int):
-    """Empty setup arrays for n triangles (see the module docstring)."""
+def allocate_setup(n: int, alloc=np.empty):
+    """Setup arrays for n triangles (see the module docstring); every row gets written by
+    `clip_and_setup`, so they need no initialisation. alloc(name, shape, dtype) -> array."""
     return (
-        np.zeros((n, 6), dtype=np.int64),
-        np.zeros((n, 3), dtype=np.float32),
-        np.zeros((n, 3), dtype=np.float32),
-        np.zeros((n, 9), dtype=np.float32),
-        np.full(n, -1, dtype=np.int32),
-        np.zeros(n, dtype=np.uint8),
-        np.zeros((n, 4), dtype=np.int32),
+        alloc("setup.xy", (n, 6), np.int64),
+        alloc("setup.z", (n, 3), np.float32),
+        alloc("setup.invw", (n, 3), np.float32),
+        alloc("setup.bary", (n, 9), np.float32),
+        alloc("setup.face", (n,), np.int32),
+        alloc("setup.back", (n,), np.uint8),
+        alloc("setup.bbox", (n, 4), np.int32),
     )

@@ -4,7 +4,8 @@ Packed layouts (float32 rows), documented once here:
 
 light row (LIGHT_SIZE):
     0:3 ambient a_cli, 3:6 diffuse d_cli, 6:9 specular s_cli,
-    9:13 position P_pli in view space (w = 0: direction towards the light),
+    9:13 position P_pli in view space, divided by w (w = 0: unit direction towards the
+         light, 12 stays 0),
     13:16 spot direction s_dli (view space, unit), 16 spot exponent s_rli,
     17 cos(spot cutoff c_rli), 18 1.0 if the light is a spot (c_rli != 180),
     19:22 constant, linear, quadratic attenuation k0, k1, k2
@@ -61,32 +62,27 @@ def shade_point(px, py, pz, nx, ny, nz, mats, m, lights, model):
     phong_form = model[6] != 0.0
     shin = mats[m, 12]
     for i in range(lights.shape[0]):
-        lw = lights[i, 12]
         factor = 1.0
-        if lw != 0.0:
-            lx = lights[i, 9] / lw - px
-            ly = lights[i, 10] / lw - py
-            lz = lights[i, 11] / lw - pz
-            d = math.sqrt(lx * lx + ly * ly + lz * lz)
-            if d > 0.0:
-                lx /= d
-                ly /= d
-                lz /= d
-            den = lights[i, 19] + lights[i, 20] * d + lights[i, 21] * d * d
+        lx, ly, lz = lights[i, 9], lights[i, 10], lights[i, 11]
+        if lights[i, 12] != 0.0:  # positional (stored divided by w)
+            lx -= px
+            ly -= py
+            lz -= pz
+            d2 = lx * lx + ly * ly + lz * lz
+            inv_d = 1.0 / math.sqrt(d2) if d2 > 0.0 else 0.0
+            d = d2 * inv_d
+            lx *= inv_d
+            ly *= inv_d
+            lz *= inv_d
+            den = lights[i, 19] + lights[i, 20] * d + lights[i, 21] * d2
             factor = 1.0 / den if den > 0.0 else 0.0
             if lights[i, 18] != 0.0:
                 cos_a = -(lx * lights[i, 13] + ly * lights[i, 14] + lz * lights[i, 15])
                 if cos_a < lights[i, 17]:
                     factor = 0.0
                 elif lights[i, 16] != 0.0:
-                    factor *= max(cos_a, 0.0) ** lights[i, 16]
-        else:
-            lx, ly, lz = lights[i, 9], lights[i, 10], lights[i, 11]
-            d = math.sqrt(lx * lx + ly * ly + lz * lz)
-            if d > 0.0:
-                lx /= d
-                ly /= d
-                lz /= d
+                    factor *= np.float32(max(cos_a, 0.0)) ** lights[i, 16]
+        # directional lights are stored as unit vectors
         if factor == 0.0:
             continue
         ndl = nx * lx + ny * ly + nz * lz
@@ -106,11 +102,11 @@ def shade_point(px, py, pz, nx, ny, nz, mats, m, lights, model):
                 hx = lx + ex
                 hy = ly + ey
                 hz = lz + ez
-                hl = math.sqrt(hx * hx + hy * hy + hz * hz)
-                s = (nx * hx + ny * hy + nz * hz) / hl if hl > 0.0 else 0.0
+                hl = hx * hx + hy * hy + hz * hz
+                s = (nx * hx + ny * hy + nz * hz) / math.sqrt(hl) if hl > 0.0 else 0.0
             s = max(s, 0.0)
             if shin != 0.0:
-                s = s**shin
+                s = np.float32(s) ** np.float32(shin)  # powf: twice as fast as pow
             else:
                 s = 1.0  # GL: 0^0 = 1
             if model[5] != 0.0:

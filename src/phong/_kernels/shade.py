@@ -110,6 +110,15 @@ def render_tiles(tile_lo, tile_hi, setup, start, items, surface, mode, frame, rg
         y0 = ty * TILE
         x1 = min(x0 + TILE, ws)
         y1 = min(y0 + TILE, hs)
+        if start[tile] == start[tile + 1]:  # nothing binned here: background only
+            for py in range(y0 // s, y1 // s):
+                row = height - 1 - py
+                for px in range(x0 // s, x1 // s):
+                    rgb[row, px, 0] = bg[0]
+                    rgb[row, px, 1] = bg[1]
+                    rgb[row, px, 2] = bg[2]
+                    depth[row, px] = 1.0
+            continue
         zbuf = np.ones((TILE, TILE), dtype=np.float32)
         tri = np.full((TILE, TILE), -1, dtype=np.int32)
         bw = np.empty((TILE, TILE, 2), dtype=np.float32)
