@@ -25,6 +25,7 @@ import numpy as np
 from phong._jit import kernel, prange
 
 LIGHT_SIZE = 22
+F0, F1, F2 = np.float32(0.0), np.float32(1.0), np.float32(2.0)
 MODEL_SIZE = 8
 
 
@@ -45,43 +46,46 @@ def shade_point(px, py, pz, nx, ny, nz, mats, m, lights, model):
     sum is returned apart (secondary) when the light model asks for a separate specular
     colour, else it is folded into primary.
     """
+    # float32 throughout, as GL implementations light (and twice the sqrt/div throughput)
+    px, py, pz = np.float32(px), np.float32(py), np.float32(pz)
+    nx, ny, nz = np.float32(nx), np.float32(ny), np.float32(nz)
     r = mats[m, 9] + mats[m, 0] * model[0]
     g = mats[m, 10] + mats[m, 1] * model[1]
     b = mats[m, 11] + mats[m, 2] * model[2]
-    sr = 0.0
-    sg = 0.0
-    sb = 0.0
+    sr = F0
+    sg = F0
+    sb = F0
     if model[3] != 0.0:  # local viewer: VP_e = normalize(-p)
-        el = math.sqrt(px * px + py * py + pz * pz)
-        if el > 0.0:
+        el = np.sqrt(px * px + py * py + pz * pz)
+        if el > F0:
             ex, ey, ez = -px / el, -py / el, -pz / el
         else:
-            ex, ey, ez = 0.0, 0.0, 1.0
+            ex, ey, ez = F0, F0, F1
     else:
-        ex, ey, ez = 0.0, 0.0, 1.0
+        ex, ey, ez = F0, F0, F1
     phong_form = model[6] != 0.0
     shin = mats[m, 12]
     for i in range(lights.shape[0]):
-        factor = 1.0
+        factor = F1
         lx, ly, lz = lights[i, 9], lights[i, 10], lights[i, 11]
         if lights[i, 12] != 0.0:  # positional (stored divided by w)
             lx -= px
             ly -= py
             lz -= pz
             d2 = lx * lx + ly * ly + lz * lz
-            inv_d = 1.0 / math.sqrt(d2) if d2 > 0.0 else 0.0
+            inv_d = F1 / np.sqrt(d2) if d2 > F0 else F0
             d = d2 * inv_d
             lx *= inv_d
             ly *= inv_d
             lz *= inv_d
             den = lights[i, 19] + lights[i, 20] * d + lights[i, 21] * d2
-            factor = 1.0 / den if den > 0.0 else 0.0
+            factor = F1 / den if den > F0 else F0
             if lights[i, 18] != 0.0:
                 cos_a = -(lx * lights[i, 13] + ly * lights[i, 14] + lz * lights[i, 15])
                 if cos_a < lights[i, 17]:
-                    factor = 0.0
+                    factor = F0
                 elif lights[i, 16] != 0.0:
-                    factor *= np.float32(max(cos_a, 0.0)) ** lights[i, 16]
+                    factor *= max(cos_a, F0) ** lights[i, 16]
         # directional lights are stored as unit vectors
         if factor == 0.0:
             continue
@@ -94,21 +98,21 @@ def shade_point(px, py, pz, nx, ny, nz, mats, m, lights, model):
             cg += ndl * mats[m, 4] * lights[i, 4]
             cb += ndl * mats[m, 5] * lights[i, 5]
             if phong_form:  # R = 2(n·L)n - L, term (R·V)^n
-                rx = 2.0 * ndl * nx - lx
-                ry = 2.0 * ndl * ny - ly
-                rz = 2.0 * ndl * nz - lz
+                rx = F2 * ndl * nx - lx
+                ry = F2 * ndl * ny - ly
+                rz = F2 * ndl * nz - lz
                 s = rx * ex + ry * ey + rz * ez
             else:  # h = normalize(L + V), term (n·h)^n
                 hx = lx + ex
                 hy = ly + ey
                 hz = lz + ez
                 hl = hx * hx + hy * hy + hz * hz
-                s = (nx * hx + ny * hy + nz * hz) / math.sqrt(hl) if hl > 0.0 else 0.0
-            s = max(s, 0.0)
+                s = (nx * hx + ny * hy + nz * hz) / np.sqrt(hl) if hl > F0 else F0
+            s = max(s, F0)
             if shin != 0.0:
-                s = np.float32(s) ** np.float32(shin)  # powf: twice as fast as pow
+                s = s**shin
             else:
-                s = 1.0  # GL: 0^0 = 1
+                s = F1  # GL: 0^0 = 1
             if model[5] != 0.0:
                 sr += factor * s * mats[m, 6] * lights[i, 6]
                 sg += factor * s * mats[m, 7] * lights[i, 7]
