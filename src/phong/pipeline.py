@@ -120,17 +120,21 @@ def vertex_stage(scene: Scene, view_from_world: np.ndarray, clip_from_view: np.n
 
 
 def clip_stage(clip: np.ndarray, faces: np.ndarray, ws: int, hs: int, cull: int,
-               front_ccw: bool = True):
+               front_ccw: bool = True, viewport: tuple[int, int, int, int] | None = None):
     """Clip against the frustum (guard band in x, y), project, snap, set up triangles.
 
-    clip : (V, 4) float64 clip coordinates; faces : (F, 3) int32; ws, hs : sample grid.
+    clip : (V, 4) float64 clip coordinates; faces : (F, 3) int32; ws, hs : sample grid;
+    viewport : (x, y, width, height) in samples, as glViewport; the whole grid by default.
     """
-    guard = float(max(2.0, 2.0 * MAX_SAMPLE_EXTENT / max(ws, hs)))
+    vx, vy, vw, vh = viewport if viewport is not None else (0, 0, ws, hs)
+    vp = np.array([vx, vy, vw, vh, max(vx, 0), min(vx + vw, ws) - 1, max(vy, 0),
+                   min(vy + vh, hs) - 1], dtype=np.int64)
+    guard = float(max(2.0, 2.0 * MAX_SAMPLE_EXTENT / max(vw, vh, 1)))
     counts = count_clipped(clip, faces, guard)
     offsets = np.zeros(counts.shape[0] + 1, dtype=np.int64)
     np.cumsum(counts, out=offsets[1:])
     setup = allocate_setup(int(offsets[-1]), scratch)
-    clip_and_setup(clip, faces, offsets, guard, ws, hs, cull, front_ccw, setup)
+    clip_and_setup(clip, faces, offsets, guard, vp, cull, front_ccw, setup)
     return setup
 
 

@@ -131,7 +131,7 @@ def count_clipped(clip, faces, guard):
 
 
 @kernel
-def _emit(xy, z, invw, bary, face, back, bbox, t, f, p, b, i0, i1, i2, width, height, cull,
+def _emit(xy, z, invw, bary, face, back, bbox, t, f, p, b, i0, i1, i2, vp, cull,
           front_ccw, identity):
     """Perspective divide, viewport, snap and set up output triangle t from rows i0, i1, i2
     of p (clip coordinates) with barycentrics b (identity: the face's own vertices).
@@ -143,8 +143,8 @@ def _emit(xy, z, invw, bary, face, back, bbox, t, f, p, b, i0, i1, i2, width, he
         if not p[v, 3] > 0.0:
             return  # only the clip-space origin passes every plane with w <= 0: no area
         iw = 1.0 / p[v, 3]
-        xw = (p[v, 0] * iw + 1.0) * 0.5 * width
-        yw = (p[v, 1] * iw + 1.0) * 0.5 * height
+        xw = (p[v, 0] * iw + 1.0) * 0.5 * vp[2] + vp[0]
+        yw = (p[v, 1] * iw + 1.0) * 0.5 * vp[3] + vp[1]
         zw = (p[v, 2] * iw + 1.0) * 0.5
         xy[t, 2 * k] = np.int64(math.floor(xw * SUBPIXEL + 0.5))
         xy[t, 2 * k + 1] = np.int64(math.floor(yw * SUBPIXEL + 0.5))
@@ -185,10 +185,12 @@ def _emit(xy, z, invw, bary, face, back, bbox, t, f, p, b, i0, i1, i2, width, he
     ymin = min(xy[t, 1], min(xy[t, 3], xy[t, 5]))
     ymax = max(xy[t, 1], max(xy[t, 3], xy[t, 5]))
     # samples sit at i·256 + 128: the first centre >= min, the last <= max
-    sx0 = max(-((HALF - xmin) // SUBPIXEL), 0)
-    sx1 = min((xmax - HALF) // SUBPIXEL, width - 1)
-    sy0 = max(-((HALF - ymin) // SUBPIXEL), 0)
-    sy1 = min((ymax - HALF) // SUBPIXEL, height - 1)
+    # ... and within the viewport's part of the sample grid (the guard band lets
+    # triangles reach past the viewport, which GL's frustum clipping would not)
+    sx0 = max(-((HALF - xmin) // SUBPIXEL), vp[4])
+    sx1 = min((xmax - HALF) // SUBPIXEL, vp[5])
+    sy0 = max(-((HALF - ymin) // SUBPIXEL), vp[6])
+    sy1 = min((ymax - HALF) // SUBPIXEL, vp[7])
     if sx0 > sx1 or sy0 > sy1:
         return
     bbox[t, 0] = sx0
@@ -199,11 +201,13 @@ def _emit(xy, z, invw, bary, face, back, bbox, t, f, p, b, i0, i1, i2, width, he
 
 
 @kernel(parallel=True)
-def clip_and_setup(clip, faces, offsets, guard, width, height, cull, front_ccw, out):
+def clip_and_setup(clip, faces, offsets, guard, vp, cull, front_ccw, out):
     """Clip every face and set up its triangles at out rows offsets[f] .. offsets[f+1]-1.
 
     clip : (V, 4) float64 clip coordinates; faces : (F, 3) int32; offsets : (F+1,) int64
-    width, height : sample grid size; cull : bit 1 back faces, bit 2 front faces
+    vp : (8,) int64 viewport x, y, width, height in samples, then the covered sample
+        rectangle x0, x1, y0, y1 (inclusive: viewport ∩ grid); cull : bit 1 back faces,
+        bit 2 front faces
     """
     xy, z, invw, bary, face, back, bbox = out
     for f in prange(faces.shape[0]):
@@ -212,7 +216,7 @@ def clip_and_setup(clip, faces, offsets, guard, width, height, cull, front_ccw, 
             continue
         if offsets[f + 1] - t == 1 and _classify(clip, faces, f, guard) == 1:
             _emit(xy, z, invw, bary, face, back, bbox, t, f, clip, clip, faces[f, 0],
-                  faces[f, 1], faces[f, 2], width, height, cull, front_ccw, True)
+                  faces[f, 1], faces[f, 2], vp, cull, front_ccw, True)
             continue
         c = np.empty((3, 4), dtype=np.float64)
         _gather(clip, faces, f, c)
@@ -222,8 +226,8 @@ def clip_and_setup(clip, faces, offsets, guard, width, height, cull, front_ccw, 
         tb = np.empty((MAX_POLY, 3), dtype=np.float64)
         n = _clip_polygon(c, guard, poly, pbary, tp, tb)
         for k in range(1, n - 1):  # fan from vertex 0
-            _emit(xy, z, invw, bary, face, back, bbox, t, f, poly, pbary, 0, k, k + 1, width,
-                  height, cull, front_ccw, False)
+            _emit(xy, z, invw, bary, face, back, bbox, t, f, poly, pbary, 0, k, k + 1, vp, cull,
+                  front_ccw, False)
             t += 1
 
 

@@ -63,11 +63,37 @@ def _is_top_left(dx, dy):
     return dy < 0 or (dy == 0 and dx < 0)
 
 
+DEPTH_LESS = 1  # depth functions numbered as GL's, from GL_NEVER (0x200) = 0
+
+
+@kernel(inline=True)
+def _depth_pass(func, z, d):
+    if func == 1:
+        return z < d
+    if func == 3:
+        return z <= d
+    if func == 7:
+        return True
+    if func == 0:
+        return False
+    if func == 2:
+        return z == d
+    if func == 4:
+        return z > d
+    if func == 5:
+        return z != d
+    return z >= d
+
+
 @kernel
-def rasterize_tile(setup, items, lo, hi, x0, y0, x1, y1, depth, tri, bw):
+def rasterize_tile(setup, items, lo, hi, x0, y0, x1, y1, depth, tri, bw, depth_func=DEPTH_LESS,
+                   write_depth=True, zquant=0.0):
     """Rasterize triangles items[lo:hi] into the tile [x0, x1) x [y0, y1) (samples).
 
-    depth : (TILE, TILE) float32 window depth, cleared to 1.0; GL_LESS test
+    depth : (TILE, TILE) float32 window depth, cleared to 1.0 (or loaded from a framebuffer)
+    depth_func : GL's depth function as 0..7 (GL_NEVER .. GL_ALWAYS), GL_LESS by default;
+        write_depth False leaves depth as it is (GL with the depth test disabled)
+    zquant : 2^24 - 1 to quantise fragment depth as a 24-bit depth buffer does, 0 for none
     tri : (TILE, TILE) int32 set-up triangle per sample, -1 where empty
     bw : (TILE, TILE, 2) float32 screen-space barycentrics of vertices 1 and 2
     Edge functions are exact int64 on snapped coordinates, with the top-left fill rule, so
@@ -115,9 +141,12 @@ def rasterize_tile(setup, items, lo, hi, x0, y0, x1, y1, depth, tri, bw):
                     w1 = (e1 + b1) * inv_area
                     w2 = (e2 + b2) * inv_area
                     zz = np.float32(z0 + w1 * dz1 + w2 * dz2)
+                    if zquant != 0.0:
+                        zz = np.float32(np.floor(zz * zquant + 0.5) / zquant)
                     lx = sx - x0
-                    if zz < depth[ly, lx]:
-                        depth[ly, lx] = zz
+                    if _depth_pass(depth_func, zz, depth[ly, lx]):
+                        if write_depth:
+                            depth[ly, lx] = zz
                         tri[ly, lx] = t
                         bw[ly, lx, 0] = w1
                         bw[ly, lx, 1] = w2
