@@ -12,8 +12,9 @@ Conventions (the ones `phong.raster.rasterize` documents):
 * sample (i, j) is centred at (i + 0.5, j + 0.5), i.e. at i*256 + 128 in snapped units;
 * exact integer edge functions; zero snapped area: skipped; negative area (clockwise) is a
   back face (unless front_ccw is False), re-ordered counter-clockwise; culled on request;
-* top-left rule on the counter-clockwise triangle: edge a->b is top-left if dy < 0 or
-  (dy == 0 and dx < 0); a sample with edge value exactly 0 is inside only on such edges;
+* top-left rule of image space (top row first) on the counter-clockwise triangle in y-up
+  window space: edge a->b is included if dy < 0 or (dy == 0 and dx > 0); a sample with
+  edge value exactly 0 is inside only on such edges;
 * depth z0 + w1 (z1 - z0) + w2 (z2 - z0), w_k = E_k / area (float64), stored as float32,
   GL_LESS against 1.0, triangles in face order;
 * perspective-correct barycentrics of the face's original three vertices;
@@ -143,7 +144,7 @@ def setup(clip, faces, width, height, cull="none", front_ccw=True, guard=None, c
 
 
 def _top_left(dx, dy) -> bool:
-    return dy < 0 or (dy == 0 and dx < 0)
+    return dy < 0 or (dy == 0 and dx > 0)
 
 
 def coverage(tri: Tri, width: int, height: int):

@@ -188,13 +188,14 @@ def test_reference_itself_on_hand_computed_cases():
     expect = np.full((H, W), -1)
     expect[H - 4:H - 1, 2:5] = 0
     assert ((f >= 0) == (expect >= 0)).all()
-    # through sample centres: left and top edges are in, right and bottom ones out
+    # through sample centres: in window space (y up) left and bottom edges are in, right
+    # and top ones out (the image's top-left rule, and Mesa's)
     sq = window_to_clip(np.array([2.5, 5.5, 5.5, 2.5]), np.array([1.5, 1.5, 4.5, 4.5]), 0.0,
                         1.0, W, H)
     f, _, _ = ref.rasterize(sq, [[0, 1, 2], [0, 2, 3]], W, H)
     cols = np.nonzero((f >= 0).any(axis=0))[0]
     rows_up = H - 1 - np.nonzero((f >= 0).any(axis=1))[0]
-    assert list(cols) == [2, 3, 4] and sorted(rows_up) == [2, 3, 4]
+    assert list(cols) == [2, 3, 4] and sorted(rows_up) == [1, 2, 3]
     assert (f >= 0).sum() == 9
     # the diagonal x = y through sample centres belongs to exactly one of the two halves
     assert (f == 0).sum() + (f == 1).sum() == 9
@@ -683,13 +684,14 @@ def test_slivers_match_reference(angle, thickness):
 
 
 def test_slivers_on_a_row_of_centres_follow_top_left():
-    """A horizontal sliver whose edge runs along sample centres: bottom edge out, top in."""
+    """A horizontal sliver whose edge runs along sample centres: in window space (y up) its
+    bottom edge is in and its top edge out; in the image (top row first) that is top-left."""
     W, H = 16, 8
     below_top = window_to_clip(np.array([0.0, 16.0, 16.0]), np.array([4.5, 4.49, 4.5]), 0.0,
                                1.0, W, H)  # its top edge lies on row 4 of centres
     above_bottom = window_to_clip(np.array([0.0, 16.0, 16.0]), np.array([4.5, 4.5, 4.51]),
                                   0.0, 1.0, W, H)  # its bottom edge lies on row 4
-    for clip, expect in ((below_top, True), (above_bottom, False)):
+    for clip, expect in ((below_top, False), (above_bottom, True)):
         k = rasterize(clip, [[0, 1, 2]], W, H)
         row = H - 1 - 4
         drawn = k.face_id == 0

@@ -7,7 +7,50 @@ tracebacks, coverage).
 
 from __future__ import annotations
 
+import hashlib
+from pathlib import Path
+
 import numba
+from numba.core.caching import (
+    CacheImpl,
+    InTreeCacheLocator,
+    UserProvidedCacheLocator,
+    UserWideCacheLocator,
+)
+
+_PACKAGE = Path(__file__).resolve().parent
+# numba checks a cached kernel against its own file only; a kernel inlines helpers from
+# other kernel files, so the stamp here covers all of them: any edit recompiles them all.
+_STAMP = hashlib.sha1(b"".join(
+    p.read_bytes() for p in sorted((_PACKAGE / "_kernels").glob("*.py")) + [Path(__file__)]
+)).hexdigest()
+
+
+class _KernelStamp:
+    def get_source_stamp(self):
+        return _STAMP
+
+    @classmethod
+    def from_function(cls, py_func, py_file):
+        if not Path(py_file).resolve().is_relative_to(_PACKAGE):
+            return None
+        return super().from_function(py_func, py_file)
+
+
+class _UserProvided(_KernelStamp, UserProvidedCacheLocator):
+    pass
+
+
+class _InTree(_KernelStamp, InTreeCacheLocator):
+    pass
+
+
+class _UserWide(_KernelStamp, UserWideCacheLocator):
+    pass
+
+
+if _InTree not in CacheImpl._locator_classes:
+    CacheImpl._locator_classes[0:0] = [_UserProvided, _InTree, _UserWide]
 
 # Reassociation and contraction speed up the lighting sums; no-NaN/no-inf flags are left
 # out so that invalid input cannot silently change control flow inside a kernel.

@@ -130,4 +130,5 @@ def pack_model(model: LightModel, specular: str, clamp: bool) -> np.ndarray:
     row[5] = float(model.separate_specular)
     row[6] = SPECULAR_FORMS[specular]
     row[7] = float(clamp)
+    row[8] = 1.0  # normalise interpolated / transformed normals
     return row

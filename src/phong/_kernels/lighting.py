@@ -11,7 +11,8 @@ light row (LIGHT_SIZE):
     19:22 constant, linear, quadratic attenuation k0, k1, k2
 model row (MODEL_SIZE):
     0:3 global ambient a_cs, 3 local viewer, 4 two-sided, 5 separate specular,
-    6 specular form (0 = Blinn-Phong (N·H)^n, GL's; 1 = Phong (R·V)^n), 7 clamp (GL mode)
+    6 specular form (0 = Blinn-Phong (N·H)^n, GL's; 1 = Phong (R·V)^n), 7 clamp (GL mode),
+    8 normalise the normals given to `light_points` (GL only without GL_NORMALIZE: 0)
 material row: see `phong.materials.pack_materials` (ambient, diffuse, specular, emission,
 shininess).
 """
@@ -26,7 +27,7 @@ from phong._jit import kernel, prange
 
 LIGHT_SIZE = 22
 F0, F1, F2 = np.float32(0.0), np.float32(1.0), np.float32(2.0)
-MODEL_SIZE = 8
+MODEL_SIZE = 9
 
 
 @kernel(inline=True)
@@ -42,7 +43,8 @@ def shade_point(px, py, pz, nx, ny, nz, mats, m, lights, model):
 
     with h_i = normalize(VP_i + VP_e), or the lecture's Phong term (R·V)^n, R = 2(n·L)n - L,
     when model[6] == 1; `m` is the material's row in `mats`. att_i = 1/(k0 + k1·d + k2·d²)
-    and the spot factor apply to positional lights (w != 0) only, as Mesa does. The specular
+    applies to positional lights (w != 0) only; the spot factor to any light whose cutoff is
+    not 180, directional ones included, as Mesa's ffvertex_prog.c does. The specular
     sum is returned apart (secondary) when the light model asks for a separate specular
     colour, else it is folded into primary.
     """
@@ -80,13 +82,13 @@ def shade_point(px, py, pz, nx, ny, nz, mats, m, lights, model):
             lz *= inv_d
             den = lights[i, 19] + lights[i, 20] * d + lights[i, 21] * d2
             factor = F1 / den if den > F0 else F0
-            if lights[i, 18] != 0.0:
-                cos_a = -(lx * lights[i, 13] + ly * lights[i, 14] + lz * lights[i, 15])
-                if cos_a < lights[i, 17]:
-                    factor = F0
-                elif lights[i, 16] != 0.0:
-                    factor *= max(cos_a, F0) ** lights[i, 16]
-        # directional lights are stored as unit vectors
+        # (directional lights are stored as unit vectors, without attenuation)
+        if lights[i, 18] != 0.0:  # the spot cone, for directional lights too (as Mesa)
+            cos_a = -(lx * lights[i, 13] + ly * lights[i, 14] + lz * lights[i, 15])
+            if cos_a < lights[i, 17]:
+                factor = F0
+            elif lights[i, 16] != 0.0:
+                factor *= max(cos_a, F0) ** lights[i, 16]
         if factor == 0.0:
             continue
         ndl = nx * lx + ny * ly + nz * lz
@@ -131,7 +133,7 @@ def shade_point(px, py, pz, nx, ny, nz, mats, m, lights, model):
 def light_points(points, normals, mat_index, flip, mats, lights, model, out):
     """Light many points: out[i] = shade_point(points[i], ±normals[i]) as 6 floats.
 
-    points : (N, 3) float32 view space; normals : (N, 3) float32 (normalised here)
+    points : (N, 3) float32 view space; normals : (N, 3) float32 (normalised if model[8])
     mat_index : (N,) int32 rows of `mats`; flip : negate the normal (back faces)
     out : (N, 6) float32 primary rgb, secondary rgb; clamped to [0, 1] in GL mode (model[7]).
     """
@@ -139,9 +141,10 @@ def light_points(points, normals, mat_index, flip, mats, lights, model, out):
     clamp = model[7] != 0.0
     for i in prange(points.shape[0]):
         nx, ny, nz = normals[i, 0], normals[i, 1], normals[i, 2]
-        nl = math.sqrt(nx * nx + ny * ny + nz * nz)
-        if nl > 0.0:
-            nl = sign / nl
+        nl = sign
+        if model[8] != 0.0:
+            nl = math.sqrt(nx * nx + ny * ny + nz * nz)
+            nl = sign / nl if nl > 0.0 else sign
         nx, ny, nz = nx * nl, ny * nl, nz * nl
         c = shade_point(points[i, 0], points[i, 1], points[i, 2], nx, ny, nz,
                         mats, mat_index[i], lights, model)

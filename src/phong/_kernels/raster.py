@@ -58,9 +58,11 @@ def bin_triangles(face, bbox, tiles_x, tiles_y, n_chunks):
 
 @kernel(inline=True)
 def _is_top_left(dx, dy):
-    # counter-clockwise in y-up window space: a left edge runs downwards, a top edge is
-    # horizontal and runs towards -x; pixels exactly on such edges belong to the triangle
-    return dy < 0 or (dy == 0 and dx < 0)
+    # The top-left rule of image space (rows top first), which is GL's window space (y up)
+    # with left and bottom edges included, as Mesa's llvmpipe draws: for a counter-clockwise
+    # triangle in y-up window space a left edge runs downwards, a bottom edge is horizontal
+    # and runs towards +x; samples exactly on such edges belong to the triangle
+    return dy < 0 or (dy == 0 and dx > 0)
 
 
 DEPTH_LESS = 1  # depth functions numbered as GL's, from GL_NEVER (0x200) = 0
@@ -96,7 +98,8 @@ def rasterize_tile(setup, items, lo, hi, x0, y0, x1, y1, depth, tri, bw, depth_f
     zquant : 2^24 - 1 to quantise fragment depth as a 24-bit depth buffer does, 0 for none
     tri : (TILE, TILE) int32 set-up triangle per sample, -1 where empty
     bw : (TILE, TILE, 2) float32 screen-space barycentrics of vertices 1 and 2
-    Edge functions are exact int64 on snapped coordinates, with the top-left fill rule, so
+    Edge functions are exact int64 on snapped coordinates, with the top-left fill rule (in
+    image space; see `_is_top_left`), so
     a sample on an edge shared by two triangles is drawn exactly once.
     """
     xy, z, _invw, _bary, _face, _back, bbox = setup

@@ -1,0 +1,287 @@
+"""An offscreen OpenGL 1.x context: its state, its framebuffer, and the way to draw.
+
+Geometry is lit per vertex when it is submitted (GL's fixed-function lighting is per
+vertex), transformed to clip space, and queued; the queue goes to the compiled rasterizer
+as one batch when something that affects rasterization changes (culling, the depth test,
+the viewport), when the framebuffer is cleared, or when pixels are read.
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+from phong._kernels.framebuffer import draw_tiles
+from phong._kernels.lighting import MODEL_SIZE, light_points
+from phong._kernels.raster import TILE, bin_triangles
+from phong.errors import PhongError
+from phong.gl import constants as C
+from phong.gl.primitives import triangulate
+from phong.gl.state import (
+    MAX_LIGHTS,
+    MAX_MODELVIEW_STACK_DEPTH,
+    MAX_PROJECTION_STACK_DEPTH,
+    MAX_TEXTURE_STACK_DEPTH,
+    ClientArray,
+    LightModelState,
+    LightState,
+    MaterialState,
+)
+from phong.image import Image
+
+_current: Context | None = None
+
+
+class GLError(PhongError):
+    """Raised in strict mode at the call that set a GL error flag."""
+
+    def __init__(self, code: int, call: str, why: str):
+        self.code, self.call = code, call
+        super().__init__(f"{call}: {C.name_of(code)}: {why}")
+
+
+def current() -> Context:
+    if _current is None:
+        raise PhongError("no current phong.gl context; create one first: gl.Context(w, h)")
+    return _current
+
+
+class Context:
+    """An offscreen RGBA8 colour buffer and 24-bit depth buffer with GL 1.x state.
+
+    Parameters
+    ----------
+    width, height : framebuffer size in pixels
+    strict : raise `GLError` at the call that sets a GL error, instead of only recording
+        it for glGetError (for students who want the line)
+    """
+
+    def __init__(self, width: int, height: int, strict: bool = False):
+        if not (isinstance(width, int) and isinstance(height, int) and width > 0
+                and height > 0):
+            raise PhongError(f"context size {width}x{height}; expected whole numbers >= 1")
+        self.width, self.height, self.strict = width, height, strict
+        self.color = np.zeros((height, width, 4), dtype=np.uint8)  # bottom row first
+        self.depth = np.ones((height, width), dtype=np.float32)
+        self.error_flag = 0
+        self.enabled: set[int] = {int(C.GL_DITHER), int(C.GL_MULTISAMPLE)}
+        self.lights = [LightState.default(i) for i in range(MAX_LIGHTS)]
+        self.material = [MaterialState(), MaterialState()]  # front, back
+        self.light_model = LightModelState()
+        self.color_material_face = int(C.GL_FRONT_AND_BACK)
+        self.color_material_mode = int(C.GL_AMBIENT_AND_DIFFUSE)
+        self.shade_model = int(C.GL_SMOOTH)
+        self.cull_face_mode = int(C.GL_BACK)
+        self.front_face = int(C.GL_CCW)
+        self.depth_func = int(C.GL_LESS)
+        self.depth_mask = True
+        self.clear_color = np.zeros(4)
+        self.clear_depth = 1.0
+        self.viewport = (0, 0, width, height)
+        self.matrix_mode = int(C.GL_MODELVIEW)
+        self.stacks = {int(C.GL_MODELVIEW): [np.eye(4)], int(C.GL_PROJECTION): [np.eye(4)],
+                       int(C.GL_TEXTURE): [np.eye(4)]}
+        self.stack_limits = {int(C.GL_MODELVIEW): MAX_MODELVIEW_STACK_DEPTH,
+                             int(C.GL_PROJECTION): MAX_PROJECTION_STACK_DEPTH,
+                             int(C.GL_TEXTURE): MAX_TEXTURE_STACK_DEPTH}
+        self.current_color = np.array([1.0, 1.0, 1.0, 1.0])
+        self.current_normal = np.array([0.0, 0.0, 1.0])
+        self.begin_mode: int | None = None
+        self.begin_data: tuple[list, list, list] | None = None
+        self.arrays = {int(C.GL_VERTEX_ARRAY): ClientArray(size=4),
+                       int(C.GL_NORMAL_ARRAY): ClientArray(size=3),
+                       int(C.GL_COLOR_ARRAY): ClientArray(size=4)}
+        self.lists: dict[int, list] = {}
+        self.compiling: tuple[int, int] | None = None  # (list, mode)
+        self.list_depth = 0
+        self._batch: list = []
+        self._batch_key = None
+        self.make_current()
+
+    # ------------------------------------------------------------------ basics
+    def make_current(self) -> Context:
+        global _current
+        _current = self
+        return self
+
+    def error(self, code: int, call: str, why: str) -> None:
+        """Record a GL error (the first one sticks until glGetError), or raise if strict."""
+        if self.strict:
+            raise GLError(code, call, why)
+        if self.error_flag == 0:
+            self.error_flag = int(code)
+
+    @property
+    def matrix(self) -> np.ndarray:
+        return self.stacks[self.matrix_mode][-1]
+
+    @matrix.setter
+    def matrix(self, m: np.ndarray) -> None:
+        self.stacks[self.matrix_mode][-1] = m
+
+    @property
+    def modelview(self) -> np.ndarray:
+        return self.stacks[int(C.GL_MODELVIEW)][-1]
+
+    @property
+    def projection(self) -> np.ndarray:
+        return self.stacks[int(C.GL_PROJECTION)][-1]
+
+    def is_enabled(self, cap: int) -> bool:
+        return int(cap) in self.enabled
+
+    # ------------------------------------------------------------------ geometry
+    def submit(self, mode: int, positions: np.ndarray, normals: np.ndarray,
+               colors: np.ndarray, indices: np.ndarray | None = None,
+               indexed: bool = False) -> None:
+        """Light, transform and queue one primitive of `mode`.
+
+        positions : (n, 4) object coordinates; normals : (n, 3); colors : (n, 4) current
+        colours (glColor) at each vertex; indices : the vertex order (glDrawElements), or
+        None for 0 .. n-1; indexed : drawn through an index list (glDrawElements, display
+        lists), which changes how llvmpipe splits quads.
+        """
+        split_13 = indexed or indices is not None or self.shade_model == int(C.GL_FLAT)
+        if indices is None:
+            faces, provoking = triangulate(mode, positions.shape[0], split_13)
+        else:
+            faces, provoking = triangulate(mode, indices.shape[0], split_13)
+            faces, provoking = indices[faces].astype(np.int32), indices[provoking].astype(np.int32)
+        if faces.shape[0] == 0:
+            return
+        mv = self.modelview
+        eye = positions @ mv.T
+        clip = eye @ self.projection.T
+        lit = self._vertex_colors(eye, normals, colors)
+        if self.shade_model != int(C.GL_FLAT):
+            provoking = np.full(faces.shape[0], -1, dtype=np.int32)
+        key = (self.is_enabled(C.GL_CULL_FACE) and self.cull_face_mode,
+               self.front_face, self.is_enabled(C.GL_DEPTH_TEST), self.depth_func,
+               self.depth_mask, self.viewport,
+               self.is_enabled(C.GL_LIGHTING) and self.light_model.two_side)
+        if key != self._batch_key:
+            self.flush()
+            self._batch_key = key
+        self._batch.append((clip, lit, faces, provoking))
+
+    def _vertex_colors(self, eye: np.ndarray, normals: np.ndarray,
+                       colors: np.ndarray) -> np.ndarray:
+        """(n, 2, 8) float32 front/back: primary RGBA, secondary RGB, clamped per vertex."""
+        n = eye.shape[0]
+        out = np.zeros((n, 2, 8), dtype=np.float32)
+        if not self.is_enabled(C.GL_LIGHTING):
+            c = np.clip(colors, 0.0, 1.0).astype(np.float32)
+            out[:, 0, :4] = c
+            out[:, 1, :4] = c
+            return out
+        w = np.where(eye[:, 3:4] != 0.0, eye[:, 3:4], 1.0)
+        p = np.ascontiguousarray(eye[:, :3] / w, dtype=np.float32)
+        nrm = normals @ np.linalg.inv(self.modelview[:3, :3])  # n·M^-1: the inverse transpose
+        if self.is_enabled(C.GL_RESCALE_NORMAL) and not self.is_enabled(C.GL_NORMALIZE):
+            inv = np.linalg.inv(self.modelview[:3, :3])
+            nrm = nrm / np.linalg.norm(inv[2, :])  # GL 2.1 §2.11.3: f = 1/|row 3 of M^-1|
+        nrm = np.ascontiguousarray(nrm, dtype=np.float32)
+        lights = np.array([li.pack() for li in self.lights if li.enabled],
+                          dtype=np.float32).reshape(-1, 22)
+        lm = self.light_model
+        model = np.zeros(MODEL_SIZE, dtype=np.float32)
+        model[0:3] = lm.ambient[:3]
+        model[3], model[4], model[5] = lm.local_viewer, lm.two_side, lm.separate_specular
+        model[6], model[7] = 0.0, 1.0  # Blinn-Phong, GL's clamping
+        model[8] = 1.0 if self.is_enabled(C.GL_NORMALIZE) else 0.0
+        tracking = self.is_enabled(C.GL_COLOR_MATERIAL)
+        for side in (0, 1) if lm.two_side else (0,):
+            mats, alpha = self._material_rows(side, colors if tracking else None, n)
+            index = (np.arange(n, dtype=np.int32) if mats.shape[0] > 1
+                     else np.zeros(n, dtype=np.int32))
+            res = np.empty((n, 6), dtype=np.float32)
+            light_points(p, nrm, index, side == 1, mats, lights, model, res)
+            out[:, side, 0:3] = res[:, 0:3]
+            out[:, side, 3] = np.clip(alpha, 0.0, 1.0)
+            out[:, side, 4:7] = res[:, 3:6]
+        if not lm.two_side:
+            out[:, 1] = out[:, 0]
+        return out
+
+    def _material_rows(self, side: int, colors: np.ndarray | None, n: int):
+        """Material rows for light_points: one row, or one per vertex under glColorMaterial."""
+        mat = self.material[side]
+        face = self.color_material_face
+        tracks = colors is not None and (
+            face == int(C.GL_FRONT_AND_BACK) or face == (int(C.GL_FRONT), int(C.GL_BACK))[side])
+        if not tracks:
+            return mat.pack()[None, :], np.full(n, mat.diffuse[3])
+        rows = np.repeat(mat.pack()[None, :], n, axis=0)
+        c = colors.astype(np.float32)
+        mode = self.color_material_mode
+        slots = {int(C.GL_AMBIENT): (0,), int(C.GL_DIFFUSE): (3,),
+                 int(C.GL_AMBIENT_AND_DIFFUSE): (0, 3), int(C.GL_SPECULAR): (6,),
+                 int(C.GL_EMISSION): (9,)}[mode]
+        for k in slots:
+            rows[:, k:k + 3] = c[:, :3]
+        alpha = c[:, 3] if mode in (int(C.GL_DIFFUSE), int(C.GL_AMBIENT_AND_DIFFUSE)) \
+            else np.full(n, mat.diffuse[3])
+        return rows, alpha
+
+    def track_color(self, color: np.ndarray) -> None:
+        """glColor under GL_COLOR_MATERIAL also sets the tracked material (GL 2.1 §2.14.3)."""
+        if not self.is_enabled(C.GL_COLOR_MATERIAL):
+            return
+        sides = {int(C.GL_FRONT): (0,), int(C.GL_BACK): (1,),
+                 int(C.GL_FRONT_AND_BACK): (0, 1)}[self.color_material_face]
+        fields = {int(C.GL_AMBIENT): ("ambient",), int(C.GL_DIFFUSE): ("diffuse",),
+                  int(C.GL_AMBIENT_AND_DIFFUSE): ("ambient", "diffuse"),
+                  int(C.GL_SPECULAR): ("specular",),
+                  int(C.GL_EMISSION): ("emission",)}[self.color_material_mode]
+        for s in sides:
+            for f in fields:
+                setattr(self.material[s], f, np.array(color, dtype=np.float64))
+
+    # ------------------------------------------------------------------ raster
+    def flush(self) -> None:
+        """Rasterize the queued triangles into the framebuffer (GL's glFlush/glFinish)."""
+        if not self._batch:
+            return
+        from phong.pipeline import clip_stage
+
+        parts, self._batch = self._batch, []
+        cull_mode, front_face, depth_test, depth_func, depth_mask, viewport, two_side = \
+            self._batch_key
+        offsets = np.cumsum([0] + [p[0].shape[0] for p in parts])
+        clip = np.ascontiguousarray(np.concatenate([p[0] for p in parts]), dtype=np.float64)
+        colors = np.ascontiguousarray(np.concatenate([p[1] for p in parts]))
+        faces = np.ascontiguousarray(np.concatenate(
+            [p[2] + o for p, o in zip(parts, offsets[:-1], strict=True)]), dtype=np.int32)
+        provoking = np.ascontiguousarray(np.concatenate(
+            [np.where(p[3] >= 0, p[3] + o, -1) for p, o in zip(parts, offsets[:-1],
+                                                                 strict=True)]), dtype=np.int32)
+        cull = 0
+        if cull_mode:
+            cull = {int(C.GL_BACK): 1, int(C.GL_FRONT): 2, int(C.GL_FRONT_AND_BACK): 3}[cull_mode]
+        setup = clip_stage(clip, faces, self.width, self.height, cull,
+                           front_ccw=front_face == int(C.GL_CCW), viewport=viewport)
+        tiles_x = (self.width + TILE - 1) // TILE
+        tiles_y = (self.height + TILE - 1) // TILE
+        start, items = bin_triangles(setup[4], setup[6], tiles_x, tiles_y,
+                                     max(1, numba.get_num_threads() * 4))
+        func = (depth_func - int(C.GL_NEVER)) if depth_test else 7
+        state = np.array([func, 1 if (depth_test and depth_mask) else 0, int(two_side), 0],
+                         dtype=np.int64)
+        draw_tiles(setup, start, items, faces, colors, provoking, state, tiles_x,
+                   tiles_x * tiles_y, self.color, self.depth)
+
+    def clear(self, mask: int) -> None:
+        self.flush()
+        if mask & int(C.GL_COLOR_BUFFER_BIT):
+            c = np.clip(self.clear_color, 0.0, 1.0)
+            self.color[:] = np.rint(np.float32(c) * np.float32(255.0)).astype(np.uint8)
+        if mask & int(C.GL_DEPTH_BUFFER_BIT):
+            q = float(2**24 - 1)
+            # Mesa truncates the clear depth to 24 bits (fragments round to nearest)
+            self.depth[:] = np.float32(np.floor(min(max(self.clear_depth, 0.0), 1.0) * q) / q)
+
+    def image(self) -> Image:
+        """The colour buffer as a phong `Image` (top row first; depth in [0, 1])."""
+        self.flush()
+        rgb = self.color[::-1, :, :3].astype(np.float32) / 255.0
+        return Image(rgb=np.ascontiguousarray(rgb), depth=np.ascontiguousarray(self.depth[::-1]))

@@ -1,0 +1,369 @@
+"""Geometry: immediate mode, client arrays, display lists, and reading pixels back.
+
+Immediate-mode vertices collect in Python lists and go to the renderer at glEnd as one
+primitive; glDrawArrays / glDrawElements hand whole arrays over; a display list keeps each
+glBegin/glEnd block as arrays, so replaying it costs one submission per block.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+
+from phong.errors import PhongWarning
+from phong.gl import constants as C
+from phong.gl.api import MAX_LIST_NESTING, _bad_enum, command
+from phong.gl.primitives import OTHER_MODES, TRIANGLE_MODES
+
+ALL_MODES = {int(m) for m in TRIANGLE_MODES + OTHER_MODES}
+TYPES = {int(C.GL_BYTE): np.int8, int(C.GL_UNSIGNED_BYTE): np.uint8, int(C.GL_SHORT): np.int16,
+         int(C.GL_UNSIGNED_SHORT): np.uint16, int(C.GL_INT): np.int32,
+         int(C.GL_UNSIGNED_INT): np.uint32, int(C.GL_FLOAT): np.float32,
+         int(C.GL_DOUBLE): np.float64}
+INDEX_TYPES = (int(C.GL_UNSIGNED_BYTE), int(C.GL_UNSIGNED_SHORT), int(C.GL_UNSIGNED_INT))
+
+
+def _draw(ctx, mode: int, positions, normals, colors, indices=None, call="glEnd",
+          indexed=False) -> None:
+    """Submit a primitive; points and lines are accepted and not drawn (with a warning)."""
+    if mode in {int(m) for m in OTHER_MODES}:
+        warnings.warn(f"{call}: {C.name_of(mode)} is not rasterized by phong.gl (triangles, "
+                      "quads and polygons are)", PhongWarning, stacklevel=4)
+        return
+    ctx.submit(mode, positions, normals, colors, indices, indexed)
+
+
+# --------------------------------------------------------------------------- immediate mode
+@command(listable=False)
+def glBegin(ctx, mode):
+    if ctx.begin_mode is not None:
+        return ctx.error(C.GL_INVALID_OPERATION, "glBegin", "already between glBegin and glEnd")
+    if int(mode) not in ALL_MODES:
+        return _bad_enum(ctx, "glBegin", "mode", mode)
+    ctx.begin_mode = int(mode)
+    ctx.begin_data = ([], [], [])
+
+
+@command(listable=False, in_begin=True)
+def glEnd(ctx):
+    if ctx.begin_mode is None:
+        return ctx.error(C.GL_INVALID_OPERATION, "glEnd", "no glBegin before it")
+    mode, (p, n, c) = ctx.begin_mode, ctx.begin_data
+    ctx.begin_mode, ctx.begin_data = None, None
+    if not p:
+        return
+    block = (mode, np.array(p, dtype=np.float64), np.array(n, dtype=np.float64),
+             np.array(c, dtype=np.float64))
+    if ctx.compiling is not None:
+        ctx.lists[ctx.compiling[0]].append((_replay_block, (block,)))
+        if ctx.compiling[1] == int(C.GL_COMPILE):
+            return
+    _draw(ctx, *block)
+
+
+def _replay_block(ctx, block) -> None:
+    _draw(ctx, *block, indexed=True)  # Mesa compiles lists to indexed draws
+
+
+def _vertex(ctx, x, y, z=0.0, w=1.0) -> None:
+    if ctx.begin_mode is None:
+        return  # GL: a vertex outside glBegin/glEnd is undefined; nothing is drawn
+    p, n, c = ctx.begin_data
+    p.append((float(x), float(y), float(z), float(w)))
+    n.append(ctx.current_normal)
+    c.append(ctx.current_color)
+
+
+def _vertex_command(name: str, size: int, vector: bool):
+    if vector:
+        def f(ctx, v):
+            _vertex(ctx, *np.asarray(v, dtype=np.float64).reshape(-1)[:size])
+    else:
+        def f(ctx, *v):
+            _vertex(ctx, *v[:size])
+    f.__name__ = name
+    return command(f, listable=False, in_begin=True)
+
+
+for _size in (2, 3, 4):
+    for _t in ("f", "d", "i", "s"):
+        globals()[f"glVertex{_size}{_t}"] = _vertex_command(f"glVertex{_size}{_t}", _size, False)
+        globals()[f"glVertex{_size}{_t}v"] = _vertex_command(f"glVertex{_size}{_t}v", _size, True)
+
+
+@command(in_begin=True)
+def glNormal3f(ctx, nx, ny, nz):
+    ctx.current_normal = np.array([nx, ny, nz], dtype=np.float64)
+
+
+glNormal3d = glNormal3f
+
+
+@command(in_begin=True)
+def glNormal3fv(ctx, v):
+    ctx.current_normal = np.asarray(v, dtype=np.float64).reshape(-1)[:3].copy()
+
+
+glNormal3dv = glNormal3fv
+
+
+def _set_color(ctx, rgba) -> None:
+    ctx.current_color = np.array(rgba, dtype=np.float64)
+    ctx.track_color(ctx.current_color)
+
+
+def _color_command(name: str, size: int, scale: float, vector: bool):
+    if vector:
+        def f(ctx, v):
+            c = np.asarray(v, dtype=np.float64).reshape(-1)[:size] * scale
+            _set_color(ctx, (*c, 1.0) if size == 3 else c)
+    else:
+        def f(ctx, *v):
+            c = np.asarray(v[:size], dtype=np.float64) * scale
+            _set_color(ctx, (*c, 1.0) if size == 3 else c)
+    f.__name__ = name
+    return command(f, in_begin=True)
+
+
+for _size in (3, 4):
+    for _t, _scale in (("f", 1.0), ("d", 1.0), ("ub", 1 / 255.0), ("us", 1 / 65535.0)):
+        globals()[f"glColor{_size}{_t}"] = _color_command(f"glColor{_size}{_t}", _size, _scale,
+                                                          False)
+        globals()[f"glColor{_size}{_t}v"] = _color_command(f"glColor{_size}{_t}v", _size,
+                                                           _scale, True)
+
+
+# --------------------------------------------------------------------------- client arrays
+ARRAYS = (int(C.GL_VERTEX_ARRAY), int(C.GL_NORMAL_ARRAY), int(C.GL_COLOR_ARRAY))
+
+
+@command(listable=False)
+def glEnableClientState(ctx, array):
+    if int(array) not in ARRAYS:
+        return _bad_enum(ctx, "glEnableClientState", "array", array)
+    ctx.arrays[int(array)].enabled = True
+
+
+@command(listable=False)
+def glDisableClientState(ctx, array):
+    if int(array) not in ARRAYS:
+        return _bad_enum(ctx, "glDisableClientState", "array", array)
+    ctx.arrays[int(array)].enabled = False
+
+
+def _pointer(ctx, which, size, type_, stride, pointer, call, sizes) -> None:
+    if int(type_) not in TYPES:
+        return _bad_enum(ctx, call, "type", type_)
+    if size not in sizes or stride < 0:
+        return ctx.error(C.GL_INVALID_VALUE, call, f"size {size} or stride {stride}")
+    a = ctx.arrays[int(which)]
+    a.size, a.type, a.stride, a.data = int(size), int(type_), int(stride), pointer
+
+
+@command(listable=False)
+def glVertexPointer(ctx, size, type, stride, pointer):
+    _pointer(ctx, C.GL_VERTEX_ARRAY, size, type, stride, pointer, "glVertexPointer", (2, 3, 4))
+
+
+@command(listable=False)
+def glNormalPointer(ctx, type, stride, pointer):
+    _pointer(ctx, C.GL_NORMAL_ARRAY, 3, type, stride, pointer, "glNormalPointer", (3,))
+
+
+@command(listable=False)
+def glColorPointer(ctx, size, type, stride, pointer):
+    _pointer(ctx, C.GL_COLOR_ARRAY, size, type, stride, pointer, "glColorPointer", (3, 4))
+
+
+def _resolve(a, count: int) -> np.ndarray:
+    """The bound array as (count, size) float64, read through its type and stride now
+    (GL reads client memory at draw time, so later edits to the array are seen)."""
+    dtype = np.dtype(TYPES[a.type])
+    raw = np.asarray(a.data)
+    if raw.dtype != dtype:
+        raw = raw.astype(dtype)
+    if a.stride in (0, a.size * dtype.itemsize):
+        out = np.ascontiguousarray(raw).reshape(-1)[:count * a.size].reshape(-1, a.size)
+    else:
+        buf = np.ascontiguousarray(raw).view(np.uint8).reshape(-1)
+        out = np.lib.stride_tricks.as_strided(buf[:].view(dtype), shape=(count, a.size),
+                                              strides=(a.stride, dtype.itemsize))
+    return out.astype(np.float64)
+
+
+def _gather(ctx, count: int):
+    """positions (count, 4), normals (count, 3), colours (count, 4) from the enabled arrays."""
+    va = ctx.arrays[int(C.GL_VERTEX_ARRAY)]
+    p = _resolve(va, count)
+    if p.shape[0] < count:
+        raise IndexError
+    if va.size < 4:
+        full = np.zeros((count, 4))
+        full[:, 3] = 1.0
+        full[:, :va.size] = p
+        p = full
+    na = ctx.arrays[int(C.GL_NORMAL_ARRAY)]
+    n = _resolve(na, count) if na.enabled else np.tile(ctx.current_normal, (count, 1))
+    ca = ctx.arrays[int(C.GL_COLOR_ARRAY)]
+    if ca.enabled:
+        c = _resolve(ca, count)
+        kind = np.dtype(TYPES[ca.type])
+        if kind.kind in "iu":  # normalised integers
+            c = c / float(np.iinfo(kind).max)
+        if ca.size == 3:
+            c = np.hstack([c, np.ones((count, 1))])
+    else:
+        c = np.tile(ctx.current_color, (count, 1))
+    return p, n, c
+
+
+def _draw_arrays(ctx, mode, count: int, indices, call: str):
+    if int(mode) not in ALL_MODES:
+        return _bad_enum(ctx, call, "mode", mode)
+    if count < 0:
+        return ctx.error(C.GL_INVALID_VALUE, call, f"count {count} < 0")
+    if not ctx.arrays[int(C.GL_VERTEX_ARRAY)].enabled or count == 0:
+        return
+    n_vertices = count if indices is None else int(indices.max()) + 1
+    try:
+        p, n, c = _gather(ctx, n_vertices)
+    except (IndexError, ValueError):
+        return ctx.error(C.GL_INVALID_OPERATION, call,
+                         f"the vertex array holds fewer than {n_vertices} vertices")
+    block = (int(mode), p, n, c, indices)
+    if ctx.compiling is not None:  # arrays are dereferenced when the list is compiled
+        ctx.lists[ctx.compiling[0]].append((_replay_arrays, (block, call)))
+        if ctx.compiling[1] == int(C.GL_COMPILE):
+            return
+    _draw(ctx, *block, call=call)
+
+
+def _replay_arrays(ctx, block, call) -> None:
+    _draw(ctx, *block, call=call, indexed=True)
+
+
+@command(listable=False)
+def glDrawArrays(ctx, mode, first, count):
+    if first < 0:
+        return ctx.error(C.GL_INVALID_VALUE, "glDrawArrays", f"first {first} < 0")
+    if first == 0:
+        return _draw_arrays(ctx, mode, int(count), None, "glDrawArrays")
+    _draw_arrays(ctx, mode, int(count), np.arange(first, first + count, dtype=np.int64),
+                 "glDrawArrays")
+
+
+@command(listable=False)
+def glDrawElements(ctx, mode, count, type, indices):
+    if int(type) not in INDEX_TYPES:
+        return _bad_enum(ctx, "glDrawElements", "type", type)
+    idx = np.asarray(indices).reshape(-1)[:int(count)].astype(np.int64)
+    if idx.size < count:
+        return ctx.error(C.GL_INVALID_OPERATION, "glDrawElements",
+                         f"{idx.size} indices given, count is {count}")
+    if idx.size == 0:
+        return
+    _draw_arrays(ctx, mode, int(count), idx, "glDrawElements")
+
+
+# --------------------------------------------------------------------------- display lists
+@command(listable=False)
+def glGenLists(ctx, range):
+    if range < 0:
+        ctx.error(C.GL_INVALID_VALUE, "glGenLists", f"range {range} < 0")
+        return 0
+    if range == 0:
+        return 0
+    first = 1
+    while any(first + k in ctx.lists for k in np.arange(range)):
+        first += 1
+    for k in np.arange(range):
+        ctx.lists[int(first + k)] = []
+    return first
+
+
+@command(listable=False)
+def glNewList(ctx, list, mode):
+    if list == 0:
+        return ctx.error(C.GL_INVALID_VALUE, "glNewList", "list 0")
+    if int(mode) not in (int(C.GL_COMPILE), int(C.GL_COMPILE_AND_EXECUTE)):
+        return _bad_enum(ctx, "glNewList", "mode", mode)
+    if ctx.compiling is not None:
+        return ctx.error(C.GL_INVALID_OPERATION, "glNewList", "already compiling a list")
+    ctx.compiling = (int(list), int(mode))
+    ctx.lists[int(list)] = []
+
+
+@command(listable=False)
+def glEndList(ctx):
+    if ctx.compiling is None:
+        return ctx.error(C.GL_INVALID_OPERATION, "glEndList", "no glNewList before it")
+    ctx.compiling = None
+
+
+def _call_list(ctx, list) -> None:
+    commands = ctx.lists.get(int(list))
+    if not commands or ctx.list_depth >= MAX_LIST_NESTING:
+        return
+    ctx.list_depth += 1
+    try:
+        for f, args in commands:
+            f(ctx, *args)
+    finally:
+        ctx.list_depth -= 1
+
+
+@command(in_begin=True)
+def glCallList(ctx, list):
+    _call_list(ctx, list)
+
+
+@command(in_begin=True)
+def glCallLists(ctx, n, type, lists):
+    for k in np.asarray(lists).reshape(-1)[:int(n)]:
+        _call_list(ctx, int(k))
+
+
+@command(listable=False)
+def glDeleteLists(ctx, list, range):
+    if range < 0:
+        return ctx.error(C.GL_INVALID_VALUE, "glDeleteLists", f"range {range} < 0")
+    for k in np.arange(range):
+        ctx.lists.pop(int(list + k), None)
+
+
+@command(listable=False)
+def glIsList(ctx, list):
+    return C.GL_TRUE if int(list) in ctx.lists else C.GL_FALSE
+
+
+# --------------------------------------------------------------------------- pixels
+@command(listable=False)
+def glReadPixels(ctx, x, y, width, height, format, type, array=None):
+    """The framebuffer rectangle, bottom row first, as PyOpenGL returns it."""
+    format, type = int(format), int(type)
+    if width < 0 or height < 0:
+        return ctx.error(C.GL_INVALID_VALUE, "glReadPixels", f"negative size {width}x{height}")
+    channels = {int(C.GL_RGB): [0, 1, 2], int(C.GL_RGBA): [0, 1, 2, 3], int(C.GL_RED): [0],
+                int(C.GL_GREEN): [1], int(C.GL_BLUE): [2], int(C.GL_ALPHA): [3],
+                int(C.GL_BGR): [2, 1, 0], int(C.GL_BGRA): [2, 1, 0, 3]}
+    if format != int(C.GL_DEPTH_COMPONENT) and format not in channels:
+        return _bad_enum(ctx, "glReadPixels", "format", format)
+    if type not in (int(C.GL_UNSIGNED_BYTE), int(C.GL_FLOAT)):
+        return _bad_enum(ctx, "glReadPixels", "type", type)
+    ctx.flush()
+    x0, y0 = max(int(x), 0), max(int(y), 0)
+    x1, y1 = min(int(x) + int(width), ctx.width), min(int(y) + int(height), ctx.height)
+    if format == int(C.GL_DEPTH_COMPONENT):
+        out = np.zeros((height, width), dtype=np.float32)
+        out[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.depth[y0:y1, x0:x1]
+        if type == int(C.GL_UNSIGNED_BYTE):
+            out = np.floor(out * 255.0 + 0.5).astype(np.uint8)
+    else:
+        out = np.zeros((height, width, len(channels[format])), dtype=np.uint8)
+        out[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.color[y0:y1, x0:x1][..., channels[format]]
+        if type == int(C.GL_FLOAT):
+            out = out.astype(np.float32) / 255.0
+        if out.shape[2] == 1:
+            out = out[..., 0]
+    return out

@@ -1,0 +1,173 @@
+"""Matrix stacks and transforms: glMatrixMode ... glFrustum, and GLU's view helpers.
+
+Matrices are kept as 4x4 float64 "math" matrices (column vectors); GL's column-major
+arrays are transposed on the way in and out. Formulas: OpenGL 2.1 spec §2.11.2, GLU 1.3.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from phong.gl import constants as C
+from phong.gl.api import _bad_enum, _floats, _matrix, command
+
+MODES = (int(C.GL_MODELVIEW), int(C.GL_PROJECTION), int(C.GL_TEXTURE))
+
+
+@command
+def glMatrixMode(ctx, mode):
+    if int(mode) not in MODES:
+        return _bad_enum(ctx, "glMatrixMode", "mode", mode)
+    ctx.matrix_mode = int(mode)
+
+
+@command
+def glLoadIdentity(ctx):
+    ctx.matrix = np.eye(4)
+
+
+@command
+def glLoadMatrixf(ctx, m):
+    ctx.matrix = _matrix(m)
+
+
+glLoadMatrixd = glLoadMatrixf
+
+
+@command
+def glMultMatrixf(ctx, m):
+    ctx.matrix = ctx.matrix @ _matrix(m)
+
+
+glMultMatrixd = glMultMatrixf
+
+
+def translation(x: float, y: float, z: float) -> np.ndarray:
+    m = np.eye(4)
+    m[:3, 3] = (x, y, z)
+    return m
+
+
+def rotation(angle: float, x: float, y: float, z: float) -> np.ndarray:
+    """glRotate: angle degrees about (x, y, z), counter-clockwise looking down the axis."""
+    v = np.array([x, y, z], dtype=np.float64)
+    n = np.linalg.norm(v)
+    m = np.eye(4)
+    if n == 0.0:
+        return m
+    x, y, z = v / n
+    c, s = math.cos(math.radians(angle)), math.sin(math.radians(angle))
+    m[:3, :3] = [[x * x * (1 - c) + c, x * y * (1 - c) - z * s, x * z * (1 - c) + y * s],
+                 [y * x * (1 - c) + z * s, y * y * (1 - c) + c, y * z * (1 - c) - x * s],
+                 [x * z * (1 - c) - y * s, y * z * (1 - c) + x * s, z * z * (1 - c) + c]]
+    return m
+
+
+@command
+def glTranslatef(ctx, x, y, z):
+    ctx.matrix = ctx.matrix @ translation(float(x), float(y), float(z))
+
+
+glTranslated = glTranslatef
+
+
+@command
+def glRotatef(ctx, angle, x, y, z):
+    ctx.matrix = ctx.matrix @ rotation(float(angle), float(x), float(y), float(z))
+
+
+glRotated = glRotatef
+
+
+@command
+def glScalef(ctx, x, y, z):
+    ctx.matrix = ctx.matrix @ np.diag([float(x), float(y), float(z), 1.0])
+
+
+glScaled = glScalef
+
+
+@command
+def glPushMatrix(ctx):
+    stack = ctx.stacks[ctx.matrix_mode]
+    if len(stack) >= ctx.stack_limits[ctx.matrix_mode]:
+        return ctx.error(C.GL_STACK_OVERFLOW, "glPushMatrix",
+                         f"the {C.name_of(ctx.matrix_mode)} stack holds "
+                         f"{ctx.stack_limits[ctx.matrix_mode]} matrices")
+    stack.append(stack[-1].copy())
+
+
+@command
+def glPopMatrix(ctx):
+    stack = ctx.stacks[ctx.matrix_mode]
+    if len(stack) <= 1:
+        return ctx.error(C.GL_STACK_UNDERFLOW, "glPopMatrix",
+                         f"the {C.name_of(ctx.matrix_mode)} stack has only one matrix")
+    stack.pop()
+
+
+@command
+def glFrustum(ctx, left, right, bottom, top, near, far):
+    l, r, b, t, n, f = (float(v) for v in (left, right, bottom, top, near, far))
+    if n <= 0 or f <= 0 or l == r or b == t or n == f:
+        return ctx.error(C.GL_INVALID_VALUE, "glFrustum",
+                         "needs near, far > 0, left != right, bottom != top, near != far")
+    m = np.zeros((4, 4))
+    m[0, 0], m[0, 2] = 2 * n / (r - l), (r + l) / (r - l)
+    m[1, 1], m[1, 2] = 2 * n / (t - b), (t + b) / (t - b)
+    m[2, 2], m[2, 3] = -(f + n) / (f - n), -2 * f * n / (f - n)
+    m[3, 2] = -1.0
+    ctx.matrix = ctx.matrix @ m
+
+
+@command
+def glOrtho(ctx, left, right, bottom, top, near, far):
+    l, r, b, t, n, f = (float(v) for v in (left, right, bottom, top, near, far))
+    if l == r or b == t or n == f:
+        return ctx.error(C.GL_INVALID_VALUE, "glOrtho",
+                         "needs left != right, bottom != top, near != far")
+    m = np.eye(4)
+    m[0, 0], m[0, 3] = 2 / (r - l), -(r + l) / (r - l)
+    m[1, 1], m[1, 3] = 2 / (t - b), -(t + b) / (t - b)
+    m[2, 2], m[2, 3] = -2 / (f - n), -(f + n) / (f - n)
+    ctx.matrix = ctx.matrix @ m
+
+
+@command
+def gluPerspective(ctx, fovy, aspect, zNear, zFar):
+    """GLU 1.3 gluPerspective (does nothing for a degenerate frustum, as libGLU)."""
+    fovy, aspect, n, f = float(fovy), float(aspect), float(zNear), float(zFar)
+    radians = math.radians(fovy / 2)
+    s = math.sin(radians)
+    if f == n or s == 0 or aspect == 0:
+        return
+    cot = math.cos(radians) / s
+    m = np.zeros((4, 4))
+    m[0, 0], m[1, 1] = cot / aspect, cot
+    m[2, 2], m[2, 3] = -(f + n) / (f - n), -2 * n * f / (f - n)
+    m[3, 2] = -1.0
+    ctx.matrix = ctx.matrix @ m
+
+
+@command
+def gluOrtho2D(ctx, left, right, bottom, top):
+    glOrtho.gl_impl(ctx, left, right, bottom, top, -1.0, 1.0)
+
+
+@command
+def gluLookAt(ctx, eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ):
+    """GLU 1.3 gluLookAt: forward = centre - eye, side = forward x up, up' = side x forward."""
+    eye = _floats([eyeX, eyeY, eyeZ])
+    forward = _floats([centerX, centerY, centerZ]) - eye
+    up = _floats([upX, upY, upZ])
+    fn = np.linalg.norm(forward)
+    forward = forward / fn if fn > 0 else forward
+    side = np.cross(forward, up)
+    sn = np.linalg.norm(side)
+    side = side / sn if sn > 0 else side
+    up = np.cross(side, forward)
+    m = np.eye(4)
+    m[0, :3], m[1, :3], m[2, :3] = side, up, -forward
+    ctx.matrix = ctx.matrix @ m @ translation(-eye[0], -eye[1], -eye[2])
