@@ -17,6 +17,41 @@ _namespace = None
 _why = None
 
 
+def _unlock_freeglut() -> bool:
+    """Let freeglut's solids draw into an OSMesa context without glutInit (which wants an X
+    display): its state struct starts {Position {-1, -1, 0}, Size {300, 300, 1},
+    DisplayMode, Initialised}; recognise that layout, then mark it initialised (drawing
+    needs no window since freeglut 3.2). False where freeglut is absent or unrecognised."""
+    import ctypes
+    import ctypes.util
+
+    try:
+        from OpenGL.platform import PLATFORM
+
+        lib = PLATFORM.GLUT
+    except Exception:  # noqa: BLE001 - no GLUT library
+        name = ctypes.util.find_library("glut")
+        if not name:
+            return False
+        lib = ctypes.CDLL(name)
+    try:
+        state = (ctypes.c_int32 * 8).in_dll(lib, "fgState")
+    except (ValueError, AttributeError):
+        return False
+    raw = (ctypes.c_uint8 * 32).from_address(ctypes.addressof(state))
+    if raw[28] == 1:
+        return True
+    if not (list(state[:2]) == [-1, -1] and list(state[3:5]) == [300, 300] and raw[28] == 0):
+        return False
+    raw[28] = 1
+    return True
+
+
+def glut_available() -> bool:
+    ns, _ = mesa_namespace()
+    return ns is not None and hasattr(ns, "glutSolidTeapot")
+
+
 def mesa_namespace():
     """(namespace, None) or (None, the reason Mesa cannot be used)."""
     global _namespace, _why
@@ -33,14 +68,12 @@ def mesa_namespace():
             for k in dir(mod):
                 if k.startswith(("gl", "GL")):
                     setattr(ns, k, getattr(mod, k))
-        try:
+        if _unlock_freeglut():
             from OpenGL import GLUT
 
             for k in dir(GLUT):
-                if k.startswith("glut"):
+                if k.startswith("glutSolid"):
                     setattr(ns, k, getattr(GLUT, k))
-        except Exception:  # noqa: BLE001 - GLUT is optional
-            pass
         ns._osmesa = osmesa
         ns._GL = GL
         _namespace = ns
@@ -64,42 +97,51 @@ def run_mesa(program, width: int, height: int):
     try:
         program(ns)
         GL.glFinish()
-        rgb = np.asarray(GL.glReadPixels(0, 0, width, height, GL.GL_RGB, GL.GL_UNSIGNED_BYTE))
-        rgb = np.frombuffer(rgb.tobytes(), dtype=np.uint8).reshape(height, width, 3)
-        depth = np.asarray(GL.glReadPixels(0, 0, width, height, GL.GL_DEPTH_COMPONENT,
-                                           GL.GL_FLOAT), dtype=np.float32)
-        depth = np.frombuffer(depth.tobytes(), dtype=np.float32).reshape(height, width)
-        return rgb[::-1].copy(), depth[::-1].copy()
+        return read_back(GL, width, height)
     finally:
         osmesa.OSMesaDestroyContext(ctx)
+
+
+def read_back(g, width: int, height: int):
+    """(rgb (H, W, 3) uint8, depth (H, W) float32), top row first, through glReadPixels as
+    PyOpenGL returns it (the same code for Mesa and for phong.gl)."""
+    rgb = g.glReadPixels(0, 0, width, height, g.GL_RGB, g.GL_UNSIGNED_BYTE)
+    rgb = np.frombuffer(bytes(rgb), dtype=np.uint8).reshape(height, width, 3)
+    depth = g.glReadPixels(0, 0, width, height, g.GL_DEPTH_COMPONENT, g.GL_FLOAT)
+    depth = np.asarray(depth, dtype=np.float32).reshape(height, width)
+    return rgb[::-1].copy(), depth[::-1].copy()
 
 
 def run_phong(program, width: int, height: int):
     """(rgb, depth) top row first, from phong.gl."""
     from phong import gl
 
-    ctx = gl.Context(width, height)
+    gl.Context(width, height)
     program(gl)
-    rgb = gl.glReadPixels(0, 0, width, height, gl.GL_RGB, gl.GL_UNSIGNED_BYTE)
-    depth = gl.glReadPixels(0, 0, width, height, gl.GL_DEPTH_COMPONENT, gl.GL_FLOAT)
-    del ctx
-    return np.asarray(rgb)[::-1].copy(), np.asarray(depth)[::-1].copy()
+    gl.glFinish()
+    return read_back(gl, width, height)
 
 
-def edge_mask(depth_a: np.ndarray, depth_b: np.ndarray, jump: float = 1e-3) -> np.ndarray:
-    """Pixels within one pixel of a silhouette or depth edge in either image."""
+def edge_mask(depth_a: np.ndarray, depth_b: np.ndarray, crease: float = 1e-3) -> np.ndarray:
+    """Pixels within one pixel of a silhouette or depth edge in either image.
+
+    Window depth is affine in screen space across a triangle, so its second difference is
+    zero inside a plane: a silhouette (coverage changes) or a depth edge (the second
+    difference of depth exceeds `crease`) marks a pixel, then the mark grows by one pixel.
+    """
     edges = np.zeros(depth_a.shape, dtype=bool)
-    for d in (depth_a, depth_b):
-        lo = d.copy()
-        hi = d.copy()
-        for dy in (-1, 0, 1):
-            for dx in (-1, 0, 1):
-                s = np.roll(np.roll(d, dy, axis=0), dx, axis=1)
-                lo = np.minimum(lo, s)
-                hi = np.maximum(hi, s)
-        edges |= (hi - lo) > jump
+    for d in (depth_a.astype(np.float64), depth_b.astype(np.float64)):
         covered = d < 1.0
-        for dy in (-1, 0, 1):
-            for dx in (-1, 0, 1):
-                edges |= covered != np.roll(np.roll(covered, dy, axis=0), dx, axis=1)
-    return edges
+        p = np.pad(d, 1, mode="edge")
+        c = np.pad(covered, 1, mode="edge")
+        ddx = np.abs(p[1:-1, 2:] - 2 * p[1:-1, 1:-1] + p[1:-1, :-2])
+        ddy = np.abs(p[2:, 1:-1] - 2 * p[1:-1, 1:-1] + p[:-2, 1:-1])
+        edges |= (ddx > crease) | (ddy > crease)
+        edges |= (c[1:-1, 2:] != covered) | (c[1:-1, :-2] != covered)
+        edges |= (c[2:, 1:-1] != covered) | (c[:-2, 1:-1] != covered)
+    grown = np.pad(edges, 1)
+    out = np.zeros_like(edges)
+    for dy in (0, 1, 2):
+        for dx in (0, 1, 2):
+            out |= grown[dy:dy + edges.shape[0], dx:dx + edges.shape[1]]
+    return out

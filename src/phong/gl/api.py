@@ -185,7 +185,7 @@ def glGetError(ctx):
     if ctx.begin_mode is not None:
         ctx.error(C.GL_INVALID_OPERATION, "glGetError", "not allowed between glBegin and glEnd")
     code, ctx.error_flag = ctx.error_flag, 0
-    return C.NAMES.get(C.name_of(code), code) if code else C.GL_NO_ERROR
+    return int(code)
 
 
 @command(listable=False)
@@ -267,13 +267,13 @@ def _get(ctx: Context, pname: int, call: str):
 
 
 def _shaped(a: np.ndarray | None, dtype):
-    """PyOpenGL's shapes: a 4x4 array for matrices, a scalar for one value."""
+    """PyOpenGL's shapes: a 4x4 array for matrices, a numpy scalar for one value."""
     if a is None:
         return None
     if a.size == 16:
         return a.reshape(4, 4).astype(dtype)
     if a.size == 1:
-        return dtype(a[0]).item() if dtype is not np.bool_ else bool(a[0])
+        return dtype(a[0])
     return a.astype(dtype)
 
 
@@ -299,7 +299,7 @@ def glGetIntegerv(ctx, pname):
 @command(listable=False)
 def glGetBooleanv(ctx, pname):
     a = _get(ctx, pname, "glGetBooleanv")
-    return _shaped(None if a is None else a != 0, np.bool_)
+    return _shaped(None if a is None else (a != 0), np.uint8)
 
 
 glGetFloat = glGetFloatv

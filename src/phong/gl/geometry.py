@@ -339,8 +339,13 @@ def glIsList(ctx, list):
 
 # --------------------------------------------------------------------------- pixels
 @command(listable=False)
-def glReadPixels(ctx, x, y, width, height, format, type, array=None):
-    """The framebuffer rectangle, bottom row first, as PyOpenGL returns it."""
+def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=bytes):
+    """The framebuffer rectangle, bottom row first, as PyOpenGL returns it.
+
+    GL_UNSIGNED_BYTE colour comes back as `bytes` (outputType=None: an (h, w, c) uint8
+    array); floats and depth as a float32 array of PyOpenGL's shape (w, h[, c]) holding the
+    rows in GL's order (reshape to (h, w) to index [y, x]).
+    """
     format, type = int(format), int(type)
     if width < 0 or height < 0:
         return ctx.error(C.GL_INVALID_VALUE, "glReadPixels", f"negative size {width}x{height}")
@@ -358,12 +363,16 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None):
         out = np.zeros((height, width), dtype=np.float32)
         out[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.depth[y0:y1, x0:x1]
         if type == int(C.GL_UNSIGNED_BYTE):
-            out = np.floor(out * 255.0 + 0.5).astype(np.uint8)
+            out = np.rint(out * np.float32(255.0)).astype(np.uint8)
     else:
         out = np.zeros((height, width, len(channels[format])), dtype=np.uint8)
         out[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.color[y0:y1, x0:x1][..., channels[format]]
         if type == int(C.GL_FLOAT):
-            out = out.astype(np.float32) / 255.0
+            out = out.astype(np.float32) / np.float32(255.0)
         if out.shape[2] == 1:
             out = out[..., 0]
-    return out
+    if type == int(C.GL_UNSIGNED_BYTE) and outputType is bytes:
+        return out.tobytes()
+    if type == int(C.GL_UNSIGNED_BYTE):
+        return out
+    return out.reshape((width, height) + out.shape[2:])

@@ -14,13 +14,8 @@ import numpy as np
 
 from phong.errors import PhongWarning
 from phong.gl import constants as C
+from phong.gl import shapes
 from phong.gl.api import _bad_enum, command
-
-
-def _shapes():
-    from phong.gl import shapes
-
-    return shapes
 
 
 @dataclass
@@ -89,47 +84,50 @@ def _style(quad: GLUquadric) -> tuple[str, str]:
 @command
 def gluSphere(ctx, quad, radius, slices, stacks):
     normals, orientation = _style(quad)
-    _emit(ctx, _shapes().glu_sphere(float(radius), int(slices), int(stacks), normals,
-                                 orientation), "gluSphere")
+    _emit(ctx, shapes.glu_sphere(float(radius), int(slices), int(stacks), normals,
+                                    orientation, current_normal=ctx.current_normal),
+          "gluSphere")
 
 
 @command
 def gluCylinder(ctx, quad, base, top, height, slices, stacks):
     normals, orientation = _style(quad)
-    _emit(ctx, _shapes().glu_cylinder(float(base), float(top), float(height), int(slices),
-                                   int(stacks), normals, orientation), "gluCylinder")
+    _emit(ctx, shapes.glu_cylinder(float(base), float(top), float(height), int(slices),
+                                      int(stacks), normals, orientation,
+                                      current_normal=ctx.current_normal), "gluCylinder")
 
 
 @command
 def gluDisk(ctx, quad, inner, outer, slices, loops):
     normals, orientation = _style(quad)
-    _emit(ctx, _shapes().glu_disk(float(inner), float(outer), int(slices), int(loops), normals,
-                               orientation), "gluDisk")
+    _emit(ctx, shapes.glu_disk(float(inner), float(outer), int(slices), int(loops),
+                                  normals, orientation, current_normal=ctx.current_normal),
+          "gluDisk")
 
 
 @command
 def glutSolidSphere(ctx, radius, slices, stacks):
-    _emit(ctx, _shapes().glut_solid_sphere(float(radius), int(slices), int(stacks)),
+    _emit(ctx, shapes.glut_solid_sphere(float(radius), int(slices), int(stacks)),
           "glutSolidSphere")
 
 
 @command
 def glutSolidCube(ctx, size):
-    _emit(ctx, _shapes().glut_solid_cube(float(size)), "glutSolidCube")
+    _emit(ctx, shapes.glut_solid_cube(float(size)), "glutSolidCube")
 
 
 @command
 def glutSolidTorus(ctx, innerRadius, outerRadius, sides, rings):
-    _emit(ctx, _shapes().glut_solid_torus(float(innerRadius), float(outerRadius), int(sides),
+    _emit(ctx, shapes.glut_solid_torus(float(innerRadius), float(outerRadius), int(sides),
                                        int(rings)), "glutSolidTorus")
 
 
 @command
 def glutSolidCone(ctx, base, height, slices, stacks):
-    _emit(ctx, _shapes().glut_solid_cone(float(base), float(height), int(slices), int(stacks)),
+    _emit(ctx, shapes.glut_solid_cone(float(base), float(height), int(slices), int(stacks)),
           "glutSolidCone")
 
 
 @command
 def glutSolidTeapot(ctx, size):
-    _emit(ctx, _shapes().glut_solid_teapot(float(size)), "glutSolidTeapot")
+    _emit(ctx, shapes.glut_solid_teapot(float(size)), "glutSolidTeapot")

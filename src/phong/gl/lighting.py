@@ -149,7 +149,7 @@ def glGetMaterialfv(ctx, face, pname):
         return _bad_enum(ctx, "glGetMaterialfv", "face", face)
     m = ctx.material[0 if face == int(C.GL_FRONT) else 1]
     if pname == int(C.GL_SHININESS):
-        return np.array([m.shininess], dtype=np.float32)
+        return np.float32(m.shininess)
     if pname not in MATERIAL_FIELDS or pname == int(C.GL_AMBIENT_AND_DIFFUSE):
         return _bad_enum(ctx, "glGetMaterialfv", "pname", pname)
     return getattr(m, MATERIAL_FIELDS[pname][0]).astype(np.float32)

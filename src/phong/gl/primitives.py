@@ -21,9 +21,10 @@ def triangulate(mode: int, n: int, split_13: bool = False) -> tuple[np.ndarray, 
     Incomplete trailing primitives are dropped, as GL does. Strip triangles keep one
     winding (odd ones swap their first two vertices). Points and lines draw no triangles.
     Quads split as llvmpipe splits them, which depends on the path (it matters for smooth
-    colours across a quad): v0-v2 for glBegin/glDrawArrays with GL_SMOOTH, v1-v3
-    (split_13) for GL_FLAT, glDrawElements and display lists (lp_setup_vbuf.c). A quad
-    strip's quads split along s0-s3, a polygon is a fan around v0.
+    colours across a quad): v0-v2 for a single quad drawn by glBegin/glDrawArrays with
+    GL_SMOOTH, v1-v3 for more quads at once, and always for GL_FLAT, glDrawElements and
+    display lists (split_13; lp_setup_vbuf.c, measured against llvmpipe). A quad strip's
+    quads split along s0-s3, a polygon is a fan around v0.
     """
     i = np.arange(n, dtype=np.int32)
     if mode == C.GL_TRIANGLES:
@@ -43,7 +44,7 @@ def triangulate(mode: int, n: int, split_13: bool = False) -> tuple[np.ndarray, 
     if mode == C.GL_QUADS:
         a = np.arange(n // 4, dtype=np.int32) * 4
         b, c, d = a + 1, a + 2, a + 3
-        if split_13:
+        if split_13 or n // 4 > 1:
             return _pairs((a, b, d), (b, c, d), d)
         return _pairs((a, b, c), (a, c, d), d)
     if mode == C.GL_QUAD_STRIP:
