@@ -133,13 +133,14 @@ class Context:
     # ------------------------------------------------------------------ geometry
     def submit(self, mode: int, positions: np.ndarray, normals: np.ndarray,
                colors: np.ndarray, indices: np.ndarray | None = None,
-               indexed: bool = False) -> None:
+               indexed: bool = False, materials: tuple | None = None) -> None:
         """Light, transform and queue one primitive of `mode`.
 
         positions : (n, 4) object coordinates; normals : (n, 3); colors : (n, 4) current
         colours (glColor) at each vertex; indices : the vertex order (glDrawElements), or
         None for 0 .. n-1; indexed : drawn through an index list (glDrawElements, display
-        lists), which changes how llvmpipe splits quads.
+        lists), which changes how llvmpipe splits quads; materials : per-vertex material
+        rows (glMaterial between glBegin and glEnd), see geometry._per_vertex_materials.
         """
         split_13 = indexed or indices is not None or self.shade_model == int(C.GL_FLAT)
         if indices is None:
@@ -152,7 +153,7 @@ class Context:
         mv = self.modelview
         eye = positions @ mv.T
         clip = eye @ self.projection.T
-        lit = self._vertex_colors(eye, normals, colors)
+        lit = self._vertex_colors(eye, normals, colors, materials)
         if self.shade_model != int(C.GL_FLAT):
             provoking = np.full(faces.shape[0], -1, dtype=np.int32)
         key = (self.is_enabled(C.GL_CULL_FACE) and self.cull_face_mode,
@@ -164,8 +165,8 @@ class Context:
             self._batch_key = key
         self._batch.append((clip, lit, faces, provoking))
 
-    def _vertex_colors(self, eye: np.ndarray, normals: np.ndarray,
-                       colors: np.ndarray) -> np.ndarray:
+    def _vertex_colors(self, eye: np.ndarray, normals: np.ndarray, colors: np.ndarray,
+                       materials: tuple | None = None) -> np.ndarray:
         """(n, 2, 8) float32 front/back: primary RGBA, secondary RGB, clamped per vertex."""
         n = eye.shape[0]
         out = np.zeros((n, 2, 8), dtype=np.float32)
@@ -191,7 +192,8 @@ class Context:
         model[8] = 1.0 if self.is_enabled(C.GL_NORMALIZE) else 0.0
         tracking = self.is_enabled(C.GL_COLOR_MATERIAL)
         for side in (0, 1) if lm.two_side else (0,):
-            mats, alpha = self._material_rows(side, colors if tracking else None, n)
+            mats, alpha = self._material_rows(side, colors if tracking else None, n,
+                                              materials)
             index = (np.arange(n, dtype=np.int32) if mats.shape[0] > 1
                      else np.zeros(n, dtype=np.int32))
             res = np.empty((n, 6), dtype=np.float32)
@@ -203,15 +205,22 @@ class Context:
             out[:, 1] = out[:, 0]
         return out
 
-    def _material_rows(self, side: int, colors: np.ndarray | None, n: int):
-        """Material rows for light_points: one row, or one per vertex under glColorMaterial."""
+    def _material_rows(self, side: int, colors: np.ndarray | None, n: int,
+                       materials: tuple | None = None):
+        """Material rows for light_points: one row, or one per vertex (glMaterial inside
+        glBegin/glEnd, or glColorMaterial), and the lit alpha per vertex."""
         mat = self.material[side]
         face = self.color_material_face
         tracks = colors is not None and (
             face == int(C.GL_FRONT_AND_BACK) or face == (int(C.GL_FRONT), int(C.GL_BACK))[side])
-        if not tracks:
+        if materials is not None:
+            rows, base_alpha = materials[2 * side].copy(), materials[2 * side + 1]
+        elif not tracks:
             return mat.pack()[None, :], np.full(n, mat.diffuse[3])
-        rows = np.repeat(mat.pack()[None, :], n, axis=0)
+        else:
+            rows, base_alpha = np.repeat(mat.pack()[None, :], n, axis=0), np.full(n, mat.diffuse[3])
+        if not tracks:
+            return rows, base_alpha
         c = colors.astype(np.float32)
         mode = self.color_material_mode
         slots = {int(C.GL_AMBIENT): (0,), int(C.GL_DIFFUSE): (3,),
@@ -220,7 +229,7 @@ class Context:
         for k in slots:
             rows[:, k:k + 3] = c[:, :3]
         alpha = c[:, 3] if mode in (int(C.GL_DIFFUSE), int(C.GL_AMBIENT_AND_DIFFUSE)) \
-            else np.full(n, mat.diffuse[3])
+            else base_alpha
         return rows, alpha
 
     def track_color(self, color: np.ndarray) -> None:
@@ -234,8 +243,10 @@ class Context:
                   int(C.GL_SPECULAR): ("specular",),
                   int(C.GL_EMISSION): ("emission",)}[self.color_material_mode]
         for s in sides:
+            m = self.material[s].copy()  # copy on write: queued vertices keep theirs
             for f in fields:
-                setattr(self.material[s], f, np.array(color, dtype=np.float64))
+                setattr(m, f, np.array(color, dtype=np.float64))
+            self.material[s] = m
 
     # ------------------------------------------------------------------ raster
     def flush(self) -> None:

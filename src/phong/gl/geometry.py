@@ -25,13 +25,13 @@ INDEX_TYPES = (int(C.GL_UNSIGNED_BYTE), int(C.GL_UNSIGNED_SHORT), int(C.GL_UNSIG
 
 
 def _draw(ctx, mode: int, positions, normals, colors, indices=None, call="glEnd",
-          indexed=False) -> None:
+          indexed=False, materials=None) -> None:
     """Submit a primitive; points and lines are accepted and not drawn (with a warning)."""
     if mode in {int(m) for m in OTHER_MODES}:
         warnings.warn(f"{call}: {C.name_of(mode)} is not rasterized by phong.gl (triangles, "
                       "quads and polygons are)", PhongWarning, stacklevel=4)
         return
-    ctx.submit(mode, positions, normals, colors, indices, indexed)
+    ctx.submit(mode, positions, normals, colors, indices, indexed, materials)
 
 
 # --------------------------------------------------------------------------- immediate mode
@@ -42,19 +42,19 @@ def glBegin(ctx, mode):
     if int(mode) not in ALL_MODES:
         return _bad_enum(ctx, "glBegin", "mode", mode)
     ctx.begin_mode = int(mode)
-    ctx.begin_data = ([], [], [])
+    ctx.begin_data = ([], [], [], [])
 
 
 @command(listable=False, in_begin=True)
 def glEnd(ctx):
     if ctx.begin_mode is None:
         return ctx.error(C.GL_INVALID_OPERATION, "glEnd", "no glBegin before it")
-    mode, (p, n, c) = ctx.begin_mode, ctx.begin_data
+    mode, (p, n, c, m) = ctx.begin_mode, ctx.begin_data
     ctx.begin_mode, ctx.begin_data = None, None
     if not p:
         return
     block = (mode, np.array(p, dtype=np.float64), np.array(n, dtype=np.float64),
-             np.array(c, dtype=np.float64))
+             np.array(c, dtype=np.float64), None, "glEnd", False, _per_vertex_materials(m))
     if ctx.compiling is not None:
         ctx.lists[ctx.compiling[0]].append((_replay_block, (block,)))
         if ctx.compiling[1] == int(C.GL_COMPILE):
@@ -63,16 +63,32 @@ def glEnd(ctx):
 
 
 def _replay_block(ctx, block) -> None:
-    _draw(ctx, *block, indexed=True)  # Mesa compiles lists to indexed draws
+    mode, p, n, c, _, call, _, materials = block
+    _draw(ctx, mode, p, n, c, None, call, True, materials)  # Mesa lists draw indexed
+
+
+def _per_vertex_materials(snapshots: list):
+    """None if every vertex saw the same materials, else packed rows per vertex and side:
+    ((n, 13) front rows, (n,) front alpha, (n, 13) back rows, (n,) back alpha), for a
+    glMaterial between glBegin and glEnd."""
+    first = snapshots[0]
+    if all(s[0] is first[0] and s[1] is first[1] for s in snapshots):
+        return None
+    out = []
+    for side in (0, 1):
+        out.append(np.array([s[side].pack() for s in snapshots], dtype=np.float32))
+        out.append(np.array([s[side].diffuse[3] for s in snapshots]))
+    return tuple(out)
 
 
 def _vertex(ctx, x, y, z=0.0, w=1.0) -> None:
     if ctx.begin_mode is None:
         return  # GL: a vertex outside glBegin/glEnd is undefined; nothing is drawn
-    p, n, c = ctx.begin_data
+    p, n, c, m = ctx.begin_data
     p.append((float(x), float(y), float(z), float(w)))
     n.append(ctx.current_normal)
     c.append(ctx.current_color)
+    m.append((ctx.material[0], ctx.material[1]))  # replaced, never mutated, by glMaterial
 
 
 def _vertex_command(name: str, size: int, vector: bool):

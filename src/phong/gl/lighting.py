@@ -20,8 +20,8 @@ def _light(ctx, light, pname, values: np.ndarray, call: str, vector: bool) -> No
         return _bad_enum(ctx, call, "light", light)
     li = ctx.lights[light - LIGHTS[0]]
     if pname in COLOR_PNAMES or pname in (int(C.GL_POSITION), int(C.GL_SPOT_DIRECTION)):
-        if not vector:
-            return _bad_enum(ctx, call, "pname (needs the v form)", pname)
+        if not vector:  # Mesa takes the scalar form as (param, 0, 0, 0)
+            values = np.array([values[0], 0.0, 0.0, 0.0])
     elif pname not in SCALAR_PNAMES:
         return _bad_enum(ctx, call, "pname", pname)
     if pname in COLOR_PNAMES:
@@ -108,15 +108,21 @@ def _material(ctx, face, pname, values: np.ndarray, call: str, vector: bool) -> 
         if not 0.0 <= v <= 128.0:
             return ctx.error(C.GL_INVALID_VALUE, call, f"shininess {v} not in [0, 128]")
         for s in sides:
-            ctx.material[s].shininess = v
+            m = ctx.material[s].copy()  # copy on write: vertices keep what they saw
+            m.shininess = v
+            ctx.material[s] = m
         return
-    if pname not in MATERIAL_FIELDS or not vector:
+    if pname not in MATERIAL_FIELDS:
         if pname == int(C.GL_COLOR_INDEXES):
             return  # colour-index mode: nothing to do in RGBA
         return _bad_enum(ctx, call, "pname", pname)
+    if not vector:  # Mesa takes the scalar form as (param, 0, 0, 0)
+        values = np.array([values[0], 0.0, 0.0, 0.0])
     for s in sides:
+        m = ctx.material[s].copy()
         for f in MATERIAL_FIELDS[pname]:
-            setattr(ctx.material[s], f, _floats(values, 4).copy())
+            setattr(m, f, _floats(values, 4).copy())
+        ctx.material[s] = m
 
 
 @command(in_begin=True)
@@ -159,8 +165,8 @@ def _light_model(ctx, pname, values: np.ndarray, call: str, vector: bool) -> Non
     pname = int(pname)
     lm = ctx.light_model
     if pname == int(C.GL_LIGHT_MODEL_AMBIENT):
-        if not vector:
-            return _bad_enum(ctx, call, "pname (needs the v form)", pname)
+        if not vector:  # Mesa takes the scalar form as (param, 0, 0, 0)
+            values = np.array([values[0], 0.0, 0.0, 0.0])
         lm.ambient = _floats(values, 4).copy()
     elif pname == int(C.GL_LIGHT_MODEL_LOCAL_VIEWER):
         lm.local_viewer = bool(values[0])
