@@ -12,8 +12,9 @@ import numba
 import numpy as np
 
 from phong._kernels.framebuffer import draw_tiles
-from phong._kernels.lighting import MODEL_SIZE, light_points
+from phong._kernels.lighting import MODEL_SIZE
 from phong._kernels.raster import TILE, bin_triangles
+from phong._kernels.vertex import gl_vertex_stage
 from phong.errors import PhongError
 from phong.gl import constants as C
 from phong.gl.primitives import triangulate
@@ -30,6 +31,14 @@ from phong.gl.state import (
 from phong.image import Image
 
 _current: Context | None = None
+
+
+def _floats(a) -> np.ndarray:
+    """A C-contiguous float32 or float64 array, converting only what needs it."""
+    a = np.asarray(a)
+    if a.dtype not in (np.float32, np.float64):
+        a = a.astype(np.float64)
+    return np.ascontiguousarray(a)
 
 
 class GLError(PhongError):
@@ -136,24 +145,26 @@ class Context:
                indexed: bool = False, materials: tuple | None = None) -> None:
         """Light, transform and queue one primitive of `mode`.
 
-        positions : (n, 4) object coordinates; normals : (n, 3); colors : (n, 4) current
-        colours (glColor) at each vertex; indices : the vertex order (glDrawElements), or
-        None for 0 .. n-1; indexed : drawn through an index list (glDrawElements, display
-        lists), which changes how llvmpipe splits quads; materials : per-vertex material
-        rows (glMaterial between glBegin and glEnd), see geometry._per_vertex_materials.
+        positions : (n, 2..4) object coordinates; normals : (n, 3) and colors : (n, 4)
+            (the current colour, glColor) per vertex, or one row for all
+        indices : the vertex order (glDrawElements), or None for 0 .. n-1
+        indexed : drawn through an index list (glDrawElements, display lists), which
+            changes how llvmpipe splits quads
+        materials : per-vertex material rows (glMaterial between glBegin and glEnd), see
+            geometry._per_vertex_materials
         """
         split_13 = indexed or indices is not None or self.shade_model == int(C.GL_FLAT)
-        if indices is None:
+        if indices is not None and mode == int(C.GL_TRIANGLES):
+            faces = indices[:indices.shape[0] // 3 * 3].reshape(-1, 3).astype(np.int32)
+            provoking = faces[:, 2].copy()
+        elif indices is None:
             faces, provoking = triangulate(mode, positions.shape[0], split_13)
         else:
             faces, provoking = triangulate(mode, indices.shape[0], split_13)
             faces, provoking = indices[faces].astype(np.int32), indices[provoking].astype(np.int32)
         if faces.shape[0] == 0:
             return
-        mv = self.modelview
-        eye = positions @ mv.T
-        clip = eye @ self.projection.T
-        lit = self._vertex_colors(eye, normals, colors, materials)
+        clip, lit = self._vertex_stage(positions, normals, colors, materials)
         if self.shade_model != int(C.GL_FLAT):
             provoking = np.full(faces.shape[0], -1, dtype=np.int32)
         key = (self.is_enabled(C.GL_CULL_FACE) and self.cull_face_mode,
@@ -165,45 +176,43 @@ class Context:
             self._batch_key = key
         self._batch.append((clip, lit, faces, provoking))
 
-    def _vertex_colors(self, eye: np.ndarray, normals: np.ndarray, colors: np.ndarray,
-                       materials: tuple | None = None) -> np.ndarray:
-        """(n, 2, 8) float32 front/back: primary RGBA, secondary RGB, clamped per vertex."""
-        n = eye.shape[0]
-        out = np.zeros((n, 2, 8), dtype=np.float32)
-        if not self.is_enabled(C.GL_LIGHTING):
-            c = np.clip(colors, 0.0, 1.0).astype(np.float32)
-            out[:, 0, :4] = c
-            out[:, 1, :4] = c
-            return out
-        w = np.where(eye[:, 3:4] != 0.0, eye[:, 3:4], 1.0)
-        p = np.ascontiguousarray(eye[:, :3] / w, dtype=np.float32)
-        nrm = normals @ np.linalg.inv(self.modelview[:3, :3])  # n·M^-1: the inverse transpose
-        if self.is_enabled(C.GL_RESCALE_NORMAL) and not self.is_enabled(C.GL_NORMALIZE):
-            inv = np.linalg.inv(self.modelview[:3, :3])
-            nrm = nrm / np.linalg.norm(inv[2, :])  # GL 2.1 §2.11.3: f = 1/|row 3 of M^-1|
-        nrm = np.ascontiguousarray(nrm, dtype=np.float32)
-        lights = np.array([li.pack() for li in self.lights if li.enabled],
-                          dtype=np.float32).reshape(-1, 22)
+    def _vertex_stage(self, positions: np.ndarray, normals: np.ndarray, colors: np.ndarray,
+                      materials: tuple | None):
+        """Clip coordinates (n, 4) and lit colours (n, 2, 8) (front/back: primary RGBA,
+        secondary RGB, clamped per vertex), from one call into the compiled vertex stage."""
+        n = positions.shape[0]
+        mv = self.modelview
+        inv = np.linalg.inv(mv[:3, :3])
+        lighting = self.is_enabled(C.GL_LIGHTING)
         lm = self.light_model
+        scale = 1.0
+        if self.is_enabled(C.GL_RESCALE_NORMAL) and not self.is_enabled(C.GL_NORMALIZE):
+            scale = 1.0 / float(np.linalg.norm(inv[2, :]))  # GL 2.1 §2.11.3: row 3 of M^-1
+        flags = np.array([lighting, lighting and lm.two_side, scale,
+                          self.is_enabled(C.GL_NORMALIZE)], dtype=np.float64)
         model = np.zeros(MODEL_SIZE, dtype=np.float32)
         model[0:3] = lm.ambient[:3]
         model[3], model[4], model[5] = lm.local_viewer, lm.two_side, lm.separate_specular
-        model[6], model[7] = 0.0, 1.0  # Blinn-Phong, GL's clamping
-        model[8] = 1.0 if self.is_enabled(C.GL_NORMALIZE) else 0.0
-        tracking = self.is_enabled(C.GL_COLOR_MATERIAL)
-        for side in (0, 1) if lm.two_side else (0,):
-            mats, alpha = self._material_rows(side, colors if tracking else None, n,
-                                              materials)
-            index = (np.arange(n, dtype=np.int32) if mats.shape[0] > 1
-                     else np.zeros(n, dtype=np.int32))
-            res = np.empty((n, 6), dtype=np.float32)
-            light_points(p, nrm, index, side == 1, mats, lights, model, res)
-            out[:, side, 0:3] = res[:, 0:3]
-            out[:, side, 3] = np.clip(alpha, 0.0, 1.0)
-            out[:, side, 4:7] = res[:, 3:6]
-        if not lm.two_side:
-            out[:, 1] = out[:, 0]
-        return out
+        model[6], model[7], model[8] = 0.0, 1.0, 0.0  # Blinn-Phong, GL's clamping
+        lights = np.array([li.pack() for li in self.lights if li.enabled],
+                          dtype=np.float32).reshape(-1, 22)
+        tracking = lighting and self.is_enabled(C.GL_COLOR_MATERIAL)
+        rows, index, alpha = [], np.zeros((2, n), dtype=np.int32), np.empty((2, n))
+        base = 0
+        for side in (0, 1):
+            r, a = self._material_rows(side, colors if tracking else None, n, materials)
+            rows.append(r)
+            index[side] = base + (np.arange(n, dtype=np.int32) if r.shape[0] > 1 else 0)
+            alpha[side] = a
+            base += r.shape[0]
+        clip = np.empty((n, 4), dtype=np.float64)
+        lit = np.empty((n, 2, 8), dtype=np.float32)
+        gl_vertex_stage(_floats(positions), _floats(normals).reshape(-1, 3),
+                        _floats(colors).reshape(-1, 4), mv, self.projection,
+                        np.ascontiguousarray(inv.T), flags,
+                        np.ascontiguousarray(np.concatenate(rows), dtype=np.float32), index,
+                        alpha, lights, model, clip, lit)
+        return clip, lit
 
     def _material_rows(self, side: int, colors: np.ndarray | None, n: int,
                        materials: tuple | None = None):
@@ -258,14 +267,19 @@ class Context:
         parts, self._batch = self._batch, []
         cull_mode, front_face, depth_test, depth_func, depth_mask, viewport, two_side = \
             self._batch_key
-        offsets = np.cumsum([0] + [p[0].shape[0] for p in parts])
-        clip = np.ascontiguousarray(np.concatenate([p[0] for p in parts]), dtype=np.float64)
-        colors = np.ascontiguousarray(np.concatenate([p[1] for p in parts]))
-        faces = np.ascontiguousarray(np.concatenate(
-            [p[2] + o for p, o in zip(parts, offsets[:-1], strict=True)]), dtype=np.int32)
-        provoking = np.ascontiguousarray(np.concatenate(
-            [np.where(p[3] >= 0, p[3] + o, -1) for p, o in zip(parts, offsets[:-1],
-                                                                 strict=True)]), dtype=np.int32)
+        if len(parts) == 1:
+            clip, colors, faces, provoking = parts[0]
+        else:
+            offsets = np.cumsum([0] + [p[0].shape[0] for p in parts])[:-1]
+            clip = np.concatenate([p[0] for p in parts])
+            colors = np.concatenate([p[1] for p in parts])
+            faces = np.concatenate([p[2] + o for p, o in zip(parts, offsets, strict=True)])
+            provoking = np.concatenate([np.where(p[3] >= 0, p[3] + o, -1)
+                                        for p, o in zip(parts, offsets, strict=True)])
+        clip = np.ascontiguousarray(clip, dtype=np.float64)
+        colors = np.ascontiguousarray(colors, dtype=np.float32)
+        faces = np.ascontiguousarray(faces, dtype=np.int32)
+        provoking = np.ascontiguousarray(provoking, dtype=np.int32)
         cull = 0
         if cull_mode:
             cull = {int(C.GL_BACK): 1, int(C.GL_FRONT): 2, int(C.GL_FRONT_AND_BACK): 3}[cull_mode]

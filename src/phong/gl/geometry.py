@@ -193,44 +193,44 @@ def glColorPointer(ctx, size, type, stride, pointer):
 
 
 def _resolve(a, count: int) -> np.ndarray:
-    """The bound array as (count, size) float64, read through its type and stride now
-    (GL reads client memory at draw time, so later edits to the array are seen)."""
+    """The bound array as (count, size), read through its type and stride now (GL reads
+    client memory at draw time, so later edits to the array are seen). Float arrays come
+    back without a copy where their layout allows."""
     dtype = np.dtype(TYPES[a.type])
     raw = np.asarray(a.data)
     if raw.dtype != dtype:
         raw = raw.astype(dtype)
+    raw = np.ascontiguousarray(raw)
     if a.stride in (0, a.size * dtype.itemsize):
-        out = np.ascontiguousarray(raw).reshape(-1)[:count * a.size].reshape(-1, a.size)
+        out = raw.reshape(-1)[:count * a.size].reshape(-1, a.size)
     else:
-        buf = np.ascontiguousarray(raw).view(np.uint8).reshape(-1)
-        out = np.lib.stride_tricks.as_strided(buf[:].view(dtype), shape=(count, a.size),
+        buf = raw.view(np.uint8).reshape(-1)
+        need = (count - 1) * a.stride + a.size * dtype.itemsize
+        if buf.size < need:
+            raise IndexError
+        out = np.lib.stride_tricks.as_strided(buf.view(dtype), shape=(count, a.size),
                                               strides=(a.stride, dtype.itemsize))
-    return out.astype(np.float64)
+    if out.shape[0] < count:
+        raise IndexError
+    return out if dtype.kind == "f" else out.astype(np.float64)
 
 
 def _gather(ctx, count: int):
-    """positions (count, 4), normals (count, 3), colours (count, 4) from the enabled arrays."""
-    va = ctx.arrays[int(C.GL_VERTEX_ARRAY)]
-    p = _resolve(va, count)
-    if p.shape[0] < count:
-        raise IndexError
-    if va.size < 4:
-        full = np.zeros((count, 4))
-        full[:, 3] = 1.0
-        full[:, :va.size] = p
-        p = full
+    """positions (count, 2..4), normals (count or 1, 3), colours (count or 1, 4) from the
+    enabled arrays, or the current normal and colour as one row."""
+    p = _resolve(ctx.arrays[int(C.GL_VERTEX_ARRAY)], count)
     na = ctx.arrays[int(C.GL_NORMAL_ARRAY)]
-    n = _resolve(na, count) if na.enabled else np.tile(ctx.current_normal, (count, 1))
+    n = _resolve(na, count) if na.enabled else ctx.current_normal[None, :]
     ca = ctx.arrays[int(C.GL_COLOR_ARRAY)]
     if ca.enabled:
-        c = _resolve(ca, count)
+        c = _resolve(ca, count).astype(np.float64)
         kind = np.dtype(TYPES[ca.type])
         if kind.kind in "iu":  # normalised integers
             c = c / float(np.iinfo(kind).max)
         if ca.size == 3:
             c = np.hstack([c, np.ones((count, 1))])
     else:
-        c = np.tile(ctx.current_color, (count, 1))
+        c = ctx.current_color[None, :]
     return p, n, c
 
 
@@ -248,8 +248,10 @@ def _draw_arrays(ctx, mode, count: int, indices, call: str):
         return ctx.error(C.GL_INVALID_OPERATION, call,
                          f"the vertex array holds fewer than {n_vertices} vertices")
     block = (int(mode), p, n, c, indices)
-    if ctx.compiling is not None:  # arrays are dereferenced when the list is compiled
-        ctx.lists[ctx.compiling[0]].append((_replay_arrays, (block, call)))
+    if ctx.compiling is not None:  # arrays are dereferenced (copied) when the list is compiled
+        saved = (int(mode), p.copy(), np.array(n), np.array(c),
+                 None if indices is None else indices.copy())
+        ctx.lists[ctx.compiling[0]].append((_replay_arrays, (saved, call)))
         if ctx.compiling[1] == int(C.GL_COMPILE):
             return
     _draw(ctx, *block, call=call)

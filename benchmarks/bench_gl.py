@@ -1,0 +1,172 @@
+"""phong.gl against Mesa llvmpipe: the same GL program, timed side by side in one run.
+
+    python benchmarks/bench_gl.py [--quick]
+
+Each row draws a mesh from client arrays (glDrawElements, GL_TRIANGLES) with fixed-function
+lighting, then glFinish; ms per frame is the median over repeats, after a warm-up frame.
+Ratio = phong.gl / Mesa (below 1.0: phong.gl faster). A last table times immediate mode:
+the cost of one glVertex3f/glNormal3f pair in each.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "tests"))
+
+from gl.mesa import mesa_namespace  # noqa: E402
+
+from phong import gl  # noqa: E402
+from phong.primitives import sphere  # noqa: E402
+
+MODELS = ROOT.parent / "shared" / "models"
+
+
+def sphere_arrays(n_triangles: int):
+    slices = int(round(np.sqrt(n_triangles)))
+    m = sphere(slices=slices, stacks=n_triangles // (2 * slices) + 1)
+    return m.positions, m.normals, m.faces.astype(np.uint32).reshape(-1)
+
+
+def bunny_arrays():
+    from phong.io import load_mesh_file
+    from phong.mesh import with_normals
+
+    m = with_normals(load_mesh_file(MODELS / "stanford-bunny.obj")[0].mesh)
+    p = (m.positions - m.positions.mean(axis=0)) / np.ptp(m.positions, axis=0).max() * 2.5
+    return p.astype(np.float32), m.normals, m.faces.astype(np.uint32).reshape(-1)
+
+
+def make_program(arrays, w, h, n_lights, shading):
+    p, n, idx = arrays
+
+    def setup(g):
+        g.glViewport(0, 0, w, h)
+        g.glEnable(g.GL_DEPTH_TEST)
+        g.glEnable(g.GL_LIGHTING)
+        g.glShadeModel(g.GL_FLAT if shading == "flat" else g.GL_SMOOTH)
+        g.glMatrixMode(g.GL_PROJECTION)
+        g.glLoadIdentity()
+        g.gluPerspective(40.0, w / h, 0.5, 20.0)
+        g.glMatrixMode(g.GL_MODELVIEW)
+        g.glLoadIdentity()
+        g.gluLookAt(0, 0, 4, 0, 0, 0, 0, 1, 0)
+        for i in range(n_lights):
+            a = 2 * np.pi * i / max(n_lights, 1)
+            g.glEnable(g.GL_LIGHT0 + i)
+            g.glLightfv(g.GL_LIGHT0 + i, g.GL_POSITION, (3 * np.cos(a), 2.0, 3 * np.sin(a), 1.0))
+            g.glLightfv(g.GL_LIGHT0 + i, g.GL_DIFFUSE, (0.3, 0.3, 0.3, 1.0))
+            g.glLightfv(g.GL_LIGHT0 + i, g.GL_SPECULAR, (0.3, 0.3, 0.3, 1.0))
+        g.glMaterialfv(g.GL_FRONT_AND_BACK, g.GL_SPECULAR, (0.5, 0.5, 0.5, 1.0))
+        g.glMaterialf(g.GL_FRONT_AND_BACK, g.GL_SHININESS, 30.0)
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glEnableClientState(g.GL_NORMAL_ARRAY)
+        g.glVertexPointer(3, g.GL_FLOAT, 0, p)
+        g.glNormalPointer(g.GL_FLOAT, 0, n)
+
+    def frame(g):
+        g.glClear(g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT)
+        g.glDrawElements(g.GL_TRIANGLES, idx.size, g.GL_UNSIGNED_INT, idx)
+        g.glFinish()
+
+    return setup, frame
+
+
+def median_ms(frame, g, repeats):
+    frame(g)
+    ts = []
+    for _ in range(repeats):
+        t = time.perf_counter()
+        frame(g)
+        ts.append(time.perf_counter() - t)
+    return 1000 * float(np.median(ts))
+
+
+def time_phong(setup, frame, w, h, repeats):
+    gl.Context(w, h)
+    setup(gl)
+    return median_ms(frame, gl, repeats)
+
+
+def time_mesa(setup, frame, w, h, repeats):
+    ns, why = mesa_namespace()
+    if ns is None:
+        return None
+    GL, osmesa = ns._GL, ns._osmesa
+    ctx = osmesa.OSMesaCreateContextAttribs(
+        [osmesa.OSMESA_FORMAT, GL.GL_RGBA, osmesa.OSMESA_DEPTH_BITS, 24,
+         osmesa.OSMESA_PROFILE, osmesa.OSMESA_COMPAT_PROFILE, 0], None)
+    buf = (GL.GLubyte * (w * h * 4))()
+    osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, w, h)
+    try:
+        setup(ns)
+        return median_ms(frame, ns, repeats)
+    finally:
+        osmesa.OSMesaDestroyContext(ctx)
+
+
+def immediate_us(g, n=20000):
+    """Microseconds per glNormal3f + glVertex3f pair, in GL_TRIANGLES (drawn small)."""
+    g.glBegin(g.GL_TRIANGLES)
+    t = time.perf_counter()
+    for i in range(n):
+        g.glNormal3f(0.0, 0.0, 1.0)
+        g.glVertex3f(1e-3 * (i % 3), 1e-3 * (i % 2), 0.0)
+    g.glEnd()
+    g.glFinish()
+    return 1e6 * (time.perf_counter() - t) / n
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--quick", action="store_true")
+    args = ap.parse_args()
+    repeats = 3 if args.quick else 7
+    ns, why = mesa_namespace()
+    print(f"# {time.strftime('%Y-%m-%d')}, peer: {'Mesa llvmpipe' if ns else why}")
+    rows = []
+    for n_tri in (20_000, 1_000_000):
+        arrays = sphere_arrays(n_tri)
+        for w, h in ((512, 512), (1920, 1080)):
+            for n_lights in (1, 8):
+                for shading in ("flat", "smooth"):
+                    rows.append((f"sphere {n_tri // 1000}k", arrays, w, h, n_lights, shading))
+    if (MODELS / "stanford-bunny.obj").exists():
+        b = bunny_arrays()
+        rows += [("bunny 69k", b, 1920, 1080, 8, "smooth"), ("bunny 69k", b, 512, 512, 8,
+                                                              "smooth")]
+    programs = [make_program(a, w, h, n, s) for _, a, w, h, n, s in rows]
+    ours = [time_phong(s, f, r[2], r[3], repeats) for (s, f), r in zip(programs, rows,
+                                                                        strict=True)]
+    theirs = [time_mesa(s, f, r[2], r[3], repeats) for (s, f), r in zip(programs, rows,
+                                                                        strict=True)]
+    print("| mesh | size | lights | shading | phong.gl ms | Mesa ms | ratio |")
+    print("|---|---|---|---|---|---|---|")
+    for (name, _, w, h, n, s), a, b in zip(rows, ours, theirs, strict=True):
+        ratio = f"{a / b:.2f}" if b else "-"
+        print(f"| {name} | {w}x{h} | {n} | {s} | {a:.1f} | {b and f'{b:.1f}' or '-'} | "
+              f"{ratio} |")
+    gl.Context(64, 64)
+    ours_us = immediate_us(gl)
+    print(f"\nimmediate mode, per glNormal3f + glVertex3f: phong.gl {ours_us:.2f} us", end="")
+    if ns is not None:
+        GL, osmesa = ns._GL, ns._osmesa
+        ctx = osmesa.OSMesaCreateContextAttribs(
+            [osmesa.OSMESA_FORMAT, GL.GL_RGBA, osmesa.OSMESA_DEPTH_BITS, 24,
+             osmesa.OSMESA_PROFILE, osmesa.OSMESA_COMPAT_PROFILE, 0], None)
+        buf = (GL.GLubyte * (64 * 64 * 4))()
+        osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, 64, 64)
+        print(f", PyOpenGL on Mesa {immediate_us(ns):.2f} us")
+        osmesa.OSMesaDestroyContext(ctx)
+    else:
+        print()
+
+
+if __name__ == "__main__":
+    main()
