@@ -299,11 +299,12 @@ class Context:
         self.flush()
         if mask & int(C.GL_COLOR_BUFFER_BIT):
             c = np.clip(self.clear_color, 0.0, 1.0)
-            self.color[:] = np.rint(np.float32(c) * np.float32(255.0)).astype(np.uint8)
+            rgba = np.rint(np.float32(c) * np.float32(255.0)).astype(np.uint8)
+            self.color.view(np.uint32).fill(rgba.view(np.uint32)[0])  # one word per pixel
         if mask & int(C.GL_DEPTH_BUFFER_BIT):
             q = float(2**24 - 1)
             # Mesa truncates the clear depth to 24 bits (fragments round to nearest)
-            self.depth[:] = np.float32(np.floor(min(max(self.clear_depth, 0.0), 1.0) * q) / q)
+            self.depth.fill(np.float32(np.floor(min(max(self.clear_depth, 0.0), 1.0) * q) / q))
 
     def image(self) -> Image:
         """The colour buffer as a phong `Image` (top row first; depth in [0, 1])."""
