@@ -93,10 +93,11 @@ class Context:
         self.stack_limits = {int(C.GL_MODELVIEW): MAX_MODELVIEW_STACK_DEPTH,
                              int(C.GL_PROJECTION): MAX_PROJECTION_STACK_DEPTH,
                              int(C.GL_TEXTURE): MAX_TEXTURE_STACK_DEPTH}
-        self.current_color = np.array([1.0, 1.0, 1.0, 1.0])
-        self.current_normal = np.array([0.0, 0.0, 1.0])
+        self.current_color = (1.0, 1.0, 1.0, 1.0)  # tuples: glColor/glNormal stay cheap
+        self.current_normal = (0.0, 0.0, 1.0)
         self.begin_mode: int | None = None
-        self.begin_data: tuple[list, list, list] | None = None
+        self.begin_data: list | None = None  # one tuple per glVertex
+        self.begin_marks: list = []  # (first vertex, front, back) material changes
         self.arrays = {int(C.GL_VERTEX_ARRAY): ClientArray(size=4),
                        int(C.GL_NORMAL_ARRAY): ClientArray(size=3),
                        int(C.GL_COLOR_ARRAY): ClientArray(size=4)}

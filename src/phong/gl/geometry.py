@@ -42,19 +42,21 @@ def glBegin(ctx, mode):
     if int(mode) not in ALL_MODES:
         return _bad_enum(ctx, "glBegin", "mode", mode)
     ctx.begin_mode = int(mode)
-    ctx.begin_data = ([], [], [], [])
+    ctx.begin_data = []
+    ctx.begin_marks = [(0, ctx.material[0], ctx.material[1])]  # materials from vertex k on
 
 
 @command(listable=False, in_begin=True)
 def glEnd(ctx):
     if ctx.begin_mode is None:
         return ctx.error(C.GL_INVALID_OPERATION, "glEnd", "no glBegin before it")
-    mode, (p, n, c, m) = ctx.begin_mode, ctx.begin_data
+    mode, data, marks = ctx.begin_mode, ctx.begin_data, ctx.begin_marks
     ctx.begin_mode, ctx.begin_data = None, None
-    if not p:
+    if not data:
         return
-    block = (mode, np.array(p, dtype=np.float64), np.array(n, dtype=np.float64),
-             np.array(c, dtype=np.float64), None, "glEnd", False, _per_vertex_materials(m))
+    v = np.array(data, dtype=np.float64)  # (n, 11): x y z w, nx ny nz, r g b a
+    block = (mode, v[:, 0:4], v[:, 4:7], v[:, 7:11], None, "glEnd", False,
+             _per_vertex_materials(marks, v.shape[0]))
     if ctx.compiling is not None:
         ctx.lists[ctx.compiling[0]].append((_replay_block, (block,)))
         if ctx.compiling[1] == int(C.GL_COMPILE):
@@ -67,37 +69,61 @@ def _replay_block(ctx, block) -> None:
     _draw(ctx, mode, p, n, c, None, call, True, materials)  # Mesa lists draw indexed
 
 
-def _per_vertex_materials(snapshots: list):
-    """None if every vertex saw the same materials, else packed rows per vertex and side:
-    ((n, 13) front rows, (n,) front alpha, (n, 13) back rows, (n,) back alpha), for a
-    glMaterial between glBegin and glEnd."""
-    first = snapshots[0]
-    if all(s[0] is first[0] and s[1] is first[1] for s in snapshots):
+def _per_vertex_materials(marks: list, n: int):
+    """None if no glMaterial came between glBegin and glEnd, else packed rows per vertex
+    and side: ((n, 13) front rows, (n,) front alpha, (n, 13) back rows, (n,) back alpha).
+
+    marks : [(first vertex, front, back), ...], the materials in force from that vertex on
+    """
+    if len(marks) == 1:
         return None
+    starts = [k for k, _, _ in marks] + [n]
     out = []
-    for side in (0, 1):
-        out.append(np.array([s[side].pack() for s in snapshots], dtype=np.float32))
-        out.append(np.array([s[side].diffuse[3] for s in snapshots]))
+    for side in (1, 2):
+        rows = np.empty((n, 13), dtype=np.float32)
+        alpha = np.empty(n)
+        for i, mark in enumerate(marks):
+            rows[starts[i]:starts[i + 1]] = mark[side].pack()
+            alpha[starts[i]:starts[i + 1]] = mark[side].diffuse[3]
+        out += [rows, alpha]
     return tuple(out)
 
 
 def _vertex(ctx, x, y, z=0.0, w=1.0) -> None:
-    if ctx.begin_mode is None:
+    data = ctx.begin_data
+    if data is None:
         return  # GL: a vertex outside glBegin/glEnd is undefined; nothing is drawn
-    p, n, c, m = ctx.begin_data
-    p.append((float(x), float(y), float(z), float(w)))
-    n.append(ctx.current_normal)
-    c.append(ctx.current_color)
-    m.append((ctx.material[0], ctx.material[1]))  # replaced, never mutated, by glMaterial
+    data.append((x, y, z, w, *ctx.current_normal, *ctx.current_color))
+
+
+def _fast_vertex(name: str, size: int):
+    """glVertex{2,3,4}{f,d,i,s}: the hottest call of immediate mode, kept to one append.
+    Allowed anywhere (outside glBegin/glEnd it draws nothing, as GL leaves undefined)."""
+    from phong.gl import context
+
+    def call(*v):
+        ctx = context._current
+        if ctx is None:
+            context.current()  # raises the clear error
+        data = ctx.begin_data
+        if data is None:
+            return
+        if size == 3:
+            x, y, z = v
+            data.append((x, y, z, 1.0, *ctx.current_normal, *ctx.current_color))
+        else:
+            _vertex(ctx, *v[:size])
+
+    call.__name__ = name
+    return call
 
 
 def _vertex_command(name: str, size: int, vector: bool):
-    if vector:
-        def f(ctx, v):
-            _vertex(ctx, *np.asarray(v, dtype=np.float64).reshape(-1)[:size])
-    else:
-        def f(ctx, *v):
-            _vertex(ctx, *v[:size])
+    if not vector:
+        return _fast_vertex(name, size)
+
+    def f(ctx, v):
+        _vertex(ctx, *(float(x) for x in np.asarray(v, dtype=np.float64).reshape(-1)[:size]))
     f.__name__ = name
     return command(f, listable=False, in_begin=True)
 
@@ -110,7 +136,7 @@ for _size in (2, 3, 4):
 
 @command(in_begin=True)
 def glNormal3f(ctx, nx, ny, nz):
-    ctx.current_normal = np.array([nx, ny, nz], dtype=np.float64)
+    ctx.current_normal = (float(nx), float(ny), float(nz))
 
 
 glNormal3d = glNormal3f
@@ -118,25 +144,25 @@ glNormal3d = glNormal3f
 
 @command(in_begin=True)
 def glNormal3fv(ctx, v):
-    ctx.current_normal = np.asarray(v, dtype=np.float64).reshape(-1)[:3].copy()
+    ctx.current_normal = tuple(float(x) for x in np.asarray(v, dtype=np.float64).reshape(-1)[:3])
 
 
 glNormal3dv = glNormal3fv
 
 
 def _set_color(ctx, rgba) -> None:
-    ctx.current_color = np.array(rgba, dtype=np.float64)
+    ctx.current_color = tuple(float(x) for x in rgba)
     ctx.track_color(ctx.current_color)
 
 
 def _color_command(name: str, size: int, scale: float, vector: bool):
     if vector:
         def f(ctx, v):
-            c = np.asarray(v, dtype=np.float64).reshape(-1)[:size] * scale
+            c = [float(x) * scale for x in np.asarray(v).reshape(-1)[:size]]
             _set_color(ctx, (*c, 1.0) if size == 3 else c)
     else:
         def f(ctx, *v):
-            c = np.asarray(v[:size], dtype=np.float64) * scale
+            c = [float(x) * scale for x in v[:size]]
             _set_color(ctx, (*c, 1.0) if size == 3 else c)
     f.__name__ = name
     return command(f, in_begin=True)
@@ -220,7 +246,7 @@ def _gather(ctx, count: int):
     enabled arrays, or the current normal and colour as one row."""
     p = _resolve(ctx.arrays[int(C.GL_VERTEX_ARRAY)], count)
     na = ctx.arrays[int(C.GL_NORMAL_ARRAY)]
-    n = _resolve(na, count) if na.enabled else ctx.current_normal[None, :]
+    n = _resolve(na, count) if na.enabled else np.array([ctx.current_normal])
     ca = ctx.arrays[int(C.GL_COLOR_ARRAY)]
     if ca.enabled:
         c = _resolve(ca, count).astype(np.float64)
@@ -230,7 +256,7 @@ def _gather(ctx, count: int):
         if ca.size == 3:
             c = np.hstack([c, np.ones((count, 1))])
     else:
-        c = ctx.current_color[None, :]
+        c = np.array([ctx.current_color])
     return p, n, c
 
 

@@ -65,10 +65,10 @@ def _emit(ctx, primitives: list, call: str) -> None:
         p[:, :3] = prim.positions
         if prim.normals is not None:
             normals = prim.normals
-            ctx.current_normal = np.array(prim.normals[-1], dtype=np.float64)
+            ctx.current_normal = tuple(float(x) for x in prim.normals[-1])
         else:
-            normals = np.tile(ctx.current_normal, (n, 1))
-        ctx.submit(int(prim.mode), p, normals, np.tile(ctx.current_color, (n, 1)))
+            normals = np.array([ctx.current_normal])  # one row, shared
+        ctx.submit(int(prim.mode), p, normals, np.array([ctx.current_color]))
 
 
 def _style(quad: GLUquadric) -> tuple[str, str]:

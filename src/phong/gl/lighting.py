@@ -108,10 +108,10 @@ def _material(ctx, face, pname, values: np.ndarray, call: str, vector: bool) -> 
         if not 0.0 <= v <= 128.0:
             return ctx.error(C.GL_INVALID_VALUE, call, f"shininess {v} not in [0, 128]")
         for s in sides:
-            m = ctx.material[s].copy()  # copy on write: vertices keep what they saw
+            m = ctx.material[s].copy()  # copy on write: queued vertices keep what they saw
             m.shininess = v
             ctx.material[s] = m
-        return
+        return _mark(ctx)
     if pname not in MATERIAL_FIELDS:
         if pname == int(C.GL_COLOR_INDEXES):
             return  # colour-index mode: nothing to do in RGBA
@@ -123,6 +123,13 @@ def _material(ctx, face, pname, values: np.ndarray, call: str, vector: bool) -> 
         for f in MATERIAL_FIELDS[pname]:
             setattr(m, f, _floats(values, 4).copy())
         ctx.material[s] = m
+    _mark(ctx)
+
+
+def _mark(ctx) -> None:
+    """Between glBegin and glEnd, the vertices from here on take the new material."""
+    if ctx.begin_data is not None:
+        ctx.begin_marks.append((len(ctx.begin_data), ctx.material[0], ctx.material[1]))
 
 
 @command(in_begin=True)
