@@ -127,6 +127,9 @@ def clip_stage(clip: np.ndarray, faces: np.ndarray, ws: int, hs: int, cull: int,
     viewport : (x, y, width, height) in samples, as glViewport; the whole grid by default.
     """
     vx, vy, vw, vh = viewport if viewport is not None else (0, 0, ws, hs)
+    # offsets beyond this put everything off the grid; bounding them keeps snapped window
+    # coordinates (x 256) inside int32
+    vx, vy = (min(max(int(v), -(1 << 20)), 1 << 20) for v in (vx, vy))
     vp = np.array([vx, vy, vw, vh, max(vx, 0), min(vx + vw, ws) - 1, max(vy, 0),
                    min(vy + vh, hs) - 1], dtype=np.int64)
     guard = float(max(2.0, 2.0 * MAX_SAMPLE_EXTENT / max(vw, vh, 1)))

@@ -1,12 +1,14 @@
 """Homogeneous clipping, perspective division, viewport transform and triangle setup.
 
 Output rows (one per rasterizable triangle, documented once):
-    xy   : (T, 6) int64   window x, y of the 3 vertices in 1/256 sample units (snapped),
+    xy   : (T, 6) int32   window x, y of the 3 vertices in 1/256 sample units (snapped;
+                           the guard band keeps them below 2^24),
                            counter-clockwise (back faces are re-ordered and flagged)
     z    : (T, 3) float32 window depth in [0, 1]
     invw : (T, 3) float32 1 / w_clip, for perspective-correct interpolation
     bary : (T, 9) float32 row-major 3x3: row k = barycentrics of vertex k with respect to
-                           the original face's vertices (identity for unclipped faces)
+                           the original face's vertices; for an unclipped face only
+                           bary[t, 0] is written, as IDENTITY or SWAPPED (see face_weights)
     face : (T,)   int32   original face, -1 for a triangle that covers no sample
     back : (T,)   uint8   1 where the triangle is a back face (window-space winding)
     bbox : (T, 4) int32   covered sample rectangle x0, x1, y0, y1 (inclusive)
@@ -23,6 +25,23 @@ from phong._jit import kernel, prange
 SUBPIXEL = 256  # 8 bits of sub-sample precision, as GL implementations snap vertices
 HALF = SUBPIXEL // 2
 MAX_POLY = 9  # a triangle clipped by 6 planes has at most 3 + 6 vertices
+# bary[t, 0] below zero marks an unclipped triangle: its vertices are the face's own, in
+# order (IDENTITY) or with the last two swapped to counter-clockwise (SWAPPED)
+IDENTITY = -1.0
+SWAPPED = -2.0
+
+
+@kernel(inline=True)
+def face_weights(bary, t, q0, q1, q2):
+    """Weights of the original face's vertices from those of set-up triangle t's vertices."""
+    tag = bary[t, 0]
+    if tag == IDENTITY:
+        return q0, q1, q2
+    if tag == SWAPPED:
+        return q0, q2, q1
+    return (q0 * bary[t, 0] + q1 * bary[t, 3] + q2 * bary[t, 6],
+            q0 * bary[t, 1] + q1 * bary[t, 4] + q2 * bary[t, 7],
+            q0 * bary[t, 2] + q1 * bary[t, 5] + q2 * bary[t, 8])
 
 
 @kernel(inline=True)
@@ -146,16 +165,18 @@ def _emit(xy, z, invw, bary, face, back, bbox, t, f, p, b, i0, i1, i2, vp, cull,
         xw = (p[v, 0] * iw + 1.0) * 0.5 * vp[2] + vp[0]
         yw = (p[v, 1] * iw + 1.0) * 0.5 * vp[3] + vp[1]
         zw = (p[v, 2] * iw + 1.0) * 0.5
-        xy[t, 2 * k] = np.int64(math.floor(xw * SUBPIXEL + 0.5))
-        xy[t, 2 * k + 1] = np.int64(math.floor(yw * SUBPIXEL + 0.5))
+        xy[t, 2 * k] = np.int32(math.floor(xw * SUBPIXEL + 0.5))
+        xy[t, 2 * k + 1] = np.int32(math.floor(yw * SUBPIXEL + 0.5))
         z[t, k] = min(max(zw, 0.0), 1.0)
         invw[t, k] = iw
-        for j in range(3):
-            if identity:
-                bary[t, 3 * k + j] = 1.0 if j == k else 0.0
-            else:
+        if not identity:
+            for j in range(3):
                 bary[t, 3 * k + j] = b[v, j]
-    x0, y0, x1, y1, x2, y2 = xy[t, 0], xy[t, 1], xy[t, 2], xy[t, 3], xy[t, 4], xy[t, 5]
+    if identity:
+        bary[t, 0] = IDENTITY  # the face's own vertices: nothing more to write or read
+    x0, y0 = np.int64(xy[t, 0]), np.int64(xy[t, 1])
+    x1, y1 = np.int64(xy[t, 2]), np.int64(xy[t, 3])
+    x2, y2 = np.int64(xy[t, 4]), np.int64(xy[t, 5])
     area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
     if area == 0:
         return  # degenerate after snapping: skipped, never fatal
@@ -176,14 +197,17 @@ def _emit(xy, z, invw, bary, face, back, bbox, t, f, p, b, i0, i1, i2, vp, cull,
         a = invw[t, 1]
         invw[t, 1] = invw[t, 2]
         invw[t, 2] = a
-        for j in range(3):
-            a = bary[t, 3 + j]
-            bary[t, 3 + j] = bary[t, 6 + j]
-            bary[t, 6 + j] = a
-    xmin = min(xy[t, 0], min(xy[t, 2], xy[t, 4]))
-    xmax = max(xy[t, 0], max(xy[t, 2], xy[t, 4]))
-    ymin = min(xy[t, 1], min(xy[t, 3], xy[t, 5]))
-    ymax = max(xy[t, 1], max(xy[t, 3], xy[t, 5]))
+        if identity:
+            bary[t, 0] = SWAPPED
+        else:
+            for j in range(3):
+                a = bary[t, 3 + j]
+                bary[t, 3 + j] = bary[t, 6 + j]
+                bary[t, 6 + j] = a
+    xmin = np.int64(min(xy[t, 0], min(xy[t, 2], xy[t, 4])))
+    xmax = np.int64(max(xy[t, 0], max(xy[t, 2], xy[t, 4])))
+    ymin = np.int64(min(xy[t, 1], min(xy[t, 3], xy[t, 5])))
+    ymax = np.int64(max(xy[t, 1], max(xy[t, 3], xy[t, 5])))
     # samples sit at i·256 + 128: the first centre >= min, the last <= max
     # ... and within the viewport's part of the sample grid (the guard band lets
     # triangles reach past the viewport, which GL's frustum clipping would not)
@@ -235,7 +259,7 @@ def allocate_setup(n: int, alloc=np.empty):
     """Setup arrays for n triangles (see the module docstring); every row gets written by
     `clip_and_setup`, so they need no initialisation. alloc(name, shape, dtype) -> array."""
     return (
-        alloc("setup.xy", (n, 6), np.int64),
+        alloc("setup.xy", (n, 6), np.int32),
         alloc("setup.z", (n, 3), np.float32),
         alloc("setup.invw", (n, 3), np.float32),
         alloc("setup.bary", (n, 9), np.float32),

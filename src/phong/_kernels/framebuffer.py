@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from phong._jit import kernel, prange
+from phong._kernels.clip import face_weights
 from phong._kernels.raster import TILE, rasterize_tile
 
 DEPTH_QUANT = float(2**24 - 1)  # a 24-bit depth buffer
@@ -81,9 +82,7 @@ def draw_tiles(setup, start, items, faces, colors, provoking, state, tiles_x, n_
                     q0 /= qs
                     q1 /= qs
                     q2 /= qs
-                    o0 = q0 * bary[t, 0] + q1 * bary[t, 3] + q2 * bary[t, 6]
-                    o1 = q0 * bary[t, 1] + q1 * bary[t, 4] + q2 * bary[t, 7]
-                    o2 = q0 * bary[t, 2] + q1 * bary[t, 5] + q2 * bary[t, 8]
+                    o0, o1, o2 = face_weights(bary, t, q0, q1, q2)
                     i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
                 r = _mix(colors, i0, i1, i2, side, 0, o0, o1, o2)
                 g = _mix(colors, i0, i1, i2, side, 1, o0, o1, o2)

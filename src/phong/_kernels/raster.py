@@ -111,7 +111,10 @@ def rasterize_tile(setup, items, lo, hi, x0, y0, x1, y1, depth, tri, bw, depth_f
         by1 = min(bbox[t, 3], y1 - 1)
         if bx0 > bx1 or by0 > by1:
             continue
-        X0, Y0, X1, Y1, X2, Y2 = xy[t, 0], xy[t, 1], xy[t, 2], xy[t, 3], xy[t, 4], xy[t, 5]
+        # int64 from here: products of coordinates reach 2^48
+        X0, Y0 = np.int64(xy[t, 0]), np.int64(xy[t, 1])
+        X1, Y1 = np.int64(xy[t, 2]), np.int64(xy[t, 3])
+        X2, Y2 = np.int64(xy[t, 4]), np.int64(xy[t, 5])
         area = (X1 - X0) * (Y2 - Y0) - (X2 - X0) * (Y1 - Y0)
         inv_area = 1.0 / np.float64(area)
         # E_k(P) for the edge opposite vertex k, positive inside; minus one off top-left

@@ -19,6 +19,7 @@ import math
 import numpy as np
 
 from phong._jit import kernel, prange
+from phong._kernels.clip import face_weights
 from phong._kernels.lighting import shade_point
 from phong._kernels.raster import TILE, rasterize_tile
 
@@ -60,9 +61,7 @@ def shade_sample(invw, bary, face, back, pos, nrm, faces, face_obj, obj_mat, col
     q0 /= qs
     q1 /= qs
     q2 /= qs
-    o0 = q0 * bary[t, 0] + q1 * bary[t, 3] + q2 * bary[t, 6]
-    o1 = q0 * bary[t, 1] + q1 * bary[t, 4] + q2 * bary[t, 7]
-    o2 = q0 * bary[t, 2] + q1 * bary[t, 5] + q2 * bary[t, 8]
+    o0, o1, o2 = face_weights(bary, t, q0, q1, q2)
     i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
     if mode == GOURAUD:
         c0 = o0 * colors[i0, side, 0] + o1 * colors[i1, side, 0] + o2 * colors[i2, side, 0]
@@ -187,6 +186,7 @@ def visibility_tiles(setup, start, items, frame, face_id, depth, bary):
                 q1 = w1 * invw[t, 1]
                 q2 = w2 * invw[t, 2]
                 qs = q0 + q1 + q2
-                for j in range(3):
-                    bary[row, sx, j] = (q0 * obary[t, j] + q1 * obary[t, 3 + j]
-                                        + q2 * obary[t, 6 + j]) / qs
+                o0, o1, o2 = face_weights(obary, t, q0 / qs, q1 / qs, q2 / qs)
+                bary[row, sx, 0] = o0
+                bary[row, sx, 1] = o1
+                bary[row, sx, 2] = o2
