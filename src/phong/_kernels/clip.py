@@ -32,6 +32,18 @@ SWAPPED = -2.0
 
 
 @kernel(inline=True)
+def interpolation_weights(invw, bary, t, w1, w2):
+    """Perspective-correct weights of the original face's vertices at a sample of set-up
+    triangle t with screen-space barycentrics (1 - w1 - w2, w1, w2): each divided by its
+    vertex's w and renormalised (GL 2.1 spec, eq. 3.6), then mapped through the clip."""
+    q0 = (1.0 - w1 - w2) * invw[t, 0]
+    q1 = w1 * invw[t, 1]
+    q2 = w2 * invw[t, 2]
+    qs = q0 + q1 + q2
+    return face_weights(bary, t, q0 / qs, q1 / qs, q2 / qs)
+
+
+@kernel(inline=True)
 def face_weights(bary, t, q0, q1, q2):
     """Weights of the original face's vertices from those of set-up triangle t's vertices."""
     tag = bary[t, 0]

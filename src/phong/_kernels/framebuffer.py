@@ -16,8 +16,8 @@ from __future__ import annotations
 import numpy as np
 
 from phong._jit import kernel, prange
-from phong._kernels.clip import face_weights
-from phong._kernels.raster import TILE, rasterize_tile
+from phong._kernels.clip import interpolation_weights
+from phong._kernels.raster import TILE, rasterize_tile, tile_rect
 
 DEPTH_QUANT = float(2**24 - 1)  # a 24-bit depth buffer
 
@@ -45,12 +45,7 @@ def draw_tiles(setup, start, items, faces, colors, provoking, state, tiles_x, n_
     for tile in prange(n_tiles):
         if start[tile] == start[tile + 1]:
             continue
-        ty = tile // tiles_x
-        tx = tile - ty * tiles_x
-        x0 = tx * TILE
-        y0 = ty * TILE
-        x1 = min(x0 + TILE, ws)
-        y1 = min(y0 + TILE, hs)
+        x0, y0, x1, y1 = tile_rect(tile, tiles_x, ws, hs)
         zbuf = np.empty((TILE, TILE), dtype=np.float32)
         for sy in range(y0, y1):
             for sx in range(x0, x1):
@@ -73,16 +68,8 @@ def draw_tiles(setup, start, items, faces, colors, provoking, state, tiles_x, n_
                     i0 = i1 = i2 = pv
                     o0, o1, o2 = 1.0, 0.0, 0.0
                 else:  # GL_SMOOTH: perspective-correct weights of the face's vertices
-                    w1 = bw[sy - y0, sx - x0, 0]
-                    w2 = bw[sy - y0, sx - x0, 1]
-                    q0 = (1.0 - w1 - w2) * invw[t, 0]
-                    q1 = w1 * invw[t, 1]
-                    q2 = w2 * invw[t, 2]
-                    qs = q0 + q1 + q2
-                    q0 /= qs
-                    q1 /= qs
-                    q2 /= qs
-                    o0, o1, o2 = face_weights(bary, t, q0, q1, q2)
+                    o0, o1, o2 = interpolation_weights(invw, bary, t, bw[sy - y0, sx - x0, 0],
+                                                       bw[sy - y0, sx - x0, 1])
                     i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
                 r = _mix(colors, i0, i1, i2, side, 0, o0, o1, o2)
                 g = _mix(colors, i0, i1, i2, side, 1, o0, o1, o2)

@@ -57,6 +57,16 @@ def bin_triangles(face, bbox, tiles_x, tiles_y, n_chunks):
 
 
 @kernel(inline=True)
+def tile_rect(tile, tiles_x, width, height):
+    """Sample rectangle [x0, x1) x [y0, y1) of tile number `tile` (row-major tiles)."""
+    ty = tile // tiles_x
+    tx = tile - ty * tiles_x
+    x0 = tx * TILE
+    y0 = ty * TILE
+    return x0, y0, min(x0 + TILE, width), min(y0 + TILE, height)
+
+
+@kernel(inline=True)
 def _is_top_left(dx, dy):
     # The top-left rule of image space (rows top first), which is GL's window space (y up)
     # with left and bottom edges included, as Mesa's llvmpipe draws: for a counter-clockwise

@@ -19,9 +19,9 @@ import math
 import numpy as np
 
 from phong._jit import kernel, prange
-from phong._kernels.clip import face_weights
+from phong._kernels.clip import interpolation_weights
 from phong._kernels.lighting import shade_point
-from phong._kernels.raster import TILE, rasterize_tile
+from phong._kernels.raster import TILE, rasterize_tile, tile_rect
 
 CONSTANT, FLAT, GOURAUD, PHONG = 0, 1, 2, 3
 
@@ -53,15 +53,7 @@ def shade_sample(invw, bary, face, back, pos, nrm, faces, face_obj, obj_mat, col
         k = face_obj[f] if mode == CONSTANT else f
         return _final(colors[k, side, 0], colors[k, side, 1], colors[k, side, 2],
                       colors[k, side, 3], colors[k, side, 4], colors[k, side, 5], clamp)
-    # perspective-correct weights of the set-up vertices, then of the original face's
-    q0 = (1.0 - w1 - w2) * invw[t, 0]
-    q1 = w1 * invw[t, 1]
-    q2 = w2 * invw[t, 2]
-    qs = q0 + q1 + q2
-    q0 /= qs
-    q1 /= qs
-    q2 /= qs
-    o0, o1, o2 = face_weights(bary, t, q0, q1, q2)
+    o0, o1, o2 = interpolation_weights(invw, bary, t, w1, w2)
     i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
     if mode == GOURAUD:
         c0 = o0 * colors[i0, side, 0] + o1 * colors[i1, side, 0] + o2 * colors[i2, side, 0]
@@ -103,12 +95,7 @@ def render_tiles(tile_lo, tile_hi, setup, start, items, surface, mode, frame, rg
     _xy, _z, invw, bary, face, back, _bbox = setup
     pos, nrm, faces, face_obj, obj_mat, colors, mats, lights, model, bg = surface
     for tile in prange(tile_lo, tile_hi):
-        ty = tile // tiles_x
-        tx = tile - ty * tiles_x
-        x0 = tx * TILE
-        y0 = ty * TILE
-        x1 = min(x0 + TILE, ws)
-        y1 = min(y0 + TILE, hs)
+        x0, y0, x1, y1 = tile_rect(tile, tiles_x, ws, hs)
         if start[tile] == start[tile + 1]:  # nothing binned here: background only
             for py in range(y0 // s, y1 // s):
                 row = height - 1 - py
@@ -161,12 +148,7 @@ def visibility_tiles(setup, start, items, frame, face_id, depth, bary):
     _xy, _z, invw, obary, face, _back, _bbox = setup
     n_tiles = tiles_x * ((hs + TILE - 1) // TILE)
     for tile in prange(n_tiles):
-        ty = tile // tiles_x
-        tx = tile - ty * tiles_x
-        x0 = tx * TILE
-        y0 = ty * TILE
-        x1 = min(x0 + TILE, ws)
-        y1 = min(y0 + TILE, hs)
+        x0, y0, x1, y1 = tile_rect(tile, tiles_x, ws, hs)
         zbuf = np.ones((TILE, TILE), dtype=np.float32)
         tri = np.full((TILE, TILE), -1, dtype=np.int32)
         bw = np.empty((TILE, TILE, 2), dtype=np.float32)
@@ -180,13 +162,8 @@ def visibility_tiles(setup, start, items, frame, face_id, depth, bary):
                     face_id[row, sx] = -1
                     continue
                 face_id[row, sx] = face[t]
-                w1 = bw[sy - y0, sx - x0, 0]
-                w2 = bw[sy - y0, sx - x0, 1]
-                q0 = (1.0 - w1 - w2) * invw[t, 0]
-                q1 = w1 * invw[t, 1]
-                q2 = w2 * invw[t, 2]
-                qs = q0 + q1 + q2
-                o0, o1, o2 = face_weights(obary, t, q0 / qs, q1 / qs, q2 / qs)
+                o0, o1, o2 = interpolation_weights(invw, obary, t, bw[sy - y0, sx - x0, 0],
+                                                   bw[sy - y0, sx - x0, 1])
                 bary[row, sx, 0] = o0
                 bary[row, sx, 1] = o1
                 bary[row, sx, 2] = o2
