@@ -49,6 +49,24 @@ class _UserWide(_KernelStamp, UserWideCacheLocator):
     pass
 
 
+def _marker() -> Path:
+    return _PACKAGE / "_kernels" / "__pycache__" / f"compiled-{_STAMP[:16]}"
+
+
+def compiled_before() -> bool:
+    """Whether this installation has compiled its kernels already (a render succeeded)."""
+    return _marker().exists()
+
+
+def mark_compiled() -> None:
+    """Remember that the kernels are in the cache (best effort: read-only installs skip)."""
+    try:
+        _marker().parent.mkdir(parents=True, exist_ok=True)
+        _marker().touch()
+    except OSError:
+        pass
+
+
 if _InTree not in CacheImpl._locator_classes:
     CacheImpl._locator_classes[0:0] = [_UserProvided, _InTree, _UserWide]
 
