@@ -11,21 +11,22 @@ angle ``phi`` is ``(-cos(phi), 0, sin(phi))`` (u = 0 at -x, u = 0.25 at +z), and
 upwards (v = 1 at the top), so textures are not mirrored.
 
 `make_primitive` builds one by name from scene-file parameters (also accepting the scene key
-``segments``) and raises `phong.errors.InputError` on bad input.
+``segments``) and raises `phong.errors.InputError` on bad input. The teapot's Bezier patch
+evaluation lives in `phong.teapot`; it is imported and registered here.
 """
 
 from __future__ import annotations
 
 import inspect
 import math
-import numbers
 from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from phong._teapot_data import PATCHES, VERTICES
+from phong._meshbuild import _count, _finish, _grid_faces, _pair, _positive
 from phong.errors import InputError
 from phong.mesh import Mesh
+from phong.teapot import teapot
 
 __all__ = [
     "PRIMITIVES",
@@ -40,77 +41,7 @@ __all__ = [
 ]
 
 
-# --------------------------------------------------------------------------- validation
-
-
-def _count(name: str, value: object, minimum: int) -> int:
-    """Return ``value`` as an int >= ``minimum`` or raise InputError."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise InputError(f"{name} must be an integer >= {minimum}, got {value!r}")
-    value = int(value)
-    if value < minimum:
-        raise InputError(f"{name} must be an integer >= {minimum}, got {value}")
-    return value
-
-
-def _positive(name: str, value: object) -> float:
-    """Return ``value`` as a finite float > 0 or raise InputError."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real):
-        raise InputError(f"{name} must be a positive number, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value) or value <= 0.0:
-        raise InputError(f"{name} must be a positive finite number, got {value!r}")
-    return value
-
-
-def _pair(name: str, value: object, check: Callable[[str, object], object]) -> tuple:
-    """A scalar (used twice) or a 2-sequence, each element passed through ``check``."""
-    if isinstance(value, (str, bytes)) or not isinstance(value, (Sequence, np.ndarray)):
-        v = check(name, value)
-        return v, v
-    items = list(value)
-    if len(items) != 2:
-        raise InputError(f"{name} must be a number or a pair [a, b], got {value!r}")
-    return check(f"{name}[0]", items[0]), check(f"{name}[1]", items[1])
-
-
 # --------------------------------------------------------------------------- helpers
-
-
-def _finish(positions: np.ndarray, faces: np.ndarray, normals: np.ndarray,
-            uvs: np.ndarray) -> Mesh:
-    """Cast to the Mesh dtypes (float32 / int32, C-contiguous) and wrap."""
-    return Mesh(
-        positions=np.ascontiguousarray(positions, dtype=np.float32).reshape(-1, 3),
-        faces=np.ascontiguousarray(faces, dtype=np.int32).reshape(-1, 3),
-        normals=np.ascontiguousarray(normals, dtype=np.float32).reshape(-1, 3),
-        uvs=np.ascontiguousarray(uvs, dtype=np.float32).reshape(-1, 2),
-    )
-
-
-def _grid_faces(rows: int, cols: int, offset: int = 0, flip: bool = False) -> np.ndarray:
-    """Triangles of a row-major grid of ``(rows + 1) x (cols + 1)`` vertices.
-
-    Quad (i, j) has corners a = (i, j), b = (i+1, j), c = (i+1, j+1), d = (i, j+1) and is
-    split into (a, b, c) and (a, c, d), whose winding normal is dP/drow x dP/dcol;
-    ``flip`` reverses the winding.
-
-    Returns
-    -------
-    (2 * rows * cols, 3) int64
-    """
-    stride = cols + 1
-    i = np.arange(rows, dtype=np.int64)[:, None]
-    j = np.arange(cols, dtype=np.int64)[None, :]
-    a = offset + i * stride + j
-    b = a + stride
-    c = b + 1
-    d = a + 1
-    if flip:
-        quads = (a, c, b, a, d, c)
-    else:
-        quads = (a, b, c, a, c, d)
-    return np.stack(np.broadcast_arrays(*quads), axis=-1).reshape(-1, 3)
 
 
 def _ring(slices: int, half: bool = False) -> tuple[np.ndarray, np.ndarray]:
@@ -430,97 +361,6 @@ def cone(radius: float = 1.0, height: float = 2.0, slices: int = 64, stacks: int
         parts_f.append(f)
     return _finish(np.concatenate(parts_p), np.concatenate(parts_f),
                    np.concatenate(parts_n), np.concatenate(parts_uv))
-
-
-def _bernstein(t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Cubic Bernstein basis and its derivative at ``t``, each (len(t), 4)."""
-    s = 1.0 - t
-    b = np.stack([s**3, 3.0 * t * s**2, 3.0 * t**2 * s, t**3], axis=-1)
-    db = np.stack([-3.0 * s**2, 3.0 * s**2 - 6.0 * t * s, 6.0 * t * s - 3.0 * t**2,
-                   3.0 * t**2], axis=-1)
-    return b, db
-
-
-def teapot(subdivision: int = 8, size: float = 1.0) -> Mesh:
-    """Utah teapot from Newell's 32 bicubic Bezier patches, y up, spout towards +x.
-
-    Each patch is evaluated on a ``(subdivision + 1)^2`` grid; normals are the normalised
-    cross product of the exact Bezier partial derivatives. Where that vanishes (the collapsed
-    patch rows at the lid knob and the bottom centre) the first-order limit
-    ``S_u x S_uv + S_uv x S_v`` is used, which is the normal approached from inside the patch.
-    Zero-area triangles (the collapsed rows) are dropped; patches are not welded, so
-    vertices along patch borders are repeated (with per-patch uvs).
-
-    Parameters
-    ----------
-    subdivision : int >= 1, quads along each patch edge.
-    size : float > 0, half the largest bounding-box extent (the box is centred on the origin
-        and its largest side is ``2 * size``).
-
-    Returns
-    -------
-    Mesh
-        ``32 * (subdivision + 1)^2 - 8`` vertices, ``64 * subdivision^2 - 8 * subdivision``
-        triangles (at subdivision 1 the two spout-tip patches collapse too and lose more);
-        uvs are each patch's own (v, 1 - u) parameters.
-    """
-    n = _count("subdivision", subdivision, 1)
-    size = _positive("size", size)
-    cp = np.asarray(VERTICES, dtype=np.float64)[np.asarray(PATCHES)].reshape(-1, 4, 4, 3)
-    # raw data is z up: (x, y, z) -> (x, z, -y), a proper rotation (keeps the winding).
-    rot = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
-    cp = cp @ rot
-    n_patch = cp.shape[0]
-
-    t = np.arange(n + 1) / n
-    b, db = _bernstein(t)
-    pos = np.einsum("ai,bj,pijk->pabk", b, b, cp)
-    su = np.einsum("ai,bj,pijk->pabk", db, b, cp)
-    sv = np.einsum("ai,bj,pijk->pabk", b, db, cp)
-    nrm = np.cross(su, sv)
-    length = np.linalg.norm(nrm, axis=-1)
-    scale2 = float(np.ptp(cp.reshape(-1, 3), axis=0).max()) ** 2
-    bad = length <= 1e-10 * scale2
-    if bad.any():
-        suv = np.einsum("ai,bj,pijk->pabk", db, db, cp)
-        nrm[bad] = np.cross(su[bad], suv[bad]) + np.cross(suv[bad], sv[bad])
-        length = np.linalg.norm(nrm, axis=-1)
-        still = length <= 1e-10 * scale2
-        if still.any():  # not reached with the Newell data
-            centre_y = 0.5 * (pos[..., 1].max() + pos[..., 1].min())
-            fallback = np.where(pos[still][:, 1] >= centre_y, 1.0, -1.0)
-            nrm[still] = 0.0
-            nrm[still, 1] = fallback
-            length = np.linalg.norm(nrm, axis=-1)
-    # With the data's row/column order S_u x S_v points into the teapot: flip both.
-    nrm = -nrm / length[..., None]
-
-    uvs = np.empty((n + 1, n + 1, 2))
-    uvs[..., 0] = t[None, :]
-    uvs[..., 1] = (1.0 - t)[:, None]
-    uvs = np.broadcast_to(uvs, (n_patch, n + 1, n + 1, 2))
-
-    per = (n + 1) ** 2
-    grid = _grid_faces(n, n, flip=True)
-    faces = (grid[None, :, :] + per * np.arange(n_patch, dtype=np.int64)[:, None, None])
-    faces = faces.reshape(-1, 3)
-
-    pos = pos.reshape(-1, 3)
-    lo, hi = pos.min(axis=0), pos.max(axis=0)
-    pos = (pos - 0.5 * (lo + hi)) * (2.0 * size / float((hi - lo).max()))
-    pos32 = pos.astype(np.float32)
-    # drop zero-area triangles, judged on the float32 positions actually returned
-    p = pos32.astype(np.float64)
-    area2 = np.linalg.norm(
-        np.cross(p[faces[:, 1]] - p[faces[:, 0]], p[faces[:, 2]] - p[faces[:, 0]]), axis=-1
-    )
-    faces = faces[area2 > 1e-12 * size * size]
-    # drop the vertices only the dropped triangles used (one per collapsed patch row)
-    used = np.zeros(len(pos32), dtype=bool)
-    used[faces] = True
-    remap = np.cumsum(used) - 1
-    return _finish(pos32[used], remap[faces], nrm.reshape(-1, 3)[used],
-                   uvs.reshape(-1, 2)[used])
 
 
 # --------------------------------------------------------------------------- registry

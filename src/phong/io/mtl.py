@@ -1,0 +1,251 @@
+"""Wavefront MTL material libraries, read by hand: `read_mtl`, its statement tables and the
+parsing of map statements' options (-o, -s, -clamp, ...). Used by `phong.io.obj` for the
+files an OBJ names with mtllib.
+
+Written here rather than taken from trimesh because trimesh's OBJ loader drops MTL fields
+(Ni, illum, Tf, map options) and cannot say on which line a file is wrong.
+
+Notes
+-----
+Format: "Material Library File (.mtl)", Wavefront Advanced Visualizer manual, appendix B2 (as
+mirrored by Paul Bourke).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import re
+from pathlib import Path
+from typing import Any
+
+from phong.errors import InputError
+from phong.io._text import _strip_comment, logical_lines, read_text
+from phong.materials import Material
+
+__all__ = ["read_mtl"]
+
+
+# The MTL keywords read, in their usual spelling (matched without regard to case).
+_MTL_COLOURS = ("Ka", "Kd", "Ks", "Ke", "Tf")
+_MTL_SCALARS = tuple("Ns Ni d Tr sharpness Pr Pm Ps Pc Pcr aniso anisor".split())
+_MTL_MAPS = tuple(
+    "map_Ka map_Kd map_Ks map_Ke map_Ns map_d map_bump bump disp decal refl map_refl map_Pr "
+    "map_Pm map_Ps norm map_Tf".split()
+)
+_MTL_CANONICAL = {k.lower(): k for k in (*_MTL_COLOURS, *_MTL_SCALARS, *_MTL_MAPS, "illum")}
+# Map options and how many values each takes: (least, most).
+_MAP_OPTIONS = {name: (1, 1) for name in "-blendu -blendv -bm -boost -cc -clamp -imfchan".split()}
+_MAP_OPTIONS.update({"-mm": (2, 2), "-o": (1, 3), "-s": (1, 3), "-t": (1, 3), "-texres": (1, 1)})
+_MAP_OPTIONS["-type"] = (1, 1)
+_ON_OFF = {"on": True, "off": False}
+_TOKEN = re.compile(r"\S+")
+
+
+def _floats(rest: str, keyword: str, counts: tuple[int, ...], what: str, src: str, line: int):
+    """Parse `rest` as one of `counts` numbers (all finite), else raise InputError."""
+    tokens = rest.split()
+    try:
+        values = [float(t) for t in tokens]
+    except ValueError:
+        values = None
+    if values is None or len(values) not in counts:
+        raise InputError(
+            f'expected {what} after "{keyword}", got "{rest.strip()}"', src, f"line {line}"
+        )
+    if not all(math.isfinite(x) for x in values):
+        raise InputError(
+            f'expected finite numbers after "{keyword}", got "{rest.strip()}"', src, f"line {line}"
+        )
+    return values
+
+
+def _is_number(token: str) -> bool:
+    try:
+        float(token)
+    except ValueError:
+        return False
+    return True
+
+
+def _parse_map(keyword: str, rest: str, mtl_dir: Path, src: str, line: int) -> dict[str, Any]:
+    """Split a map statement into its options and file name (which may hold spaces)."""
+    where = f"line {line}"
+    tokens = list(_TOKEN.finditer(rest))
+    options: dict[str, Any] = {}
+    i = 0
+    while (
+        i < len(tokens) and tokens[i].group().startswith("-") and not _is_number(tokens[i].group())
+    ):
+        name = tokens[i].group().lower()
+        if name not in _MAP_OPTIONS:
+            known = ", ".join(_MAP_OPTIONS)
+            raise InputError(
+                f'unknown option "{tokens[i].group()}" after "{keyword}"; expected one of {known}',
+                src,
+                where,
+            )
+        least, most = _MAP_OPTIONS[name]
+        values = [t.group() for t in tokens[i + 1 : i + 1 + most]]
+        if name in ("-o", "-s", "-t"):
+            n = 0
+            while n < len(values) and _is_number(values[n]):
+                n += 1
+            values = values[:n]
+        else:
+            values = values[:least]
+        if len(values) < least:
+            raise InputError(
+                f'expected {least} value(s) after "{name}" in "{keyword}", got "{rest.strip()}"',
+                src,
+                where,
+            )
+        parsed: list[Any] = []
+        for v in values:
+            if v.lower() in _ON_OFF and name not in ("-imfchan", "-type"):
+                parsed.append(_ON_OFF[v.lower()])
+            elif name in ("-imfchan", "-type"):
+                parsed.append(v)
+            elif _is_number(v):
+                parsed.append(float(v))
+            else:
+                raise InputError(
+                    f'expected a number or on/off after "{name}" in "{keyword}", got "{v}"',
+                    src,
+                    where,
+                )
+        options[name[1:]] = tuple(parsed) if name in ("-o", "-s", "-t", "-mm") else parsed[0]
+        i += 1 + len(values)
+    if i >= len(tokens):
+        raise InputError(
+            f'expected a file name after "{keyword}", got "{rest.strip()}"', src, where
+        )
+    name = rest[tokens[i].start() :].strip()
+    path = Path(name) if os.path.isabs(name) else mtl_dir / name
+    if not path.exists() and "\\" in name:  # a path written on Windows
+        alt = name.replace("\\", "/")
+        alt_path = Path(alt) if os.path.isabs(alt) else mtl_dir / alt
+        if alt_path.exists():
+            path = alt_path
+    return {"file": name, "path": os.path.abspath(path), "options": options}
+
+
+def read_mtl(path: Path) -> dict[str, Material]:
+    """Read an MTL material library.
+
+    Parameters
+    ----------
+    path : the .mtl file.
+
+    Returns
+    -------
+    materials : {newmtl name: Material}; Ka, Kd, Ks, Ke, Ns, Ni, Tf and map_Kd set the
+        fields of the same meaning, reflective = Ks when illum is 3, 5 or 7 (the ray-traced
+        reflection models), and every key read is kept in `Material.extra` as parsed.
+
+    Raises
+    ------
+    InputError : unreadable file, malformed or unknown statement, missing map_Kd texture.
+    """
+    src = str(path)
+    lines, numbers = logical_lines(read_text(path))
+    mtl_dir = path.parent
+    materials: dict[str, Material] = {}
+    current: dict[str, Any] | None = None
+    name = ""
+
+    def finish() -> None:
+        if current is not None:
+            materials[name] = _make_material(name, current)
+
+    for line_no, line in zip(numbers, lines, strict=True):
+        if "#" in line:
+            line = _strip_comment(line)
+        parts = line.split(None, 1)
+        if not parts:
+            continue
+        raw_kw = parts[0]
+        rest = parts[1] if len(parts) > 1 else ""
+        where = f"line {line_no}"
+        if raw_kw == "newmtl":
+            finish()
+            name = rest.strip()
+            if not name:
+                raise InputError('expected a material name after "newmtl"', src, where)
+            current = {}
+            continue
+        kw = _MTL_CANONICAL.get(raw_kw.lower())
+        if kw is None:
+            raise InputError(
+                f'unknown MTL statement "{raw_kw}"; expected newmtl, Ka, Kd, Ks, Ke, Ns, Ni, d, '
+                "Tr, Tf, illum or a map (map_Kd, map_Ks, bump, ...)",
+                src,
+                where,
+            )
+        if current is None:
+            raise InputError(f'expected "newmtl" before "{raw_kw}"', src, where)
+        if kw in _MTL_COLOURS:
+            if rest.split()[:1] and rest.split()[0].lower() in ("xyz", "spectral"):
+                raise InputError(
+                    f'"{raw_kw} {rest.split()[0]}" colours are not supported; expected r g b',
+                    src,
+                    where,
+                )
+            values = _floats(rest, raw_kw, (1, 3), "1 or 3 numbers (r [g b])", src, line_no)
+            current[kw] = (values[0],) * 3 if len(values) == 1 else tuple(values)
+        elif kw in _MTL_SCALARS:
+            tokens = rest.split()
+            if kw == "d" and tokens[:1] == ["-halo"]:
+                current["d_halo"] = True
+                rest = rest.split(None, 1)[1] if len(tokens) > 1 else ""
+            current[kw] = _floats(rest, raw_kw, (1,), "1 number", src, line_no)[0]
+            if kw == "Ns" and current[kw] < 0:
+                raise InputError(
+                    f'expected a number >= 0 after "Ns", got "{rest.strip()}"', src, where
+                )
+        elif kw == "illum":
+            token = rest.strip()
+            if not re.fullmatch(r"\d+", token) or int(token) > 10:
+                raise InputError(
+                    f'expected an integer 0..10 after "illum", got "{token}"', src, where
+                )
+            current[kw] = int(token)
+        else:
+            entry = _parse_map(raw_kw, rest, mtl_dir, src, line_no)
+            if kw == "map_Kd" and not os.path.isfile(entry["path"]):
+                raise InputError(
+                    f'texture file not found: {entry["path"]} (from map_Kd "{entry["file"]}")',
+                    src,
+                    where,
+                )
+            current[kw] = entry
+    finish()
+    return materials
+
+
+def _make_material(name: str, keys: dict[str, Any]) -> Material:
+    extra = dict(keys)
+    if "Tr" in keys and "d" not in keys:
+        extra["d"] = 1.0 - keys["Tr"]  # Tr is the transparency, d the dissolve (opacity)
+    fields: dict[str, Any] = {"name": name, "extra": extra}
+    for key, field in (
+        ("Ka", "ambient"),
+        ("Kd", "diffuse"),
+        ("Ks", "specular"),
+        ("Ke", "emission"),
+    ):
+        if key in keys:
+            fields[field] = keys[key]
+    if "Ns" in keys:
+        fields["shininess"] = keys["Ns"]
+    if "Ni" in keys:
+        fields["ior"] = keys["Ni"]
+    if "Tf" in keys and keys.get("illum") in (4, 6, 7, 9):
+        # Tf is a transmission filter only under the refracting illumination models;
+        # exporters write "Tf 1 1 1" for opaque materials too
+        fields["transmissive"] = keys["Tf"]
+    if keys.get("illum") in (3, 5, 7):
+        fields["reflective"] = keys.get("Ks", (0.0, 0.0, 0.0))
+    if "map_Kd" in keys:
+        fields["texture"] = keys["map_Kd"]["path"]
+    return Material(**fields)
