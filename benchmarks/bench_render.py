@@ -145,14 +145,22 @@ def main() -> None:
 
     cli = shutil.which("phong")
     if cli:
-        out = "/tmp/phong_bench_teapot.png"
-        cmd = [cli, "render", str(ROOT / "examples" / "teapot.toml"), "-o", out, "-q"]
+        out = "/tmp/phong_bench_out.png"
         env = dict(os.environ, NUMBA_CACHE_DIR=f"/tmp/phong_bench_cache_{os.getpid()}")
-        cold = process_time(cmd, env)
-        warm = min(process_time(cmd, env) for _ in range(3))
+        runs = [("teapot.toml", [])]
+        if (MODELS / "stanford-bunny.obj").exists():
+            runs += [("bunny.toml", ["--width", "1920", "--height", "1080", "--samples", "1",
+                                     "--shading", shading]) for shading in ("gouraud", "phong")]
+        runs.append(("teapot.toml", ["--width", "3840", "--height", "2160", "--samples", "16"]))
+        print("\n| whole process `phong render` | cold cache s | warm cache s |\n|---|---|---|")
+        for name, extra in runs:
+            cmd = [cli, "render", str(ROOT / "examples" / name), "-o", out, "-q", *extra]
+            shutil.rmtree(env["NUMBA_CACHE_DIR"], ignore_errors=True)
+            cold = process_time(cmd, env)
+            warm = min(process_time(cmd, env) for _ in range(3))
+            print(f"| examples/{name} {' '.join(extra) or '(800x600, 4 samples)'} | "
+                  f"{cold:.2f} | {warm:.2f} |", flush=True)
         shutil.rmtree(env["NUMBA_CACHE_DIR"], ignore_errors=True)
-        print(f"whole process `phong render examples/teapot.toml` (800x600, 4 samples): "
-              f"cold cache {cold:.2f} s, warm cache {warm:.2f} s")
     print(f"peak RSS of this process: "
           f"{resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 2**20:.2f} GiB")
 
