@@ -8,6 +8,8 @@ the viewport), when the framebuffer is cleared, or when pixels are read.
 
 from __future__ import annotations
 
+import numbers
+
 import numba
 import numpy as np
 
@@ -66,9 +68,10 @@ class Context:
     """
 
     def __init__(self, width: int, height: int, strict: bool = False):
-        if not (isinstance(width, int) and isinstance(height, int) and width > 0
-                and height > 0):
+        if not all(isinstance(v, numbers.Integral) and not isinstance(v, bool) and v > 0
+                   for v in (width, height)):
             raise PhongError(f"context size {width}x{height}; expected whole numbers >= 1")
+        width, height = int(width), int(height)
         self.width, self.height, self.strict = width, height, strict
         self.color = np.zeros((height, width, 4), dtype=np.uint8)  # bottom row first
         self.depth = np.ones((height, width), dtype=np.float32)
