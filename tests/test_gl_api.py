@@ -157,11 +157,6 @@ def test_no_context_is_a_clear_error():
 
 
 # --------------------------------------------------------------------------- queries, as PyOpenGL
-def _describe(v):
-    a = np.asarray(v)
-    return type(v).__name__, a.shape, a.dtype.kind
-
-
 def test_queries_return_what_pyopengl_returns():
     def program(g):
         g.glMatrixMode(g.GL_MODELVIEW)

@@ -31,7 +31,3 @@ def scratch(name: str, shape: tuple[int, ...] | int, dtype) -> np.ndarray:
         pool[name] = buf
     return buf[:n].view(dtype).reshape(shape)
 
-
-def release() -> None:
-    """Drop this thread's buffers (e.g. after a very large render)."""
-    _local.pool = {}

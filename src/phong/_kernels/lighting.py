@@ -154,6 +154,3 @@ def light_points(points, normals, mat_index, flip, mats, lights, model, out):
                 v = min(max(v, 0.0), 1.0)
             out[i, k] = v
 
-
-def empty_lights() -> np.ndarray:
-    return np.zeros((0, LIGHT_SIZE), dtype=np.float32)
