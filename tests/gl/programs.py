@@ -476,3 +476,21 @@ def viewport_and_ortho(g):
         g.glRotatef(30, 1, 0, 0)
         material(g, diffuse=(0.9, 0.9, 0.9, 1), specular=(0.3, 0.3, 0.3, 1), shininess=10)
         sphere(g, 1.3, 32, 16)
+
+
+@program()
+def rects_2d(g):
+    """A 2D program: glOrtho2D, glRect, glColor3ub, glPixelStorei, no lighting."""
+    g.glPixelStorei(g.GL_PACK_ALIGNMENT, 1)
+    g.glClearColor(1.0, 1.0, 1.0, 1.0)
+    g.glClear(g.GL_COLOR_BUFFER_BIT)
+    g.glMatrixMode(g.GL_PROJECTION)
+    g.glLoadIdentity()
+    g.gluOrtho2D(0.0, W, 0.0, H)
+    g.glMatrixMode(g.GL_MODELVIEW)
+    g.glLoadIdentity()
+    for i in range(6):
+        g.glColor3ub(40 * i, 255 - 40 * i, 128)
+        g.glRectf(10 + 20 * i, 10 + 10 * i, 40 + 20 * i, 60 + 8 * i)
+    g.glColor3f(0.0, 0.0, 0.0)
+    g.glRecti(100, 90, 150, 110)

@@ -16,12 +16,13 @@ from phong.gl import geometry as _geometry
 from phong.gl import glu as _glu
 from phong.gl import lighting as _lighting
 from phong.gl import matrices as _matrices
+from phong.gl import misc as _misc
 from phong.gl.constants import *  # noqa: F403
 from phong.gl.constants import NAMES as _NAMES
 from phong.gl.context import Context, GLError, current
 
 _FUNCTIONS = {}
-for _module in (_api, _lighting, _matrices, _geometry, _glu):
+for _module in (_api, _lighting, _matrices, _geometry, _glu, _misc):
     for _name in dir(_module):
         if _name.startswith(("gl", "glu", "glut")) and callable(getattr(_module, _name)):
             _FUNCTIONS[_name] = getattr(_module, _name)

@@ -1,0 +1,122 @@
+"""Calls classic programs make that draw nothing by themselves in phong.gl's subset.
+
+glRect draws (a polygon, as the spec defines it); the rest are accepted with GL's
+argument checks so that programs run unchanged. Where a call asks for something phong.gl
+does not draw (wireframe polygons, blending, colour masks), a PhongWarning says so.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+
+from phong.errors import PhongWarning
+from phong.gl import constants as C
+from phong.gl.api import _bad_enum, command
+from phong.gl.geometry import _vertex
+
+GL_LINE, GL_POINT, GL_FILL = int(C.GL_LINE), int(C.GL_POINT), int(C.GL_FILL)
+GL_PACK_ALIGNMENT, GL_UNPACK_ALIGNMENT = int(C.GL_PACK_ALIGNMENT), int(C.GL_UNPACK_ALIGNMENT)
+
+ERROR_STRINGS = {0: b"no error", 0x0500: b"invalid enumerant", 0x0501: b"invalid value",
+                 0x0502: b"invalid operation", 0x0503: b"stack overflow",
+                 0x0504: b"stack underflow", 0x0505: b"out of memory"}
+
+
+def _rect(ctx, x1, y1, x2, y2) -> None:
+    """glRect: a polygon (x1,y1) (x2,y1) (x2,y2) (x1,y2) at z = 0 (GL 2.1 §2.10)."""
+    from phong.gl.geometry import glBegin, glEnd
+
+    glBegin.gl_impl(ctx, C.GL_POLYGON)
+    for x, y in ((x1, y1), (x2, y1), (x2, y2), (x1, y2)):
+        _vertex(ctx, float(x), float(y), 0.0, 1.0)
+    glEnd.gl_impl(ctx)
+
+
+@command
+def glRectf(ctx, x1, y1, x2, y2):
+    _rect(ctx, x1, y1, x2, y2)
+
+
+glRectd = glRecti = glRects = glRectf
+
+
+@command
+def glRectfv(ctx, v1, v2):
+    a, b = np.asarray(v1).reshape(-1), np.asarray(v2).reshape(-1)
+    _rect(ctx, a[0], a[1], b[0], b[1])
+
+
+glRectdv = glRectiv = glRectfv
+
+
+def _ignored(name: str, in_begin: bool = False):
+    def f(ctx, *args):
+        return None
+
+    f.__name__ = name
+    return command(f, in_begin=in_begin)
+
+
+# texture coordinates and edge flags: accepted (texturing itself warns when enabled)
+for _n in (1, 2, 3, 4):
+    for _t in ("f", "d", "i", "s"):
+        for _v in ("", "v"):
+            globals()[f"glTexCoord{_n}{_t}{_v}"] = _ignored(f"glTexCoord{_n}{_t}{_v}", True)
+glEdgeFlag = _ignored("glEdgeFlag", True)
+glEdgeFlagv = _ignored("glEdgeFlagv", True)
+
+
+@command
+def glLineWidth(ctx, width):
+    if width <= 0:
+        ctx.error(C.GL_INVALID_VALUE, "glLineWidth", f"width {width} <= 0")
+
+
+@command
+def glPointSize(ctx, size):
+    if size <= 0:
+        ctx.error(C.GL_INVALID_VALUE, "glPointSize", f"size {size} <= 0")
+
+
+@command
+def glPolygonMode(ctx, face, mode):
+    if int(face) not in (int(C.GL_FRONT), int(C.GL_BACK), int(C.GL_FRONT_AND_BACK)):
+        return _bad_enum(ctx, "glPolygonMode", "face", face)
+    if int(mode) not in (GL_LINE, GL_POINT, GL_FILL):
+        return _bad_enum(ctx, "glPolygonMode", "mode", mode)
+    if int(mode) != GL_FILL:
+        warnings.warn("glPolygonMode: GL_LINE and GL_POINT are not drawn by phong.gl; "
+                      "polygons stay filled", PhongWarning, stacklevel=3)
+
+
+@command
+def glPolygonOffset(ctx, factor, units):
+    return None
+
+
+@command
+def glBlendFunc(ctx, sfactor, dfactor):
+    return None  # blending itself warns when enabled
+
+
+@command
+def glColorMask(ctx, red, green, blue, alpha):
+    if not (red and green and blue and alpha):
+        warnings.warn("glColorMask: colour masks are not implemented by phong.gl; all "
+                      "channels are written", PhongWarning, stacklevel=3)
+
+
+@command(listable=False)
+def glPixelStorei(ctx, pname, param):
+    if int(pname) in (GL_PACK_ALIGNMENT, GL_UNPACK_ALIGNMENT) and int(param) not in (1, 2, 4, 8):
+        return ctx.error(C.GL_INVALID_VALUE, "glPixelStorei", f"alignment {param}")
+
+
+glPixelStoref = glPixelStorei
+
+
+def gluErrorString(error) -> bytes:
+    """GLU's message for a GL error code, as bytes (PyOpenGL returns bytes)."""
+    return ERROR_STRINGS.get(int(error), b"unknown error")
