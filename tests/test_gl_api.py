@@ -286,3 +286,33 @@ def test_image_is_top_row_first():
 def test_the_oracle_is_mesa_llvmpipe_and_we_are_not():
     mesa, ours = on_both(lambda g: g.glGetString(g.GL_RENDERER))
     assert b"llvmpipe" in mesa and b"phong" in ours
+
+
+def test_matrix_functions_match_mesa():
+    def program(g):
+        out = []
+        g.glMatrixMode(g.GL_PROJECTION)
+        for setup in (lambda: g.gluPerspective(50.0, 1.5, 0.3, 40.0),
+                      lambda: g.glFrustum(-1.0, 2.0, -0.5, 0.7, 0.8, 30.0),
+                      lambda: g.glOrtho(-3.0, 1.0, -2.0, 4.0, -5.0, 9.0),
+                      lambda: g.gluOrtho2D(0.0, 640.0, 0.0, 480.0)):
+            g.glLoadIdentity()
+            setup()
+            out.append(g.glGetDoublev(g.GL_PROJECTION_MATRIX))
+        g.glMatrixMode(g.GL_MODELVIEW)
+        g.glLoadIdentity()
+        g.gluLookAt(3.0, 2.0, 5.0, 0.5, 0.0, -1.0, 0.1, 1.0, 0.0)
+        g.glRotatef(33.0, 0.3, -1.0, 0.5)
+        g.glScalef(1.5, 0.5, 2.0)
+        g.glTranslated(-1.0, 2.0, 0.25)
+        m = g.glGetDoublev(g.GL_MODELVIEW_MATRIX)
+        g.glMultMatrixd(m)
+        g.glPushMatrix()
+        g.glLoadMatrixf(m)
+        out += [m, g.glGetDoublev(g.GL_MODELVIEW_MATRIX)]
+        g.glPopMatrix()
+        out.append(g.glGetDoublev(g.GL_MODELVIEW_MATRIX))
+        return out
+    mesa, ours = on_both(program)
+    for m, o in zip(mesa, ours, strict=True):
+        assert np.allclose(m, o, rtol=1e-5, atol=1e-6)
