@@ -494,3 +494,55 @@ def rects_2d(g):
         g.glRectf(10 + 20 * i, 10 + 10 * i, 40 + 20 * i, 60 + 8 * i)
     g.glColor3f(0.0, 0.0, 0.0)
     g.glRecti(100, 90, 150, 110)
+
+
+@program()
+def color_material_modes(g):
+    """glColorMaterial tracking each parameter in turn, front only and both faces."""
+    setup_view(g)
+    g.glEnable(g.GL_LIGHTING)
+    g.glEnable(g.GL_LIGHT0)
+    g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, (1.0, 1.0, 2.0, 0.0))
+    g.glLightfv(g.GL_LIGHT0, g.GL_AMBIENT, (0.3, 0.3, 0.3, 1.0))
+    material(g, specular=(0.5, 0.5, 0.5, 1), shininess=20)
+    g.glEnable(g.GL_COLOR_MATERIAL)
+    modes = [(g.GL_FRONT, g.GL_DIFFUSE), (g.GL_FRONT_AND_BACK, g.GL_AMBIENT),
+             (g.GL_FRONT, g.GL_SPECULAR), (g.GL_FRONT_AND_BACK, g.GL_EMISSION)]
+    for i, (face, mode) in enumerate(modes):
+        g.glColorMaterial(face, mode)
+        g.glColor3f(0.9 * (i % 2), 0.5, 0.9 * (i // 2))
+        g.glPushMatrix()
+        g.glTranslatef(-1.8 + 1.2 * i, 0, 0)
+        sphere(g, 0.55, 24, 12)
+        g.glPopMatrix()
+
+
+@program()
+def flat_lit_two_sided(g):
+    """GL_FLAT with lighting on both faces: the provoking vertex's lit colour per face."""
+    setup_view(g, eye=(0.0, 0.5, 4.0))
+    g.glShadeModel(g.GL_FLAT)
+    g.glEnable(g.GL_LIGHTING)
+    g.glEnable(g.GL_LIGHT0)
+    g.glLightModeli(g.GL_LIGHT_MODEL_TWO_SIDE, g.GL_TRUE)
+    g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, (1.0, 2.0, 2.0, 1.0))
+    material(g, g.GL_FRONT, diffuse=(0.9, 0.5, 0.2, 1))
+    material(g, g.GL_BACK, diffuse=(0.2, 0.5, 0.9, 1))
+    q = g.gluNewQuadric()
+    g.glRotatef(-60, 1, 0, 0)
+    g.glTranslatef(0, 0, -1)
+    g.gluCylinder(q, 1.0, 0.6, 2.0, 16, 3)
+
+
+@program()
+def spot_on_directional_light(g):
+    """Mesa applies a spot cone to a directional light too (cutoff != 180)."""
+    setup_view(g, eye=(0.0, 3.0, 4.0))
+    g.glEnable(g.GL_LIGHTING)
+    g.glEnable(g.GL_LIGHT0)
+    g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, (0.0, 1.0, 0.3, 0.0))
+    g.glLightfv(g.GL_LIGHT0, g.GL_SPOT_DIRECTION, (0.0, -1.0, 0.0))
+    g.glLightf(g.GL_LIGHT0, g.GL_SPOT_CUTOFF, 40.0)
+    g.glLightf(g.GL_LIGHT0, g.GL_SPOT_EXPONENT, 5.0)
+    material(g)
+    grid(g, 20)
