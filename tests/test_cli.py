@@ -486,3 +486,9 @@ def test_features_not_drawn_yet_are_announced(tmp_path, capsys):
                      "--height", 16)
     assert rc == 0
     assert err.count("\n") == 1 and err.startswith("phong: warning:") and "shadows" in err
+
+
+def test_version(capsys):
+    with pytest.raises(SystemExit) as exc:
+        phong.cli.main(["--version"])
+    assert exc.value.code == 0 and capsys.readouterr().out.startswith("phong ")

@@ -33,6 +33,9 @@ def _parser() -> argparse.ArgumentParser:
                "  phong info examples/bunny.toml",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
+    from phong import __version__
+
+    p.add_argument("--version", action="version", version=f"phong {__version__}")
     sub = p.add_subparsers(dest="command", metavar="COMMAND", required=True)
     r = sub.add_parser("render", help="render a scene file to an image",
                        description="Render SCENE (TOML or JSON) to OUT: .png (8- or 16-bit) "
