@@ -525,3 +525,20 @@ segments = [8, 4]
 """))
     assert scene.camera.projection == "ortho" and scene.camera.height == 3.0
     assert scene.objects[0].mesh.faces.shape[0] == 2 * 8 * 3
+
+
+def test_the_documented_keys_are_the_accepted_keys():
+    """docs/scene-files.md lists every key: its example must use only accepted keys, all of them."""
+    import re
+
+    from phong import scenefile as S
+
+    doc = (Path(__file__).resolve().parent.parent / "docs" / "scene-files.md").read_text()
+    d = tomllib.loads(re.search(r"```toml\n(.*?)```", doc, re.S).group(1))
+    assert set(d) == S.TOP_KEYS
+    assert set(d["render"]) == S.RENDER_KEYS
+    assert set(d["camera"]) == S.CAMERA_KEYS
+    assert set(d["light_model"]) == S.MODEL_KEYS
+    assert set(d["lights"][0]) | {"direction"} == S.LIGHT_KEYS and "direction =" in doc
+    assert set(next(iter(d["materials"].values()))) == S.MATERIAL_KEYS
+    assert set(d["objects"][0]) == S.OBJECT_KEYS
