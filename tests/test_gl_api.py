@@ -316,3 +316,13 @@ def test_matrix_functions_match_mesa():
     mesa, ours = on_both(program)
     for m, o in zip(mesa, ours, strict=True):
         assert np.allclose(m, o, rtol=1e-5, atol=1e-6)
+
+
+def test_short_vectors_are_completed():
+    gl.Context(4, 4)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1.0, 2.0, 3.0))
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE, [0.5, 0.5, 0.5])
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, np.array([0.1, 0.2, 0.3]))
+    assert np.allclose(gl.glGetLightfv(gl.GL_LIGHT0, gl.GL_POSITION), (1, 2, 3, 1))
+    assert np.allclose(gl.glGetLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE), (0.5, 0.5, 0.5, 1))
+    assert np.allclose(gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE), (0.1, 0.2, 0.3, 1))

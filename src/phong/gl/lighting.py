@@ -26,11 +26,11 @@ def _light(ctx, light, pname, values: np.ndarray, call: str, vector: bool) -> No
         return _bad_enum(ctx, call, "pname", pname)
     if pname in COLOR_PNAMES:
         setattr(li, {int(C.GL_AMBIENT): "ambient", int(C.GL_DIFFUSE): "diffuse",
-                     int(C.GL_SPECULAR): "specular"}[pname], _floats(values, 4).copy())
+                     int(C.GL_SPECULAR): "specular"}[pname], _vec4(values))
     elif pname == int(C.GL_POSITION):
-        li.position = ctx.modelview @ _floats(values, 4)  # eye coordinates, at the call
+        li.position = ctx.modelview @ _vec4(values)  # eye coordinates, at the call
     elif pname == int(C.GL_SPOT_DIRECTION):
-        li.spot_direction = ctx.modelview[:3, :3] @ _floats(values, 3)
+        li.spot_direction = ctx.modelview[:3, :3] @ _vec4(values, 0.0)[:3]
     else:
         v = float(values[0])
         if pname == int(C.GL_SPOT_EXPONENT):
@@ -47,6 +47,15 @@ def _light(ctx, light, pname, values: np.ndarray, call: str, vector: bool) -> No
                 return ctx.error(C.GL_INVALID_VALUE, call, f"negative attenuation {v}")
             li.attenuation = li.attenuation.copy()
             li.attenuation[ATTENUATION[pname]] = v
+
+
+def _vec4(values, fill: float = 1.0) -> np.ndarray:
+    """Four floats: a colour or position given with fewer values (GL would read past the
+    array) is completed as (r, g, b, 1) or (x, y, z, 1); zeros before that."""
+    v = _floats(values)[:4]
+    if v.size < 4:
+        v = np.concatenate([v, np.zeros(3 - min(v.size, 3)), [fill]])[:4]
+    return v.copy()
 
 
 def _ints(params, pname) -> np.ndarray:
@@ -121,7 +130,7 @@ def _material(ctx, face, pname, values: np.ndarray, call: str, vector: bool) -> 
     for s in sides:
         m = ctx.material[s].copy()
         for f in MATERIAL_FIELDS[pname]:
-            setattr(m, f, _floats(values, 4).copy())
+            setattr(m, f, _vec4(values))
         ctx.material[s] = m
     _mark(ctx)
 
@@ -174,7 +183,7 @@ def _light_model(ctx, pname, values: np.ndarray, call: str, vector: bool) -> Non
     if pname == int(C.GL_LIGHT_MODEL_AMBIENT):
         if not vector:  # Mesa takes the scalar form as (param, 0, 0, 0)
             values = np.array([values[0], 0.0, 0.0, 0.0])
-        lm.ambient = _floats(values, 4).copy()
+        lm.ambient = _vec4(values)
     elif pname == int(C.GL_LIGHT_MODEL_LOCAL_VIEWER):
         lm.local_viewer = bool(values[0])
     elif pname == int(C.GL_LIGHT_MODEL_TWO_SIDE):
