@@ -9,6 +9,7 @@ Visualizer manual, appendices B1 and B2 (as mirrored by Paul Bourke).
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 from phong.errors import InputError
@@ -72,3 +73,23 @@ def _strip_comment(line: str) -> str:
             return line[:i]
         i = line.find("#", i + 1)
     return line
+
+
+def line_numbers(rest: str, keyword: str, counts: tuple[int, ...], what: str, src: str,
+                 line: int, finite: bool = True) -> list[float]:
+    """Parse the numbers after `keyword` on one line: `counts` of them (finite if asked),
+    else an InputError naming the file, the line and what was expected."""
+    tokens = rest.split()
+    try:
+        values = [float(t) for t in tokens]
+    except ValueError:
+        values = None
+    if values is None or len(values) not in counts:
+        raise InputError(
+            f'expected {what} after "{keyword}", got "{rest.strip()}"', src, f"line {line}"
+        )
+    if finite and not all(math.isfinite(x) for x in values):
+        raise InputError(
+            f'expected finite numbers after "{keyword}", got "{rest.strip()}"', src, f"line {line}"
+        )
+    return values

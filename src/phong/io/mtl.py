@@ -13,14 +13,13 @@ mirrored by Paul Bourke).
 
 from __future__ import annotations
 
-import math
 import os
 import re
 from pathlib import Path
 from typing import Any
 
 from phong.errors import InputError
-from phong.io._text import _strip_comment, logical_lines, read_text
+from phong.io._text import _strip_comment, line_numbers, logical_lines, read_text
 from phong.materials import Material
 
 __all__ = ["read_mtl"]
@@ -40,24 +39,6 @@ _MAP_OPTIONS.update({"-mm": (2, 2), "-o": (1, 3), "-s": (1, 3), "-t": (1, 3), "-
 _MAP_OPTIONS["-type"] = (1, 1)
 _ON_OFF = {"on": True, "off": False}
 _TOKEN = re.compile(r"\S+")
-
-
-def _floats(rest: str, keyword: str, counts: tuple[int, ...], what: str, src: str, line: int):
-    """Parse `rest` as one of `counts` numbers (all finite), else raise InputError."""
-    tokens = rest.split()
-    try:
-        values = [float(t) for t in tokens]
-    except ValueError:
-        values = None
-    if values is None or len(values) not in counts:
-        raise InputError(
-            f'expected {what} after "{keyword}", got "{rest.strip()}"', src, f"line {line}"
-        )
-    if not all(math.isfinite(x) for x in values):
-        raise InputError(
-            f'expected finite numbers after "{keyword}", got "{rest.strip()}"', src, f"line {line}"
-        )
-    return values
 
 
 def _is_number(token: str) -> bool:
@@ -191,14 +172,14 @@ def read_mtl(path: Path) -> dict[str, Material]:
                     src,
                     where,
                 )
-            values = _floats(rest, raw_kw, (1, 3), "1 or 3 numbers (r [g b])", src, line_no)
+            values = line_numbers(rest, raw_kw, (1, 3), "1 or 3 numbers (r [g b])", src, line_no)
             current[kw] = (values[0],) * 3 if len(values) == 1 else tuple(values)
         elif kw in _MTL_SCALARS:
             tokens = rest.split()
             if kw == "d" and tokens[:1] == ["-halo"]:
                 current["d_halo"] = True
                 rest = rest.split(None, 1)[1] if len(tokens) > 1 else ""
-            current[kw] = _floats(rest, raw_kw, (1,), "1 number", src, line_no)[0]
+            current[kw] = line_numbers(rest, raw_kw, (1,), "1 number", src, line_no)[0]
             if kw == "Ns" and current[kw] < 0:
                 raise InputError(
                     f'expected a number >= 0 after "Ns", got "{rest.strip()}"', src, where

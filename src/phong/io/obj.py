@@ -16,7 +16,6 @@ Visualizer manual, appendices B1 and B2 (as mirrored by Paul Bourke).
 
 from __future__ import annotations
 
-import math
 import os
 import re
 import warnings
@@ -25,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from phong.errors import InputError
-from phong.io._text import _strip_comment, logical_lines, read_text
+from phong.io._text import _strip_comment, line_numbers, logical_lines, read_text
 from phong.io.mtl import read_mtl
 from phong.materials import Material
 from phong.mesh import Mesh
@@ -212,21 +211,7 @@ def _numbers(
         counts, what = (3,), "3 numbers"
     out = np.zeros((len(texts), width))
     for i, (text, line) in enumerate(zip(texts, lines, strict=True)):
-        tokens = text.split()
-        try:
-            values = [float(t) for t in tokens]
-        except ValueError:
-            values = None
-        if values is None or len(values) not in counts:
-            raise InputError(
-                f'expected {what} after "{keyword}", got "{text.strip()}"', src, f"line {line}"
-            )
-        if keyword != "v" and not all(math.isfinite(x) for x in values):
-            raise InputError(
-                f'expected finite numbers after "{keyword}", got "{text.strip()}"',
-                src,
-                f"line {line}",
-            )
+        values = line_numbers(text, keyword, counts, what, src, line, finite=keyword != "v")
         m = min(width, len(values))
         out[i, :m] = values[:m]
     return out
