@@ -546,3 +546,26 @@ def spot_on_directional_light(g):
     g.glLightf(g.GL_LIGHT0, g.GL_SPOT_EXPONENT, 5.0)
     material(g)
     grid(g, 20)
+
+
+@program(64, 64)
+def draw_arrays_from_an_offset(g):
+    """glDrawArrays(GL_QUADS, first > 0, 4) of one smooth quad: split as glBegin splits it."""
+    p = np.array([[-40, -40, 0], [-32, -32, 0], [32, -32, 0], [32, 32, 0], [-32, 32, 0]],
+                 dtype=np.float32)
+    c = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1]], dtype=np.float32)
+    g.glViewport(0, 0, 64, 64)
+    g.glClear(g.GL_COLOR_BUFFER_BIT)
+    g.glMatrixMode(g.GL_PROJECTION)
+    g.glLoadIdentity()
+    g.glOrtho(-40, 40, -40, 40, -1, 1)
+    g.glMatrixMode(g.GL_MODELVIEW)
+    g.glLoadIdentity()
+    g.glRotatef(10, 0, 0, 1)
+    g.glEnableClientState(g.GL_VERTEX_ARRAY)
+    g.glEnableClientState(g.GL_COLOR_ARRAY)
+    g.glVertexPointer(3, g.GL_FLOAT, 0, p)
+    g.glColorPointer(3, g.GL_FLOAT, 0, c)
+    g.glDrawArrays(g.GL_QUADS, 1, 4)
+    g.glDisableClientState(g.GL_COLOR_ARRAY)
+    g.glDisableClientState(g.GL_VERTEX_ARRAY)

@@ -157,7 +157,7 @@ class Context:
         materials : per-vertex material rows (glMaterial between glBegin and glEnd), see
             geometry._per_vertex_materials
         """
-        split_13 = indexed or indices is not None or self.shade_model == int(C.GL_FLAT)
+        split_13 = indexed or self.shade_model == int(C.GL_FLAT)
         if indices is not None and mode == int(C.GL_TRIANGLES):
             faces = indices[:indices.shape[0] // 3 * 3].reshape(-1, 3).astype(np.int32)
             provoking = faces[:, 2].copy()

@@ -260,19 +260,23 @@ def _gather(ctx, count: int):
     return p, n, c
 
 
-def _draw_arrays(ctx, mode, count: int, indices, call: str):
+def _draw_arrays(ctx, mode, count: int, indices, call: str, first: int = 0):
+    """Draw `count` vertices from the enabled arrays: from `first` on, or through `indices`."""
     if int(mode) not in ALL_MODES:
         return _bad_enum(ctx, call, "mode", mode)
     if count < 0:
         return ctx.error(C.GL_INVALID_VALUE, call, f"count {count} < 0")
     if not ctx.arrays[int(C.GL_VERTEX_ARRAY)].enabled or count == 0:
         return
-    n_vertices = count if indices is None else int(indices.max()) + 1
+    n_vertices = first + count if indices is None else int(indices.max()) + 1
     try:
         p, n, c = _gather(ctx, n_vertices)
     except (IndexError, ValueError):
         return ctx.error(C.GL_INVALID_OPERATION, call,
                          f"the vertex array holds fewer than {n_vertices} vertices")
+    if first:
+        p, n, c = (a[first:] if a.shape[0] > 1 else a for a in (p, n, c))
+    indexed = indices is not None  # glDrawElements: llvmpipe splits quads differently
     block = (int(mode), p, n, c, indices)
     if ctx.compiling is not None:  # arrays are dereferenced (copied) when the list is compiled
         saved = (int(mode), p.copy(), np.array(n), np.array(c),
@@ -280,21 +284,18 @@ def _draw_arrays(ctx, mode, count: int, indices, call: str):
         ctx.lists[ctx.compiling[0]].append((_replay_arrays, (saved, call)))
         if ctx.compiling[1] == int(C.GL_COMPILE):
             return
-    _draw(ctx, *block, call=call)
+    _draw(ctx, *block, call=call, indexed=indexed)
 
 
 def _replay_arrays(ctx, block, call) -> None:
-    _draw(ctx, *block, call=call, indexed=True)
+    _draw(ctx, *block, call=call, indexed=True)  # Mesa lists draw indexed
 
 
 @command(listable=False)
 def glDrawArrays(ctx, mode, first, count):
     if first < 0:
         return ctx.error(C.GL_INVALID_VALUE, "glDrawArrays", f"first {first} < 0")
-    if first == 0:
-        return _draw_arrays(ctx, mode, int(count), None, "glDrawArrays")
-    _draw_arrays(ctx, mode, int(count), np.arange(first, first + count, dtype=np.int64),
-                 "glDrawArrays")
+    _draw_arrays(ctx, mode, int(count), None, "glDrawArrays", int(first))
 
 
 @command(listable=False)
