@@ -29,6 +29,17 @@ class Mesh:
     uvs: np.ndarray | None = None
 
 
+def float32_positions(positions: np.ndarray) -> tuple[np.ndarray, int | None]:
+    """(positions as float32, index of the first vertex not finite in float32 or None).
+
+    Coordinates beyond float32's range become inf here, so they are caught with NaN and inf.
+    """
+    with np.errstate(over="ignore"):
+        positions32 = np.asarray(positions).astype(np.float32)
+    finite = np.isfinite(positions32).all(axis=1)
+    return positions32, (None if finite.all() else int(np.argmin(finite)))
+
+
 def with_normals(mesh: Mesh, crease_angle: float = 30.0) -> Mesh:
     """`mesh` with vertex normals: its own if it has them, else computed.
 

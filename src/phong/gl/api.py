@@ -90,8 +90,6 @@ def _set_cap(ctx: Context, cap, on: bool, call: str) -> None:
                       "and is ignored", PhongWarning, stacklevel=3)
     if cap in LIGHTS:
         ctx.lights[cap - LIGHTS[0]].enabled = on
-    if cap in (int(C.GL_CULL_FACE), int(C.GL_DEPTH_TEST)):
-        ctx.flush()
     if on:
         ctx.enabled.add(cap)
     else:

@@ -109,13 +109,20 @@ def glut_solid_cone(base, height, slices, stacks) -> list[Primitive]:
         z = _F(z + zstep)
         r = _F(r - rstep)
     verts, norms = np.concatenate(verts), np.concatenate(norms)
+    idx = _base_and_side_strips(slices, stacks)
+    return _strips(verts, norms, np.concatenate([a.reshape(-1) for a in idx]), stacks + 1)
+
+
+def _base_and_side_strips(slices: int, stacks: int) -> list[np.ndarray]:
+    """Index pairs of the base fan (as a strip around vertex 0) and the ``stacks`` side
+    strips, as freeglut's ``fghCone`` and ``fghCylinder`` both lay them out."""
     j = np.arange(slices)
     idx = [np.stack([np.zeros(slices + 1, int), np.append(j + 1, 1)], 1)]
     for i in range(stacks):
         off = 1 + (i + 1) * slices
         idx.append(np.stack([np.append(off + j, off), np.append(off + j + slices, off + slices)],
                             1))
-    return _strips(verts, norms, np.concatenate([a.reshape(-1) for a in idx]), stacks + 1)
+    return idx
 
 
 def glut_solid_cylinder(radius, height, slices, stacks) -> list[Primitive]:
@@ -143,11 +150,7 @@ def glut_solid_cylinder(radius, height, slices, stacks) -> list[Primitive]:
     norms += [np.tile(_xyz(0, 0, 1), (slices, 1)), _xyz(0, 0, 1)]
     verts, norms = np.concatenate(verts), np.concatenate(norms)
     j = np.arange(slices)
-    idx = [np.stack([np.zeros(slices + 1, int), np.append(j + 1, 1)], 1)]
-    for i in range(stacks):
-        off = 1 + (i + 1) * slices
-        idx.append(np.stack([np.append(off + j, off), np.append(off + j + slices, off + slices)],
-                            1))
+    idx = _base_and_side_strips(slices, stacks)
     off = 1 + (stacks + 2) * slices
     idx.append(np.stack([np.append(off + j, off), np.full(slices + 1, nvert - 1)], 1))
     return _strips(verts, norms, np.concatenate([a.reshape(-1) for a in idx]), stacks + 2)

@@ -27,7 +27,7 @@ import numpy as np
 
 from phong.errors import InputError
 from phong.materials import Material
-from phong.mesh import Mesh
+from phong.mesh import Mesh, float32_positions
 
 SUPPORTED_EXTENSIONS: tuple[str, ...] = (".obj", ".ply", ".stl", ".off", ".glb", ".gltf")
 
@@ -159,11 +159,8 @@ def _part_mesh(
             normals = normals @ np.linalg.inv(linear)  # the inverse transpose, for rows
         if np.linalg.det(linear) < 0:  # a mirror turns CCW into CW: restore the winding
             faces = faces[:, [0, 2, 1]]
-    with np.errstate(over="ignore"):  # out of float32 range: inf, reported below
-        positions32 = positions.astype(np.float32)
-    finite = np.isfinite(positions32).all(axis=1)
-    if not finite.all():
-        i = int(np.argmin(finite))
+    positions32, i = float32_positions(positions)
+    if i is not None:
         raise InputError(
             f"vertex {i} (counting from 0) has a non-finite coordinate {positions[i].tolist()}; "
             "expected finite numbers within float32 range",

@@ -27,7 +27,7 @@ from phong.errors import InputError
 from phong.io._text import _strip_comment, line_numbers, logical_lines, read_text
 from phong.io.mtl import read_mtl
 from phong.materials import Material
-from phong.mesh import Mesh
+from phong.mesh import Mesh, float32_positions
 
 # Statements a polygon renderer may skip without changing what it draws: names, smoothing
 # groups, points, lines, and the free-form curve/surface statements.
@@ -319,11 +319,8 @@ def _check_materials(st: _Statements, libraries: dict[str, Material], src: str) 
 def _positions(st: _Statements, src: str) -> np.ndarray:
     """(V, 3) float32 positions, all finite, else InputError naming the first bad vertex."""
     positions = _numbers(st.v, st.v_line, "v", 3, "v" not in st.irregular, src)
-    with np.errstate(over="ignore"):  # out of float32 range: inf, reported below
-        positions32 = positions.astype(np.float32)
-    finite = np.isfinite(positions32).all(axis=1)
-    if not finite.all():
-        i = int(np.argmin(finite))
+    positions32, i = float32_positions(positions)
+    if i is not None:
         raise InputError(
             f"vertex {i + 1} has a non-finite coordinate ({st.v[i].strip()}); expected finite "
             "numbers within float32 range",
