@@ -23,7 +23,7 @@ sys.path.insert(0, str(ROOT / "tests"))
 from gl.mesa import mesa_namespace  # noqa: E402
 
 from phong import gl  # noqa: E402
-from phong.primitives import sphere  # noqa: E402
+from phong.scene.shapes import sphere  # noqa: E402
 
 MODELS = ROOT.parent / "shared" / "models"
 
@@ -36,7 +36,7 @@ def sphere_arrays(n_triangles: int):
 
 def bunny_arrays():
     from phong.io import load_mesh_file
-    from phong.mesh import with_normals
+    from phong.scene.mesh import with_normals
 
     m = with_normals(load_mesh_file(MODELS / "stanford-bunny.obj")[0].mesh)
     p = (m.positions - m.positions.mean(axis=0)) / np.ptp(m.positions, axis=0).max() * 2.5

@@ -31,7 +31,7 @@ import mesa  # noqa: E402
 
 import phong  # noqa: E402
 from phong import Camera, Light, Material, Object, Scene  # noqa: E402
-from phong.primitives import sphere  # noqa: E402
+from phong.scene.shapes import sphere  # noqa: E402
 
 MODELS = ROOT.parent / "shared" / "models"
 

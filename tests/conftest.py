@@ -7,7 +7,7 @@ import pytest
 
 import phong
 from phong import Camera, LightModel, Material, Object, Scene
-from phong.primitives import plane, sphere
+from phong.scene.shapes import plane, sphere
 
 NO_AMBIENT = LightModel(ambient=(0.0, 0.0, 0.0))
 

@@ -1,6 +1,6 @@
 """The `phong` command: outputs, help, `info`, and bad input as one line on stderr, exit 2.
 
-The CLI runs in-process (`phong.cli.main`) for speed; one subprocess run proves the
+The CLI runs in-process (`phong.apps.cli.main`) for speed; one subprocess run proves the
 entry point and the exit status end to end. Renders are tiny (32 x 24).
 """
 
@@ -19,7 +19,7 @@ import pytest
 
 import phong
 import phong.image
-from phong.cli import main
+from phong.apps.cli import main
 
 ROOT = Path(__file__).parent.parent
 
@@ -490,5 +490,5 @@ def test_features_not_drawn_yet_are_announced(tmp_path, capsys):
 
 def test_version(capsys):
     with pytest.raises(SystemExit) as exc:
-        phong.cli.main(["--version"])
+        phong.apps.cli.main(["--version"])
     assert exc.value.code == 0 and capsys.readouterr().out.startswith("phong ")

@@ -1,4 +1,4 @@
-"""phong.gl.shapes: the GLU quadric and freeglut solid primitive streams.
+"""The draw calls of the GLU quadrics and freeglut solids (phong.gl.glu.shapes, .glut.shapes).
 
 Two kinds of tests:
 
@@ -19,26 +19,24 @@ import importlib.util
 import json
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
+from phong.gl import shapes as S
+from phong.gl.glu.shapes import glu_cylinder, glu_disk, glu_partial_disk, glu_sphere
+from phong.gl.glut.shapes import (
+    glut_solid_cone,
+    glut_solid_cube,
+    glut_solid_cylinder,
+    glut_solid_sphere,
+    glut_solid_teapot,
+    glut_solid_torus,
+)
 
-def _load_shapes():
-    try:
-        from phong.gl import shapes
-        return shapes
-    except Exception:  # phong.gl (not this module) is mid-edit: load the file on its own
-        path = Path(__file__).resolve().parents[1] / "src" / "phong" / "gl" / "shapes.py"
-        spec = importlib.util.spec_from_file_location("_phong_gl_shapes_under_test", path)
-        module = importlib.util.module_from_spec(spec)
-        sys.modules[spec.name] = module
-        spec.loader.exec_module(module)
-        return module
-
-
-S = _load_shapes()
+SHAPES = {f.__name__: f for f in (glu_sphere, glu_cylinder, glu_disk, glu_partial_disk,
+                                   glut_solid_sphere, glut_solid_cube, glut_solid_torus,
+                                   glut_solid_cone, glut_solid_cylinder, glut_solid_teapot)}
 TRI, STRIP, FAN = S.GL_TRIANGLES, S.GL_TRIANGLE_STRIP, S.GL_TRIANGLE_FAN
 QUADS, QSTRIP, POLY = S.GL_QUADS, S.GL_QUAD_STRIP, S.GL_POLYGON
 
@@ -104,7 +102,7 @@ def test_triangulate_provoking_vertex_last():
 # -- pure numpy checks: GLU ----------------------------------------------------------------------
 
 def test_primitive_arrays():
-    p = S.glu_sphere(1.0, 6, 4)[0]
+    p = glu_sphere(1.0, 6, 4)[0]
     assert p.positions.dtype == np.float64 and p.positions.shape == (8, 3)
     assert p.normals.shape == (8, 3)
     assert not p.positions.flags.writeable and not p.normals.flags.writeable
@@ -114,7 +112,7 @@ def test_primitive_arrays():
 @pytest.mark.parametrize("normals", ["smooth", "flat", "none"])
 def test_glu_sphere_stream(normals, orientation):
     r, slices, stacks = 1.5, 12, 7
-    prims = S.glu_sphere(r, slices, stacks, normals, orientation, current_normal=(0, 0, 1))
+    prims = glu_sphere(r, slices, stacks, normals, orientation, current_normal=(0, 0, 1))
     assert [p.mode for p in prims] == [FAN, FAN] + [QSTRIP] * (stacks - 2)
     assert [len(p) for p in prims] == [slices + 2] * 2 + [2 * (slices + 1)] * (stacks - 2)
     assert np.allclose(prims[0].positions[0], (0, 0, r)) and np.allclose(prims[1].positions[0],
@@ -141,7 +139,7 @@ def test_glu_sphere_stream(normals, orientation):
 
 def test_glu_sphere_flat_inherits_current_normal():
     cur = (0.25, 0.5, 0.75)
-    prims = S.glu_sphere(1.0, 6, 4, "flat", current_normal=cur)
+    prims = glu_sphere(1.0, 6, 4, "flat", current_normal=cur)
     assert np.allclose(prims[0].normals[:2], cur)           # +z apex and first rim vertex
     assert not np.allclose(prims[0].normals[2], cur)
     assert np.allclose(prims[1].normals[0], prims[0].normals[-1])     # -z apex: left over
@@ -152,7 +150,7 @@ def test_glu_sphere_flat_inherits_current_normal():
 @pytest.mark.parametrize("normals", ["smooth", "flat"])
 def test_glu_cylinder_stream(normals, orientation):
     base, top, h, slices, stacks = 1.0, 0.4, 2.0, 9, 4
-    prims = S.glu_cylinder(base, top, h, slices, stacks, normals, orientation)
+    prims = glu_cylinder(base, top, h, slices, stacks, normals, orientation)
     assert [p.mode for p in prims] == [QSTRIP] * stacks
     assert all(len(p) == 2 * (slices + 1) for p in prims)
     pos, nrm = triangles(prims)
@@ -173,7 +171,7 @@ def test_glu_cylinder_stream(normals, orientation):
 @pytest.mark.parametrize("orientation", ["outside", "inside"])
 def test_glu_disk_stream(inner, orientation):
     outer, slices, loops = 2.0, 10, 3
-    prims = S.glu_disk(inner, outer, slices, loops, orientation=orientation)
+    prims = glu_disk(inner, outer, slices, loops, orientation=orientation)
     nstrips = loops - 1 if inner == 0.0 else loops
     modes = ([FAN] if inner == 0.0 else []) + [QSTRIP] * nstrips
     assert [p.mode for p in prims] == modes
@@ -188,30 +186,30 @@ def test_glu_disk_stream(inner, orientation):
 
 
 def test_glu_partial_disk_sweep():
-    prims = S.glu_partial_disk(0.5, 1.0, 6, 1, 0.0, 90.0)
+    prims = glu_partial_disk(0.5, 1.0, 6, 1, 0.0, 90.0)
     p = prims[0].positions
     assert np.allclose(p[0], (0.0, 1.0, 0.0)) and np.allclose(p[-1], (0.5, 0.0, 0.0), atol=1e-7)
-    neg = S.glu_partial_disk(0.5, 1.0, 6, 1, 90.0, -90.0)         # same sweep, from 0 to 90
+    neg = glu_partial_disk(0.5, 1.0, 6, 1, 90.0, -90.0)         # same sweep, from 0 to 90
     assert np.array_equal(neg[0].positions, p)
 
 
 def test_glu_invalid_arguments_draw_nothing():
-    assert S.glu_sphere(1.0, 1, 4) == [] and S.glu_sphere(-1.0, 8, 4) == []
-    assert S.glu_cylinder(1.0, 1.0, 0.0, 8, 1) == [] and S.glu_cylinder(1, 1, 1, 8, 0) == []
-    assert S.glu_disk(2.0, 1.0, 8, 1) == [] and S.glu_disk(0.0, 0.0, 8, 1) == []
+    assert glu_sphere(1.0, 1, 4) == [] and glu_sphere(-1.0, 8, 4) == []
+    assert glu_cylinder(1.0, 1.0, 0.0, 8, 1) == [] and glu_cylinder(1, 1, 1, 8, 0) == []
+    assert glu_disk(2.0, 1.0, 8, 1) == [] and glu_disk(0.0, 0.0, 8, 1) == []
     with pytest.raises(ValueError):
-        S.glu_sphere(1.0, 8, 4, normals="phong")
+        glu_sphere(1.0, 8, 4, normals="phong")
 
 
 def test_glu_slices_clamp_to_cache_size():
-    assert len(S.glu_cylinder(1, 1, 1, 500, 1)[0]) == 2 * 240
+    assert len(glu_cylinder(1, 1, 1, 500, 1)[0]) == 2 * 240
 
 
 # -- pure numpy checks: freeglut ----------------------------------------------------------------
 
 def test_glut_sphere_stream():
     r, slices, stacks = 1.25, 10, 6
-    prims = S.glut_solid_sphere(r, slices, stacks)
+    prims = glut_solid_sphere(r, slices, stacks)
     assert [p.mode for p in prims] == [STRIP] * stacks
     assert all(len(p) == 2 * (slices + 1) for p in prims)
     pos, nrm = triangles(prims)
@@ -224,7 +222,7 @@ def test_glut_sphere_stream():
 
 
 def test_glut_cube_stream():
-    prims = S.glut_solid_cube(3.0)
+    prims = glut_solid_cube(3.0)
     assert len(prims) == 1 and prims[0].mode == TRI and len(prims[0]) == 36
     pos, nrm = triangles(prims)
     assert np.all(np.abs(pos) == 1.5)
@@ -236,7 +234,7 @@ def test_glut_cube_stream():
 
 def test_glut_torus_stream():
     ri, ro, sides, rings = 0.25, 1.0, 8, 12
-    prims = S.glut_solid_torus(ri, ro, sides, rings)
+    prims = glut_solid_torus(ri, ro, sides, rings)
     assert [p.mode for p in prims] == [STRIP] * sides
     assert all(len(p) == 2 * (rings + 1) for p in prims)
     pos, nrm = triangles(prims)
@@ -254,10 +252,10 @@ def test_glut_torus_stream():
 def test_glut_cone_cylinder_streams(shape):
     slices, stacks = 9, 3
     if shape == "cone":
-        prims = S.glut_solid_cone(1.0, 2.0, slices, stacks)
+        prims = glut_solid_cone(1.0, 2.0, slices, stacks)
         assert len(prims) == stacks + 1
     else:
-        prims = S.glut_solid_cylinder(1.0, 2.0, slices, stacks)
+        prims = glut_solid_cylinder(1.0, 2.0, slices, stacks)
         assert len(prims) == stacks + 2
     assert all(p.mode == STRIP and len(p) == 2 * (slices + 1) for p in prims)
     pos, nrm = triangles(prims)
@@ -274,7 +272,7 @@ def test_glut_cone_cylinder_streams(shape):
 
 
 def test_glut_teapot_stream():
-    prims = S.glut_solid_teapot(1.0)
+    prims = glut_solid_teapot(1.0)
     assert len(prims) == 1 and prims[0].mode == TRI and len(prims[0]) == 32 * 49 * 6
     pos, nrm = triangles(prims)
     assert unit(nrm, tol=1e-6) and np.isfinite(pos).all()
@@ -284,13 +282,13 @@ def test_glut_teapot_stream():
     g, real = face_normals(pos)
     agree = np.einsum("ij,ij->i", g[real], nrm[real].mean(axis=1)) > 0
     assert agree.mean() < 0.01                   # GLUT's teapot is wound clockwise
-    big = S.glut_solid_teapot(2.0)[0]
+    big = glut_solid_teapot(2.0)[0]
     assert np.allclose(big.positions, 2 * prims[0].positions, atol=1e-6)
 
 
 def test_glut_invalid_arguments_draw_nothing():
-    assert S.glut_solid_sphere(1.0, 0, 5) == [] and S.glut_solid_sphere(1.0, 5, 1) == []
-    assert S.glut_solid_torus(0.2, 1.0, 1, 5) == [] and S.glut_solid_cone(1, 1, 5, 0) == []
+    assert glut_solid_sphere(1.0, 0, 5) == [] and glut_solid_sphere(1.0, 5, 1) == []
+    assert glut_solid_torus(0.2, 1.0, 1, 5) == [] and glut_solid_cone(1, 1, 5, 0) == []
 
 
 # -- against Mesa's libGLU and freeglut through OSMesa ------------------------------------------
@@ -502,7 +500,7 @@ def mesa(tmp_path_factory):
 
 def _ours(case):
     kw = {k: case[k] for k in ("normals", "orientation", "current_normal") if k in case}
-    return getattr(S, case["kind"])(*case["args"], **kw)
+    return SHAPES[case["kind"]](*case["args"], **kw)
 
 
 @pytest.mark.parametrize("name", [k for k in ORDER if not k.startswith("begin")])

@@ -11,7 +11,7 @@ import pytest
 
 from phong.errors import InputError
 from phong.io import SUPPORTED_EXTENSIONS, MeshPart, load_mesh_file
-from phong.mesh import Mesh
+from phong.scene.mesh import Mesh
 
 DATA = Path(__file__).parent / "data" / "io"
 MODELS = Path("/work/shared/models")

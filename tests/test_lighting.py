@@ -219,6 +219,6 @@ def test_gl_mode_clamps_per_vertex_for_gouraud():
     mat = Material(ambient=(0, 0, 0), diffuse=(1, 1, 1))
     lights = [Light(direction=(0, 0, 1), diffuse=(3, 3, 3))]
     img = phong.render(phong.Scene(camera=__import__("conftest").ortho_camera(), lights=lights,
-                                   objects=[phong.Object(phong.primitives.sphere(), mat)]),
+                                   objects=[phong.Object(phong.scene.shapes.sphere(), mat)]),
                        64, 64, shading="gouraud", clamp=True)
     assert img.rgb.max() <= 1.0

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from phong.mesh import Mesh, with_normals
-from phong.primitives import cube, sphere
+from phong.scene.mesh import Mesh, with_normals
+from phong.scene.shapes import cube, sphere
 
 
 def strip(mesh: Mesh) -> Mesh:

@@ -1,4 +1,4 @@
-"""Tests of phong.primitives on the built meshes themselves (no renderer involved)."""
+"""Tests of phong.scene.shapes on the built meshes themselves (no renderer involved)."""
 
 from __future__ import annotations
 
@@ -6,13 +6,13 @@ import numpy as np
 import pytest
 
 from phong.errors import InputError
-from phong.mesh import Mesh
-from phong.primitives import (
-    PRIMITIVES,
+from phong.scene.mesh import Mesh
+from phong.scene.shapes import (
+    SHAPES,
     cone,
     cube,
     cylinder,
-    make_primitive,
+    make_shape,
     plane,
     sphere,
     teapot,
@@ -288,24 +288,24 @@ def test_teapot_normals_match_finite_differences():
 
 
 def test_registry():
-    assert set(PRIMITIVES) == {"sphere", "cube", "plane", "torus", "cylinder", "cone", "teapot"}
-    for name, fn in PRIMITIVES.items():
-        m = make_primitive(name)
+    assert set(SHAPES) == {"sphere", "cube", "plane", "torus", "cylinder", "cone", "teapot"}
+    for name, fn in SHAPES.items():
+        m = make_shape(name)
         assert isinstance(m, Mesh)
         assert len(m.faces) == len(fn().faces)
 
 
 def test_make_primitive_segments():
-    m = make_primitive("sphere", segments=[64, 32], radius=1)
+    m = make_shape("sphere", segments=[64, 32], radius=1)
     assert len(m.faces) == 2 * 64 * 31
-    assert len(make_primitive("sphere", segments=[10]).faces) == 2 * 10 * 31
-    assert len(make_primitive("torus", segments=[10, 6]).faces) == 2 * 10 * 6
-    assert len(make_primitive("cylinder", segments=[10, 3], caps=False).faces) == 60
-    assert len(make_primitive("cone", segments=[10, 2], caps=False).faces) == 30
-    assert len(make_primitive("plane", segments=[3]).faces) == 18
-    assert len(make_primitive("plane", segments=[3, 2]).faces) == 12
-    assert len(make_primitive("teapot", segments=[4]).faces) == 992
-    assert len(make_primitive("Teapot", subdivision=4, size=2).faces) == 992
+    assert len(make_shape("sphere", segments=[10]).faces) == 2 * 10 * 31
+    assert len(make_shape("torus", segments=[10, 6]).faces) == 2 * 10 * 6
+    assert len(make_shape("cylinder", segments=[10, 3], caps=False).faces) == 60
+    assert len(make_shape("cone", segments=[10, 2], caps=False).faces) == 30
+    assert len(make_shape("plane", segments=[3]).faces) == 18
+    assert len(make_shape("plane", segments=[3, 2]).faces) == 12
+    assert len(make_shape("teapot", segments=[4]).faces) == 992
+    assert len(make_shape("Teapot", subdivision=4, size=2).faces) == 992
 
 
 @pytest.mark.parametrize(
@@ -342,7 +342,7 @@ def test_make_primitive_segments():
 )
 def test_make_primitive_errors(name, params, match):
     with pytest.raises(InputError, match=match):
-        make_primitive(name, **params)
+        make_shape(name, **params)
 
 
 def test_direct_calls_validate_too():

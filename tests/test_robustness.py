@@ -6,7 +6,7 @@ import numpy as np
 
 import phong
 from phong import Camera, Light, LightModel, Material, Mesh, Object, Scene
-from phong.primitives import plane, sphere
+from phong.scene.shapes import plane, sphere
 
 LIT = Material(ambient=(0, 0, 0), diffuse=(1, 1, 1))
 

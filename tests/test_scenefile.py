@@ -15,9 +15,9 @@ import numpy as np
 import pytest
 
 from phong.errors import InputError, PhongError, ResourceError
-from phong.lights import Light, LightModel
-from phong.materials import Material
-from phong.scenefile import load_scene
+from phong.io.scenefile import load_scene
+from phong.scene.lights import Light, LightModel
+from phong.scene.materials import Material
 
 
 def write(tmp_path: Path, text: str, name: str = "scene.toml") -> Path:
@@ -531,7 +531,7 @@ def test_the_documented_keys_are_the_accepted_keys():
     """docs/scene-files.md lists every key: its example must use only accepted keys, all of them."""
     import re
 
-    from phong import scenefile as S
+    from phong.io import scenefile as S
 
     doc = (Path(__file__).resolve().parent.parent / "docs" / "scene-files.md").read_text()
     d = tomllib.loads(re.search(r"```toml\n(.*?)```", doc, re.S).group(1))

@@ -7,9 +7,9 @@ from conftest import NO_AMBIENT, ortho_camera, render_wall
 
 import phong
 from phong import Light, Material, Object, Scene
-from phong.pipeline import vertex_stage
-from phong.primitives import cube, sphere
 from phong.raster import rasterize
+from phong.raster.pipeline import vertex_stage
+from phong.scene.shapes import cube, sphere
 
 SHINY = Material(ambient=(0, 0, 0), diffuse=(0.3, 0.3, 0.3), specular=(1, 1, 1), shininess=80)
 

@@ -5,15 +5,15 @@
     img.save("teapot.png")
 """
 
-from phong.camera import Camera
 from phong.errors import InputError, PhongError, ResourceError
 from phong.image import Image
-from phong.lights import Light, LightModel
-from phong.materials import Material
-from phong.mesh import Mesh
-from phong.pipeline import render
-from phong.scene import Object, RenderSettings, Scene, transform_matrix
-from phong.shading import SHADING_MODELS
+from phong.raster.pipeline import render
+from phong.scene.camera import Camera
+from phong.scene.lights import Light, LightModel
+from phong.scene.materials import Material
+from phong.scene.mesh import Mesh
+from phong.scene.scene import Object, RenderSettings, Scene, transform_matrix
+from phong.shading.models import SHADING_MODELS
 
 __version__ = "0.1.0"
 
@@ -26,6 +26,6 @@ __all__ = [
 
 def load_scene(path):
     """Load a TOML or JSON scene file (see DESIGN.md's keys); paths are relative to it."""
-    from phong.scenefile import load_scene as _load
+    from phong.io.scenefile import load_scene as _load
 
     return _load(path)

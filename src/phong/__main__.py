@@ -1,5 +1,5 @@
 import sys
 
-from phong.cli import main
+from phong.apps.cli import main
 
 sys.exit(main())

@@ -13,7 +13,7 @@ model row (MODEL_SIZE):
     0:3 global ambient a_cs, 3 local viewer, 4 two-sided, 5 separate specular,
     6 specular form (0 = Blinn-Phong (N·H)^n, GL's; 1 = Phong (R·V)^n), 7 clamp (GL mode),
     8 normalise the normals given to `light_points` (GL only without GL_NORMALIZE: 0)
-material row: see `phong.materials.pack_materials` (ambient, diffuse, specular, emission,
+material row: see `phong.scene.materials.pack_materials` (ambient, diffuse, specular, emission,
 shininess).
 """
 

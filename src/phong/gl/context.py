@@ -19,7 +19,7 @@ from phong._kernels.raster import TILE, bin_triangles
 from phong._kernels.vertex import gl_vertex_stage
 from phong.errors import PhongError
 from phong.gl import constants as C
-from phong.gl.primitives import triangulate
+from phong.gl.assembly import triangulate
 from phong.gl.state import (
     MAX_LIGHTS,
     MAX_MODELVIEW_STACK_DEPTH,
@@ -266,7 +266,7 @@ class Context:
         """Rasterize the queued triangles into the framebuffer (GL's glFlush/glFinish)."""
         if not self._batch:
             return
-        from phong.pipeline import clip_stage
+        from phong.raster.pipeline import clip_stage
 
         parts, self._batch = self._batch, []
         cull_mode, front_face, depth_test, depth_func, depth_mask, viewport, two_side = \

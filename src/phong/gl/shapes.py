@@ -1,12 +1,12 @@
-"""GL primitive streams of the GLU quadrics and freeglut solids: the shared pieces.
+"""The draw calls of the GLU quadrics and freeglut solids: the pieces both ports share.
 
-This module holds :class:`Primitive` (one ``glBegin``/``glEnd`` block or one draw call, as
-positions and the normal current at each vertex), the GL mode constants, ``triangulate`` (the
-triangles GL makes of each mode, in the vertex order Mesa uses: the provoking vertex, whose
-normal/colour a flat-shaded triangle takes, last) and the float32 helpers both ports use. The
-shapes themselves live in :mod:`phong.gl.glu_shapes` (Mesa libGLU 9.0.2, ``src/libutil/quad.c``)
-and :mod:`phong.gl.glut_shapes` (freeglut 3.4, ``src/fg_geometry.c``, ``src/fg_teapot.c``,
-``src/fg_teapot_data.h``); they are re-exported here, so ``shapes.glu_sphere(...)`` works.
+This module holds :class:`DrawCall` (one ``glBegin``/``glEnd`` block or one draw call, as
+positions and the normal current at each vertex), `draw` (submits them to a context), the GL
+mode constants, ``triangulate`` (the triangles GL makes of each mode, in the vertex order Mesa
+uses: the provoking vertex, whose normal/colour a flat-shaded triangle takes, last) and the
+float32 helpers both ports use. The shapes themselves live in :mod:`phong.gl.glu.shapes` (Mesa
+libGLU 9.0.2, ``src/libutil/quad.c``) and :mod:`phong.gl.glut.shapes` (freeglut 3.4,
+``src/fg_geometry.c``, ``src/fg_teapot.c``, ``src/fg_teapot_data.h``).
 
 Both ports return exactly what the C libraries send to OpenGL: the same primitive modes, in
 the same order, with the same vertices and normals. Their arithmetic is mirrored where it is
@@ -23,9 +23,7 @@ import numpy as np
 
 __all__ = [
     "GL_TRIANGLES", "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS", "GL_QUAD_STRIP",
-    "GL_POLYGON", "Primitive", "triangulate", "glu_sphere", "glu_cylinder", "glu_disk",
-    "glu_partial_disk", "glut_solid_sphere", "glut_solid_cube", "glut_solid_torus",
-    "glut_solid_cone", "glut_solid_cylinder", "glut_solid_teapot",
+    "GL_POLYGON", "DrawCall", "draw", "triangulate",
 ]
 
 GL_TRIANGLES = 0x0004
@@ -40,7 +38,7 @@ _PI = 3.14159265358979323846          # quad.c's PI (== math.pi)
 
 
 @dataclass(frozen=True, eq=False)
-class Primitive:
+class DrawCall:
     """One ``glBegin``/``glEnd`` block or one draw call.
 
     ``positions`` and ``normals`` are (n, 3) float64 arrays (read-only) in emission order;
@@ -59,11 +57,11 @@ class Primitive:
 def triangulate(mode: int, n: int) -> np.ndarray:
     """(m, 3) vertex indices of the triangles GL draws for ``n`` vertices of ``mode``, each
     rotated so that its provoking vertex is last, as Mesa's feedback mode reports them (the
-    split is `phong.gl.primitives.triangulate`'s for several quads)."""
+    split is `phong.gl.assembly.triangulate`'s for several quads)."""
     if mode not in (GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP,
                     GL_POLYGON):
         raise ValueError(f"not a polygon mode: {mode:#06x}")
-    from phong.gl.primitives import triangulate as _triangulate
+    from phong.gl.assembly import triangulate as _triangulate
 
     faces, pv = _triangulate(mode, n, split_13=True)
     shift = np.argmax(faces == pv[:, None], axis=1)  # where the provoking vertex sits
@@ -72,14 +70,14 @@ def triangulate(mode: int, n: int) -> np.ndarray:
     return faces[rows, cols].astype(np.intp)
 
 
-def _prim(mode: int, positions, normals) -> Primitive:
+def _prim(mode: int, positions, normals) -> DrawCall:
     p = np.array(positions, dtype=np.float64).reshape(-1, 3)
     p.flags.writeable = False
     nn = None
     if normals is not None:
         nn = np.array(normals, dtype=np.float64).reshape(-1, 3)
         nn.flags.writeable = False
-    return Primitive(int(mode), p, nn)
+    return DrawCall(int(mode), p, nn)
 
 
 def _xyz(x, y, z) -> np.ndarray:
@@ -89,18 +87,16 @@ def _xyz(x, y, z) -> np.ndarray:
     return out.reshape(1, 3) if out.ndim == 1 else out
 
 
-# The shape ports import the names above from this module, so they are imported last.
-from phong.gl.glu_shapes import (  # noqa: E402
-    glu_cylinder,
-    glu_disk,
-    glu_partial_disk,
-    glu_sphere,
-)
-from phong.gl.glut_shapes import (  # noqa: E402
-    glut_solid_cone,
-    glut_solid_cube,
-    glut_solid_cylinder,
-    glut_solid_sphere,
-    glut_solid_teapot,
-    glut_solid_torus,
-)
+def draw(ctx, calls: list[DrawCall]) -> None:
+    """Submit a shape's draw calls with the current colour; the normals they carry become
+    current, as the C libraries' glNormal calls make them."""
+    for call in calls:
+        n = call.positions.shape[0]
+        p = np.ones((n, 4))
+        p[:, :3] = call.positions
+        if call.normals is not None:
+            normals = call.normals
+            ctx.current_normal = tuple(float(x) for x in call.normals[-1])
+        else:
+            normals = np.array([ctx.current_normal])  # one row, shared
+        ctx.submit(int(call.mode), p, normals, np.array([ctx.current_color]))

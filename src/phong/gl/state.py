@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from phong._kernels.lighting import LIGHT_SIZE
-from phong.materials import MAT_SIZE
+from phong.scene.materials import MAT_SIZE
 
 MAX_LIGHTS = 8
 MAX_MODELVIEW_STACK_DEPTH = 32
@@ -78,7 +78,7 @@ class MaterialState:
     shininess: float = 0.0
 
     def pack(self) -> np.ndarray:
-        """The kernel's material row (see `phong.materials.pack_materials`)."""
+        """The kernel's material row (see `phong.scene.materials.pack_materials`)."""
         row = np.empty(MAT_SIZE, dtype=np.float32)
         row[0:3], row[3:6] = self.ambient[:3], self.diffuse[:3]
         row[6:9], row[9:12] = self.specular[:3], self.emission[:3]

@@ -26,8 +26,8 @@ from typing import Any
 import numpy as np
 
 from phong.errors import InputError
-from phong.materials import Material
-from phong.mesh import Mesh, float32_positions
+from phong.scene.materials import Material
+from phong.scene.mesh import Mesh, float32_positions
 
 SUPPORTED_EXTENSIONS: tuple[str, ...] = (".obj", ".ply", ".stl", ".off", ".glb", ".gltf")
 

@@ -20,7 +20,7 @@ from typing import Any
 
 from phong.errors import InputError
 from phong.io._text import _strip_comment, line_numbers, logical_lines, read_text
-from phong.materials import Material
+from phong.scene.materials import Material
 
 __all__ = ["read_mtl"]
 

@@ -26,8 +26,8 @@ import numpy as np
 from phong.errors import InputError
 from phong.io._text import _strip_comment, line_numbers, logical_lines, read_text
 from phong.io.mtl import read_mtl
-from phong.materials import Material
-from phong.mesh import Mesh, float32_positions
+from phong.scene.materials import Material
+from phong.scene.mesh import Mesh, float32_positions
 
 # Statements a polygon renderer may skip without changing what it draws: names, smoothing
 # groups, points, lines, and the free-form curve/surface statements.

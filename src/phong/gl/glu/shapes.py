@@ -17,7 +17,7 @@ import math
 
 import numpy as np
 
-from phong.gl.shapes import _F, _PI, GL_QUAD_STRIP, GL_TRIANGLE_FAN, Primitive, _prim, _xyz
+from phong.gl.shapes import _F, _PI, GL_QUAD_STRIP, GL_TRIANGLE_FAN, DrawCall, _prim, _xyz
 
 __all__ = ["glu_sphere", "glu_cylinder", "glu_disk", "glu_partial_disk"]
 
@@ -34,7 +34,7 @@ class _Immediate:
     def __init__(self, normals: bool, current_normal):
         self.use_normals = normals
         self.current = np.asarray(current_normal, dtype=_F).reshape(3)
-        self.prims: list[Primitive] = []
+        self.prims: list[DrawCall] = []
 
     def emit(self, mode: int, pos, nrm=None) -> None:
         pos = np.asarray(pos, dtype=_F).reshape(-1, 3)
@@ -90,7 +90,7 @@ def _interleave(a, b) -> np.ndarray:
 
 
 def glu_sphere(radius, slices, stacks, normals="smooth", orientation="outside",
-               current_normal=(0.0, 0.0, 1.0)) -> list[Primitive]:
+               current_normal=(0.0, 0.0, 1.0)) -> list[DrawCall]:
     """``gluSphere(quad, radius, slices, stacks)``: two ``GL_TRIANGLE_FAN`` caps (+z first,
     then -z) and ``stacks - 2`` ``GL_QUAD_STRIP`` bands from +z down, each with ``slices + 1``
     vertex pairs starting at +y (GLU puts ``x = r sin(angle)``, ``y = r cos(angle)``).
@@ -188,7 +188,7 @@ def glu_sphere(radius, slices, stacks, normals="smooth", orientation="outside",
 
 
 def glu_cylinder(base, top, height, slices, stacks, normals="smooth", orientation="outside",
-                 current_normal=(0.0, 0.0, 1.0)) -> list[Primitive]:
+                 current_normal=(0.0, 0.0, 1.0)) -> list[DrawCall]:
     """``gluCylinder(quad, base, top, height, slices, stacks)``: ``stacks`` ``GL_QUAD_STRIP``
     bands from z = 0 (radius ``base``) up to z = ``height`` (radius ``top``), each with
     ``slices + 1`` vertex pairs from +y, no caps. Flat normals are the face normals of the
@@ -241,7 +241,7 @@ def glu_cylinder(base, top, height, slices, stacks, normals="smooth", orientatio
 
 
 def glu_partial_disk(inner, outer, slices, loops, start, sweep, normals="smooth",
-                     orientation="outside", current_normal=(0.0, 0.0, 1.0)) -> list[Primitive]:
+                     orientation="outside", current_normal=(0.0, 0.0, 1.0)) -> list[DrawCall]:
     """``gluPartialDisk(quad, inner, outer, slices, loops, start, sweep)`` in the z = 0 plane:
     if ``inner == 0`` a ``GL_TRIANGLE_FAN`` around the centre for the innermost loop, then one
     ``GL_QUAD_STRIP`` per loop from the outer edge inwards. Angles are in degrees clockwise
@@ -299,7 +299,7 @@ def glu_partial_disk(inner, outer, slices, loops, start, sweep, normals="smooth"
 
 
 def glu_disk(inner, outer, slices, loops, normals="smooth", orientation="outside",
-             current_normal=(0.0, 0.0, 1.0)) -> list[Primitive]:
+             current_normal=(0.0, 0.0, 1.0)) -> list[DrawCall]:
     """``gluDisk(quad, inner, outer, slices, loops)``: ``gluPartialDisk`` over 0..360 degrees."""
     return glu_partial_disk(inner, outer, slices, loops, 0.0, 360.0, normals, orientation,
                             current_normal)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from phong.gl import constants as C
-from phong.gl.api import FACES, INT_SCALE, LIGHTS, _bad_enum, _floats, command
+from phong.gl.api.command import FACES, INT_SCALE, LIGHTS, _bad_enum, _floats, command
 
 COLOR_PNAMES = (int(C.GL_AMBIENT), int(C.GL_DIFFUSE), int(C.GL_SPECULAR))
 SCALAR_PNAMES = (int(C.GL_SPOT_EXPONENT), int(C.GL_SPOT_CUTOFF), int(C.GL_CONSTANT_ATTENUATION),

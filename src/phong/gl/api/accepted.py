@@ -1,54 +1,20 @@
-"""Calls classic programs make that draw nothing by themselves in phong.gl's subset.
+"""Calls classic programs make that change nothing that phong.gl draws.
 
-glRect draws (a polygon, as the spec defines it); the rest are accepted with GL's
-argument checks so that programs run unchanged. Where a call asks for something phong.gl
-does not draw (wireframe polygons, blending, colour masks), a PhongWarning says so.
+They are accepted with GL's argument checks so that programs run unchanged. Where a call
+asks for something phong.gl does not draw (wireframe polygons, blending, colour masks), a
+PhongWarning says so.
 """
 
 from __future__ import annotations
 
 import warnings
 
-import numpy as np
-
 from phong.errors import PhongWarning
 from phong.gl import constants as C
-from phong.gl.api import _bad_enum, command
-from phong.gl.geometry import _vertex
+from phong.gl.api.command import _bad_enum, command
 
 GL_LINE, GL_POINT, GL_FILL = int(C.GL_LINE), int(C.GL_POINT), int(C.GL_FILL)
 GL_PACK_ALIGNMENT, GL_UNPACK_ALIGNMENT = int(C.GL_PACK_ALIGNMENT), int(C.GL_UNPACK_ALIGNMENT)
-
-ERROR_STRINGS = {0: b"no error", 0x0500: b"invalid enumerant", 0x0501: b"invalid value",
-                 0x0502: b"invalid operation", 0x0503: b"stack overflow",
-                 0x0504: b"stack underflow", 0x0505: b"out of memory"}
-
-
-def _rect(ctx, x1, y1, x2, y2) -> None:
-    """glRect: a polygon (x1,y1) (x2,y1) (x2,y2) (x1,y2) at z = 0 (GL 2.1 §2.10)."""
-    from phong.gl.geometry import glBegin, glEnd
-
-    glBegin.gl_impl(ctx, C.GL_POLYGON)
-    for x, y in ((x1, y1), (x2, y1), (x2, y2), (x1, y2)):
-        _vertex(ctx, float(x), float(y), 0.0, 1.0)
-    glEnd.gl_impl(ctx)
-
-
-@command
-def glRectf(ctx, x1, y1, x2, y2):
-    _rect(ctx, x1, y1, x2, y2)
-
-
-glRectd = glRecti = glRects = glRectf
-
-
-@command
-def glRectfv(ctx, v1, v2):
-    a, b = np.asarray(v1).reshape(-1), np.asarray(v2).reshape(-1)
-    _rect(ctx, a[0], a[1], b[0], b[1])
-
-
-glRectdv = glRectiv = glRectfv
 
 
 def _ignored(name: str, in_begin: bool = False):
@@ -115,8 +81,3 @@ def glPixelStorei(ctx, pname, param):
 
 
 glPixelStoref = glPixelStorei
-
-
-def gluErrorString(error) -> bytes:
-    """GLU's message for a GL error code, as bytes (PyOpenGL returns bytes)."""
-    return ERROR_STRINGS.get(int(error), b"unknown error")

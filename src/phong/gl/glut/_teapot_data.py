@@ -1,5 +1,5 @@
 """Newell's teapot as freeglut 3.4 stores it (``src/fg_teapot_data.h``), for
-:func:`phong.gl.glut_shapes.glut_solid_teapot`: 10 input patches of 16 indices into 129 control
+:func:`phong.gl.glut.shapes.glut_solid_teapot`: 10 input patches of 16 indices into 129 control
 points (z up); the first six are repeated in four quadrants, the handle and spout patches
 mirrored. Public-domain data.
 """

@@ -13,8 +13,8 @@ import numpy as np
 
 from phong.errors import PhongWarning
 from phong.gl import constants as C
-from phong.gl.api import MAX_LIST_NESTING, _bad_enum, command
-from phong.gl.primitives import OTHER_MODES, TRIANGLE_MODES
+from phong.gl.api.command import _bad_enum, command
+from phong.gl.assembly import OTHER_MODES, TRIANGLE_MODES
 
 ALL_MODES = {int(m) for m in TRIANGLE_MODES + OTHER_MODES}
 TYPES = {int(C.GL_BYTE): np.int8, int(C.GL_UNSIGNED_BYTE): np.uint8, int(C.GL_SHORT): np.int16,
@@ -311,113 +311,27 @@ def glDrawElements(ctx, mode, count, type, indices):
     _draw_arrays(ctx, mode, int(count), idx, "glDrawElements")
 
 
-# --------------------------------------------------------------------------- display lists
-@command(listable=False)
-def glGenLists(ctx, range):
-    if range < 0:
-        ctx.error(C.GL_INVALID_VALUE, "glGenLists", f"range {range} < 0")
-        return 0
-    if range == 0:
-        return 0
-    first = 1
-    while any(first + k in ctx.lists for k in np.arange(range)):
-        first += 1
-    for k in np.arange(range):
-        ctx.lists[int(first + k)] = []
-    return first
+# --------------------------------------------------------------------------- rectangles
+def _rect(ctx, x1, y1, x2, y2) -> None:
+    """glRect: a polygon (x1,y1) (x2,y1) (x2,y2) (x1,y2) at z = 0 (GL 2.1 §2.10)."""
+    glBegin.gl_impl(ctx, C.GL_POLYGON)
+    for x, y in ((x1, y1), (x2, y1), (x2, y2), (x1, y2)):
+        _vertex(ctx, float(x), float(y), 0.0, 1.0)
+    glEnd.gl_impl(ctx)
 
 
-@command(listable=False)
-def glNewList(ctx, list, mode):
-    if list == 0:
-        return ctx.error(C.GL_INVALID_VALUE, "glNewList", "list 0")
-    if int(mode) not in (int(C.GL_COMPILE), int(C.GL_COMPILE_AND_EXECUTE)):
-        return _bad_enum(ctx, "glNewList", "mode", mode)
-    if ctx.compiling is not None:
-        return ctx.error(C.GL_INVALID_OPERATION, "glNewList", "already compiling a list")
-    ctx.compiling = (int(list), int(mode))
-    ctx.lists[int(list)] = []
+@command
+def glRectf(ctx, x1, y1, x2, y2):
+    _rect(ctx, x1, y1, x2, y2)
 
 
-@command(listable=False)
-def glEndList(ctx):
-    if ctx.compiling is None:
-        return ctx.error(C.GL_INVALID_OPERATION, "glEndList", "no glNewList before it")
-    ctx.compiling = None
+glRectd = glRecti = glRects = glRectf
 
 
-def _call_list(ctx, list) -> None:
-    commands = ctx.lists.get(int(list))
-    if not commands or ctx.list_depth >= MAX_LIST_NESTING:
-        return
-    ctx.list_depth += 1
-    try:
-        for f, args in commands:
-            f(ctx, *args)
-    finally:
-        ctx.list_depth -= 1
+@command
+def glRectfv(ctx, v1, v2):
+    a, b = np.asarray(v1).reshape(-1), np.asarray(v2).reshape(-1)
+    _rect(ctx, a[0], a[1], b[0], b[1])
 
 
-@command(in_begin=True)
-def glCallList(ctx, list):
-    _call_list(ctx, list)
-
-
-@command(in_begin=True)
-def glCallLists(ctx, n, type, lists):
-    for k in np.asarray(lists).reshape(-1)[:int(n)]:
-        _call_list(ctx, int(k))
-
-
-@command(listable=False)
-def glDeleteLists(ctx, list, range):
-    if range < 0:
-        return ctx.error(C.GL_INVALID_VALUE, "glDeleteLists", f"range {range} < 0")
-    for k in np.arange(range):
-        ctx.lists.pop(int(list + k), None)
-
-
-@command(listable=False)
-def glIsList(ctx, list):
-    return C.GL_TRUE if int(list) in ctx.lists else C.GL_FALSE
-
-
-# --------------------------------------------------------------------------- pixels
-@command(listable=False)
-def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=bytes):
-    """The framebuffer rectangle, bottom row first, as PyOpenGL returns it.
-
-    GL_UNSIGNED_BYTE colour comes back as `bytes` (outputType=None: an (h, w, c) uint8
-    array); floats and depth as a float32 array of PyOpenGL's shape (w, h[, c]) holding the
-    rows in GL's order (reshape to (h, w) to index [y, x]).
-    """
-    format, type = int(format), int(type)
-    if width < 0 or height < 0:
-        return ctx.error(C.GL_INVALID_VALUE, "glReadPixels", f"negative size {width}x{height}")
-    channels = {int(C.GL_RGB): [0, 1, 2], int(C.GL_RGBA): [0, 1, 2, 3], int(C.GL_RED): [0],
-                int(C.GL_GREEN): [1], int(C.GL_BLUE): [2], int(C.GL_ALPHA): [3],
-                int(C.GL_BGR): [2, 1, 0], int(C.GL_BGRA): [2, 1, 0, 3]}
-    if format != int(C.GL_DEPTH_COMPONENT) and format not in channels:
-        return _bad_enum(ctx, "glReadPixels", "format", format)
-    if type not in (int(C.GL_UNSIGNED_BYTE), int(C.GL_FLOAT)):
-        return _bad_enum(ctx, "glReadPixels", "type", type)
-    ctx.flush()
-    x0, y0 = max(int(x), 0), max(int(y), 0)
-    x1, y1 = min(int(x) + int(width), ctx.width), min(int(y) + int(height), ctx.height)
-    if format == int(C.GL_DEPTH_COMPONENT):
-        out = np.zeros((height, width), dtype=np.float32)
-        out[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.depth[y0:y1, x0:x1]
-        if type == int(C.GL_UNSIGNED_BYTE):
-            out = np.rint(out * np.float32(255.0)).astype(np.uint8)
-    else:
-        out = np.zeros((height, width, len(channels[format])), dtype=np.uint8)
-        out[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.color[y0:y1, x0:x1][..., channels[format]]
-        if type == int(C.GL_FLOAT):
-            out = out.astype(np.float32) / np.float32(255.0)
-        if out.shape[2] == 1:
-            out = out[..., 0]
-    if type == int(C.GL_UNSIGNED_BYTE) and outputType is bytes:
-        return out.tobytes()
-    if type == int(C.GL_UNSIGNED_BYTE):
-        return out
-    return out.reshape((width, height) + out.shape[2:])
+glRectdv = glRectiv = glRectfv

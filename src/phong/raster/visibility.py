@@ -50,7 +50,7 @@ def rasterize(clip: np.ndarray, faces: np.ndarray, width: int, height: int,
     Vertices snap to 1/256 of a sample; pixel centres sit at half-integers; coverage uses
     exact integer edge functions with the top-left rule, so a shared edge is drawn once.
     """
-    from phong.pipeline import MAX_SAMPLE_EXTENT, clip_stage
+    from phong.raster.pipeline import MAX_SAMPLE_EXTENT, clip_stage
 
     clip = np.asarray(clip)
     faces = np.asarray(faces)

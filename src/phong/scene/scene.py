@@ -7,10 +7,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from phong.camera import Camera
-from phong.lights import Light, LightModel
-from phong.materials import DEFAULT_MATERIAL, Material
-from phong.mesh import Mesh
+from phong.scene.camera import Camera
+from phong.scene.lights import Light, LightModel
+from phong.scene.materials import DEFAULT_MATERIAL, Material
+from phong.scene.mesh import Mesh
 
 
 def transform_matrix(translate=(0.0, 0.0, 0.0), rotate=(0.0, 0.0, 0.0), scale=1.0) -> np.ndarray:

@@ -1,6 +1,6 @@
 """Procedural meshes: sphere, cube, plane, torus, cylinder, cone and the Utah teapot.
 
-Every builder returns a `phong.mesh.Mesh` with float32 positions, int32 faces wound
+Every builder returns a `phong.scene.mesh.Mesh` with float32 positions, int32 faces wound
 counter-clockwise seen from outside (GL front faces), exact analytic unit normals pointing
 outwards and texture coordinates; all arrays are C-contiguous. No builder emits a zero-area
 triangle. The world is y up: spheres, tori, cylinders and cones are built around the y axis,
@@ -10,9 +10,9 @@ Angles around y run so that, seen from outside with y up, u grows to the right: 
 angle ``phi`` is ``(-cos(phi), 0, sin(phi))`` (u = 0 at -x, u = 0.25 at +z), and v grows
 upwards (v = 1 at the top), so textures are not mirrored.
 
-`make_primitive` builds one by name from scene-file parameters (also accepting the scene key
+`make_shape` builds one by name from scene-file parameters (also accepting the scene key
 ``segments``) and raises `phong.errors.InputError` on bad input. The teapot's Bezier patch
-evaluation lives in `phong.teapot`; it is imported and registered here.
+evaluation lives in `phong.scene.teapot`; it is imported and registered here.
 """
 
 from __future__ import annotations
@@ -23,17 +23,17 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from phong._meshbuild import _count, _finish, _grid_faces, _pair, _positive
 from phong.errors import InputError
-from phong.mesh import Mesh
-from phong.teapot import teapot
+from phong.scene._meshbuild import _count, _finish, _grid_faces, _pair, _positive
+from phong.scene.mesh import Mesh
+from phong.scene.teapot import teapot
 
 __all__ = [
-    "PRIMITIVES",
+    "SHAPES",
     "cone",
     "cube",
     "cylinder",
-    "make_primitive",
+    "make_shape",
     "plane",
     "sphere",
     "teapot",
@@ -87,7 +87,7 @@ def _disk(radius: float, y: float, slices: int, up: bool, offset: int):
     return pos, nrm, uvs, faces
 
 
-# --------------------------------------------------------------------------- primitives
+# --------------------------------------------------------------------------- shapes
 
 
 def sphere(radius: float = 1.0, slices: int = 64, stacks: int = 32) -> Mesh:
@@ -365,7 +365,7 @@ def cone(radius: float = 1.0, height: float = 2.0, slices: int = 64, stacks: int
 
 # --------------------------------------------------------------------------- registry
 
-PRIMITIVES: dict[str, Callable[..., Mesh]] = {
+SHAPES: dict[str, Callable[..., Mesh]] = {
     "sphere": sphere,
     "cube": cube,
     "plane": plane,
@@ -416,12 +416,12 @@ def _map_segments(name: str, params: dict) -> dict:
     return out
 
 
-def make_primitive(name: str, **params: object) -> Mesh:
-    """Build the primitive called ``name`` from keyword parameters.
+def make_shape(name: str, **params: object) -> Mesh:
+    """Build the built-in shape called ``name`` from keyword parameters.
 
     Parameters
     ----------
-    name : one of ``PRIMITIVES`` (case-insensitive).
+    name : one of ``SHAPES`` (case-insensitive).
     **params : the builder's keyword arguments; ``segments=[a, b]`` is also accepted
         (sphere/cylinder/cone: slices, stacks; torus: major, minor; plane: divisions [n] or
         [nx, nz]; teapot: [subdivision]).
@@ -436,13 +436,13 @@ def make_primitive(name: str, **params: object) -> Mesh:
         Unknown name, unknown parameter, or a bad parameter value.
     """
     key = name.strip().lower() if isinstance(name, str) else None
-    if key not in PRIMITIVES:
-        valid = ", ".join(sorted(PRIMITIVES))
+    if key not in SHAPES:
+        valid = ", ".join(sorted(SHAPES))
         raise InputError(f"unknown primitive {name!r}; expected one of: {valid}")
     params = dict(params)
     if "segments" in params:
         params = _map_segments(key, params)
-    builder = PRIMITIVES[key]
+    builder = SHAPES[key]
     accepted = list(inspect.signature(builder).parameters)
     unknown = sorted(set(params) - set(accepted))
     if unknown:

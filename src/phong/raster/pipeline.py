@@ -24,11 +24,11 @@ from phong._kernels.shade import render_tiles
 from phong._kernels.vertex import transform_vertices
 from phong.errors import InputError, PhongWarning, ResourceError
 from phong.image import Image
-from phong.lights import SPECULAR_FORMS, pack_lights, pack_model
-from phong.materials import pack_materials
-from phong.mesh import Mesh, with_normals
-from phong.scene import Scene
-from phong.shading import SHADING_MODELS, prelight
+from phong.scene.lights import SPECULAR_FORMS, pack_lights, pack_model
+from phong.scene.materials import pack_materials
+from phong.scene.mesh import Mesh, with_normals
+from phong.scene.scene import Scene
+from phong.shading.models import SHADING_MODELS, prelight
 
 SAMPLES = {1: 1, 4: 2, 16: 4}  # samples per pixel -> samples per axis (ordered grid)
 MAX_SAMPLE_EXTENT = 32768  # samples along one axis, so snapped coordinates stay exact

@@ -1,6 +1,6 @@
 """Argument checks and mesh assembly shared by the procedural mesh builders
-(`phong.primitives`, `phong.teapot`): counts, positive sizes, scalar-or-pair arguments (all
-raising `phong.errors.InputError`), the cast to `phong.mesh.Mesh` dtypes and grid triangles.
+(`phong.scene.shapes`, `phong.scene.teapot`): counts, positive sizes, scalar-or-pair arguments (all
+raising `phong.errors.InputError`), the cast to `phong.scene.mesh.Mesh` dtypes and grid triangles.
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from phong.errors import InputError
-from phong.mesh import Mesh
+from phong.scene.mesh import Mesh
 
 # --------------------------------------------------------------------------- validation
 

@@ -13,7 +13,7 @@ import numpy as np
 
 from phong._kernels.lighting import LIGHT_SIZE, MODEL_SIZE
 from phong.errors import InputError
-from phong.materials import RGB, _rgb
+from phong.scene.materials import RGB, _rgb
 
 LIGHT_TYPES = ("directional", "point", "spot")
 

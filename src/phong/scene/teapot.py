@@ -1,16 +1,16 @@
 """The Utah teapot as a procedural mesh: Newell's 32 bicubic Bezier patches (data in
-`phong._teapot_data`, from Steve Baker's ``teaset.tgz`` as transcribed in Mark Kilgard's
+`phong.scene._teapot_data`, from Steve Baker's ``teaset.tgz`` as transcribed in Mark Kilgard's
 ``opengl4_examples``), evaluated exactly with their analytic partial derivatives. `teapot` is
-registered in `phong.primitives.PRIMITIVES` and importable from there.
+registered in `phong.scene.shapes.SHAPES` and importable from there.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from phong._meshbuild import _count, _finish, _grid_faces, _positive
-from phong._teapot_data import PATCHES, VERTICES
-from phong.mesh import Mesh
+from phong.scene._meshbuild import _count, _finish, _grid_faces, _positive
+from phong.scene._teapot_data import PATCHES, VERTICES
+from phong.scene.mesh import Mesh
 
 __all__ = ["teapot"]
 

@@ -15,11 +15,11 @@ import tomllib
 from pathlib import Path
 from typing import Any
 
-from phong.camera import Camera
 from phong.errors import InputError, ResourceError
-from phong.lights import LIGHT_TYPES, Light, LightModel
-from phong.materials import Material
-from phong.scene import Object, RenderSettings, Scene, transform_matrix
+from phong.scene.camera import Camera
+from phong.scene.lights import LIGHT_TYPES, Light, LightModel
+from phong.scene.materials import Material
+from phong.scene.scene import Object, RenderSettings, Scene, transform_matrix
 
 RENDER_KEYS = {"width", "height", "shading", "specular", "background", "method", "samples", "cull"}
 CAMERA_KEYS = {"eye", "target", "up", "fov_y", "near", "far", "projection", "height"}
@@ -310,14 +310,14 @@ def _counts(value) -> list[int] | None:
     return [max(int(x), 0) for x in items]
 
 
-def _primitive_vertices(name: str, params: dict) -> tuple[str, int] | None:
+def _shape_vertices(name: str, params: dict) -> tuple[str, int] | None:
     """(key, vertices) roughly, for the count key that sizes primitive `name`, if given."""
     key = "subdivision" if name == "teapot" and "subdivision" in params else "segments"
     if key not in params:
         return None
     counts = _counts(params[key])
     if counts is None or len(counts) > 2:
-        return None  # make_primitive says what is wrong
+        return None  # make_shape says what is wrong
     if name == "teapot":
         return key, 32 * (counts[0] + 1) ** 2
     if name == "plane" and len(counts) == 1:
@@ -327,14 +327,14 @@ def _primitive_vertices(name: str, params: dict) -> tuple[str, int] | None:
     return key, (counts[0] + 1) * (counts[-1] + 1) + 2 * (counts[0] + 1)
 
 
-def _primitive(r: _Reader, name: str, params: dict):
-    """make_primitive, refusing sizes beyond memory and naming the key of a bad parameter."""
-    from phong.pipeline import available_bytes
-    from phong.primitives import make_primitive
+def _shape(r: _Reader, name: str, params: dict):
+    """make_shape, refusing sizes beyond memory and naming the key of a bad parameter."""
+    from phong.raster.pipeline import available_bytes
+    from phong.scene.shapes import make_shape
 
     if "caps" in params:
         r.boolean("caps")
-    sized = _primitive_vertices(name, params)
+    sized = _shape_vertices(name, params)
     if sized is not None:
         key, vertices = sized
         need, have = vertices * _BYTES_PER_VERTEX, available_bytes()
@@ -344,7 +344,7 @@ def _primitive(r: _Reader, name: str, params: dict):
                 f"{vertices:,} vertices, which needs about {need / 2**30:.1f} GiB; "
                 f"{have / 2**30:.1f} GiB free; expected fewer segments")
     try:
-        return make_primitive(name, **params)
+        return make_shape(name, **params)
     except InputError as e:
         m = re.search(r"unknown parameter\(s\) (\w+)", e.message)
         word = m.group(1) if m else (re.match(r"\w+", e.message) or [""])[0]
@@ -367,7 +367,7 @@ def _primitive(r: _Reader, name: str, params: dict):
 
 def _objects(r: _Reader, base: Path, materials: dict[str, Material], index: int) -> list[Object]:
     from phong.io import load_mesh_file
-    from phong.primitives import PRIMITIVES
+    from phong.scene.shapes import SHAPES
 
     mesh_name = r.string("mesh")
     if mesh_name is None:
@@ -397,9 +397,9 @@ def _objects(r: _Reader, base: Path, materials: dict[str, Material], index: int)
     crease = r.number("crease_angle", 30.0, lo=0.0, hi=180.0)
     name = r.string("name", f"objects[{index}]")
     params = {k: r.table[k] for k in PRIMITIVE_PARAMS if k in r.table}
-    primitive = mesh_name.strip().lower()
-    if primitive in PRIMITIVES:
-        mesh = _primitive(r, primitive, params)
+    shape = mesh_name.strip().lower()
+    if shape in SHAPES:
+        mesh = _shape(r, shape, params)
         return [Object(mesh, front or Material(), back, transform, crease, name)]
     if params:
         verb = "applies" if len(params) == 1 else "apply"
@@ -408,14 +408,14 @@ def _objects(r: _Reader, base: Path, materials: dict[str, Material], index: int)
     p = base / mesh_name
     if not p.exists():
         r.fail(f"mesh file {mesh_name!r} not found (looked for {p.resolve()}); expected a file "
-               f"or a primitive: {', '.join(PRIMITIVES)}", "mesh")
+               f"or a primitive: {', '.join(SHAPES)}", "mesh")
     if not p.is_file():
         r.fail(f"{mesh_name!r} is not a file (looked at {p.resolve()}); expected a mesh file",
                "mesh")
     if p.suffix.lower() not in MESH_EXTENSIONS:
         ext = repr(p.suffix) if p.suffix else "(none)"
         r.fail(f"unsupported mesh file extension {ext}; expected one of "
-               f"{', '.join(MESH_EXTENSIONS)} or a primitive: {', '.join(PRIMITIVES)}", "mesh")
+               f"{', '.join(MESH_EXTENSIONS)} or a primitive: {', '.join(SHAPES)}", "mesh")
     if not os.access(p, os.R_OK):
         r.fail(f"mesh file {mesh_name!r} is not readable (permission denied)", "mesh")
     try:
@@ -455,8 +455,8 @@ def load_scene(path) -> Scene:
     if method == "trace":
         rr.fail("method 'trace' (ray tracing) is not available in this version; "
                 "expected 'raster'", "method")
-    from phong.pipeline import SAMPLES
-    from phong.shading import SHADING_MODELS
+    from phong.raster.pipeline import SAMPLES
+    from phong.shading.models import SHADING_MODELS
 
     samples = rr.integer("samples", 1)
     if samples not in SAMPLES:

@@ -1,12 +1,12 @@
 """The freeglut solids as GL primitive streams: ports of glutSolidSphere, glutSolidCone,
 glutSolidCylinder, glutSolidTorus, glutSolidCube and glutSolidTeapot from freeglut 3.4
 (``src/fg_geometry.c``, ``src/fg_teapot.c``; teapot data from ``src/fg_teapot_data.h``, in
-:mod:`phong.gl._glut_teapot_data`), vertex for vertex, in freeglut's ``GLfloat`` arithmetic.
+:mod:`phong.gl.glut._teapot_data`), vertex for vertex, in freeglut's ``GLfloat`` arithmetic.
 
 freeglut 3.x draws its solids from vertex arrays: one ``glDrawElements(GL_TRIANGLE_STRIP)`` per
 stack / ring for the sphere, cone, cylinder and torus, and a single ``GL_TRIANGLES`` draw for the
 cube and the teapot (a 32-patch Bezier tessellation evaluated by freeglut's own code, 8 x 8
-samples per patch). Each draw call becomes one :class:`~phong.gl.shapes.Primitive` with the
+samples per patch). Each draw call becomes one :class:`~phong.gl.shapes.DrawCall` with the
 index lists expanded.
 """
 
@@ -16,8 +16,8 @@ import math
 
 import numpy as np
 
-from phong.gl._glut_teapot_data import _TEAPOT_PATCHES, _TEAPOT_POINTS
-from phong.gl.shapes import _F, _PI, GL_TRIANGLE_STRIP, GL_TRIANGLES, Primitive, _prim, _xyz
+from phong.gl.glut._teapot_data import _TEAPOT_PATCHES, _TEAPOT_POINTS
+from phong.gl.shapes import _F, _PI, GL_TRIANGLE_STRIP, GL_TRIANGLES, DrawCall, _prim, _xyz
 
 __all__ = [
     "glut_solid_sphere", "glut_solid_cube", "glut_solid_torus", "glut_solid_cone",
@@ -47,7 +47,7 @@ def _circle_table(n: int, half: bool) -> tuple[np.ndarray, np.ndarray]:
     return sint, cost
 
 
-def _strips(verts, norms, idx, nparts: int) -> list[Primitive]:
+def _strips(verts, norms, idx, nparts: int) -> list[DrawCall]:
     """``fghDrawGeometrySolid`` with an index array: one GL_TRIANGLE_STRIP per part (or one
     GL_TRIANGLES draw when there is a single part)."""
     idx = np.asarray(idx, dtype=np.intp).reshape(nparts, -1)
@@ -55,7 +55,7 @@ def _strips(verts, norms, idx, nparts: int) -> list[Primitive]:
     return [_prim(mode, verts[k], norms[k]) for k in idx]
 
 
-def glut_solid_sphere(radius, slices, stacks) -> list[Primitive]:
+def glut_solid_sphere(radius, slices, stacks) -> list[DrawCall]:
     """``glutSolidSphere``: ``stacks`` ``GL_TRIANGLE_STRIP`` s from +z to -z, each of
     ``2 (slices + 1)`` vertices, going clockwise seen from +z (freeglut's tables use -slices).
     Port of ``fghGenerateSphere`` / ``fghSphere``."""
@@ -83,7 +83,7 @@ def glut_solid_sphere(radius, slices, stacks) -> list[Primitive]:
     return _strips(verts, norms, np.concatenate([a.reshape(-1) for a in idx]), stacks)
 
 
-def glut_solid_cone(base, height, slices, stacks) -> list[Primitive]:
+def glut_solid_cone(base, height, slices, stacks) -> list[DrawCall]:
     """``glutSolidCone``: the base disk (z = 0, normal -z) as one ``GL_TRIANGLE_STRIP`` around
     the centre, then ``stacks`` side strips up to the apex at z = ``height`` (the apex ring is
     ``slices`` coincident vertices with the side normals). Port of ``fghGenerateCone`` /
@@ -125,7 +125,7 @@ def _base_and_side_strips(slices: int, stacks: int) -> list[np.ndarray]:
     return idx
 
 
-def glut_solid_cylinder(radius, height, slices, stacks) -> list[Primitive]:
+def glut_solid_cylinder(radius, height, slices, stacks) -> list[DrawCall]:
     """``glutSolidCylinder`` (freeglut extension): the z = 0 cap, ``stacks`` side strips and the
     z = ``height`` cap, each one ``GL_TRIANGLE_STRIP``. Port of ``fghGenerateCylinder`` /
     ``fghCylinder``."""
@@ -156,7 +156,7 @@ def glut_solid_cylinder(radius, height, slices, stacks) -> list[Primitive]:
     return _strips(verts, norms, np.concatenate([a.reshape(-1) for a in idx]), stacks + 2)
 
 
-def glut_solid_torus(inner_radius, outer_radius, sides, rings) -> list[Primitive]:
+def glut_solid_torus(inner_radius, outer_radius, sides, rings) -> list[DrawCall]:
     """``glutSolidTorus(inner, outer, sides, rings)`` around the z axis: ``sides`` strips, each
     going once round the ring between two neighbouring tube angles. Port of
     ``fghGenerateTorus`` / ``fghTorus``."""
@@ -187,7 +187,7 @@ _CUBE_N = ((0, 0, 1), (1, 0, 0), (0, 1, 0), (-1, 0, 0), (0, -1, 0), (0, 0, -1))
 _CUBE_VI = ((0, 1, 2, 3), (0, 3, 4, 5), (0, 5, 6, 1), (1, 6, 7, 2), (7, 4, 3, 2), (4, 7, 6, 5))
 
 
-def glut_solid_cube(size) -> list[Primitive]:
+def glut_solid_cube(size) -> list[DrawCall]:
     """``glutSolidCube(size)``: one ``GL_TRIANGLES`` draw of 12 triangles (each quad face split
     as 0-1-2, 0-2-3), faces +z, +x, +y, -x, -y, -z. Port of the cube tables in fg_geometry.c
     (``fghGenerateGeometryWithIndexArray``, ``fghCube``)."""
@@ -260,7 +260,7 @@ def _rot_or_reflect(flag: int, vals: np.ndarray, n: int) -> np.ndarray:
     return vals
 
 
-def glut_solid_teapot(size) -> list[Primitive]:
+def glut_solid_teapot(size) -> list[DrawCall]:
     """``glutSolidTeapot(size)``: one ``GL_TRIANGLES`` draw of 32 Bezier patches x 7 x 7 quads x
     2 triangles (3136), evaluated the way freeglut 3 does it (``fghTeaset``, 8 x 8 samples per
     patch, y up, lid at +y, spout towards +x, centred on the origin; texture coordinates are not

@@ -22,7 +22,7 @@ EXIT_BAD_INPUT = 2
 
 
 def _parser() -> argparse.ArgumentParser:
-    from phong.shading import SHADING_MODELS
+    from phong.shading.models import SHADING_MODELS
 
     p = argparse.ArgumentParser(
         prog="phong",
@@ -112,7 +112,7 @@ def _check_arguments(args) -> Path:
 def _check_memory(args, scene, out: Path) -> None:
     """Refuse a render whose image, with its encoded copy, would not fit in memory."""
     from phong.errors import ResourceError
-    from phong.pipeline import available_bytes, estimate_bytes
+    from phong.raster.pipeline import available_bytes, estimate_bytes
 
     st = scene.settings
     width = st.width if args.width is None else args.width

@@ -1,0 +1,1 @@
+"""Applications built on the library: the `phong` command line."""

@@ -1,0 +1,64 @@
+"""The plumbing of the GL commands: the `command` decorator and argument helpers.
+
+Each GL function acts on the current `Context` (phong.gl.Context makes itself current), checks
+its arguments as GL does, and records GL's error in the context (GL_INVALID_ENUM,
+GL_INVALID_VALUE, GL_INVALID_OPERATION, GL_STACK_OVERFLOW, GL_STACK_UNDERFLOW) for
+glGetError; nothing is raised, unless the context is strict.
+"""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+
+from phong.gl import constants as C
+from phong.gl.context import Context, current
+
+MAX_LIST_NESTING = 64
+LIGHTS = tuple(int(C.GL_LIGHT0) + i for i in range(8))
+FACES = (int(C.GL_FRONT), int(C.GL_BACK), int(C.GL_FRONT_AND_BACK))
+INT_SCALE = 1.0 / 2147483647.0  # glLightiv/glMaterialiv colours: [-2^31, 2^31-1] -> [-1, 1]
+
+def command(fn=None, *, listable: bool = True, in_begin: bool = False):
+    """Make `fn(ctx, *args)` a GL command on the current context.
+
+    listable : recorded into a display list being compiled (glNewList)
+    in_begin : allowed between glBegin and glEnd (else GL_INVALID_OPERATION)
+    """
+
+    def wrap(f):
+        name = f.__name__
+
+        @functools.wraps(f)
+        def call(*args):
+            ctx = current()
+            if listable and ctx.compiling is not None:
+                ctx.lists[ctx.compiling[0]].append((f, args))
+                if ctx.compiling[1] == int(C.GL_COMPILE):
+                    return None
+            if ctx.begin_mode is not None and not in_begin:
+                ctx.error(C.GL_INVALID_OPERATION, name, "not allowed between glBegin and glEnd")
+                return None
+            return f(ctx, *args)
+
+        call.gl_impl = f
+        return call
+
+    return wrap(fn) if fn is not None else wrap
+
+
+def _floats(values, n: int | None = None) -> np.ndarray:
+    a = np.asarray(values, dtype=np.float64).reshape(-1)
+    return a if n is None else a[:n]
+
+
+def _matrix(m) -> np.ndarray:
+    """A GL matrix argument (16 values, column-major) as a 4x4 math matrix."""
+    return np.asarray(m, dtype=np.float64).reshape(4, 4).T.copy()
+
+
+def _bad_enum(ctx: Context, call: str, what: str, value) -> None:
+    shown = C.name_of(value) if isinstance(value, int) else repr(value)
+    ctx.error(C.GL_INVALID_ENUM, call, f"{what} {shown}")
+

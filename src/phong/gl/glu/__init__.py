@@ -1,0 +1,1 @@
+"""GLU: quadrics, view matrices, error strings, with libGLU's geometry."""

@@ -1,0 +1,88 @@
+"""GLU quadrics: gluNewQuadric, its settings, gluSphere, gluCylinder, gluDisk.
+
+The vertex streams come from `phong.gl.glu.shapes` (ported from Mesa's libGLU quad.c), so flat
+shading picks the same provoking vertices and smooth shading interpolates the same triangles
+as real OpenGL.
+"""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+
+from phong.errors import PhongWarning
+from phong.gl import constants as C
+from phong.gl.api.command import _bad_enum, command
+from phong.gl.glu import shapes
+from phong.gl.shapes import draw
+
+
+@dataclass
+class GLUquadric:
+    """gluNewQuadric's object: normals, orientation, draw style."""
+
+    normals: int = int(C.GLU_SMOOTH)
+    orientation: int = int(C.GLU_OUTSIDE)
+    draw_style: int = int(C.GLU_FILL)
+
+
+def gluNewQuadric() -> GLUquadric:
+    return GLUquadric()
+
+
+def gluDeleteQuadric(quad: GLUquadric) -> None:
+    return None
+
+
+@command
+def gluQuadricNormals(ctx, quad, normal):
+    if int(normal) not in (int(C.GLU_SMOOTH), int(C.GLU_FLAT), int(C.GLU_NONE)):
+        return _bad_enum(ctx, "gluQuadricNormals", "normal", normal)
+    quad.normals = int(normal)
+
+
+@command
+def gluQuadricOrientation(ctx, quad, orientation):
+    if int(orientation) not in (int(C.GLU_OUTSIDE), int(C.GLU_INSIDE)):
+        return _bad_enum(ctx, "gluQuadricOrientation", "orientation", orientation)
+    quad.orientation = int(orientation)
+
+
+@command
+def gluQuadricDrawStyle(ctx, quad, draw):
+    if int(draw) not in (int(C.GLU_FILL), int(C.GLU_LINE), int(C.GLU_POINT),
+                         int(C.GLU_SILHOUETTE)):
+        return _bad_enum(ctx, "gluQuadricDrawStyle", "draw", draw)
+    quad.draw_style = int(draw)
+
+
+def _style(quad: GLUquadric) -> tuple[str, str]:
+    normals = {int(C.GLU_SMOOTH): "smooth", int(C.GLU_FLAT): "flat",
+               int(C.GLU_NONE): "none"}[quad.normals]
+    orientation = "inside" if quad.orientation == int(C.GLU_INSIDE) else "outside"
+    if quad.draw_style != int(C.GLU_FILL):
+        warnings.warn("GLU_LINE / GLU_POINT / GLU_SILHOUETTE quadrics are drawn filled by "
+                      "phong.gl", PhongWarning, stacklevel=4)
+    return normals, orientation
+
+
+@command
+def gluSphere(ctx, quad, radius, slices, stacks):
+    normals, orientation = _style(quad)
+    draw(ctx, shapes.glu_sphere(float(radius), int(slices), int(stacks), normals,
+                                orientation, current_normal=ctx.current_normal))
+
+
+@command
+def gluCylinder(ctx, quad, base, top, height, slices, stacks):
+    normals, orientation = _style(quad)
+    draw(ctx, shapes.glu_cylinder(float(base), float(top), float(height), int(slices),
+                                  int(stacks), normals, orientation,
+                                  current_normal=ctx.current_normal))
+
+
+@command
+def gluDisk(ctx, quad, inner, outer, slices, loops):
+    normals, orientation = _style(quad)
+    draw(ctx, shapes.glu_disk(float(inner), float(outer), int(slices), int(loops),
+                              normals, orientation, current_normal=ctx.current_normal))

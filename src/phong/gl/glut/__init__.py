@@ -1,0 +1,1 @@
+"""GLUT's solid shapes, with freeglut's geometry."""

@@ -1,0 +1,1 @@
+"""The illumination equation's inputs: packed light, material and light-model rows."""
