@@ -87,7 +87,7 @@ class MesaRenderer:
 
     def setup(self, scene, shading: str) -> None:
         """Upload the scene (phong.Scene) with its camera, lights and first material."""
-        from phong.raster.pipeline import mesh_with_normals
+        from phong.scene.mesh import mesh_with_normals
 
         GL = self.GL
         GL.glViewport(0, 0, self.width, self.height)

@@ -35,7 +35,7 @@ CULL_BITS = {"none": 0, "back": 1, "front": 2, "front_and_back": 3}
 
 def default_guard(width: int, height: int) -> float:
     """The guard band phong uses (far off screen; only matters for huge triangles)."""
-    from phong.raster.pipeline import MAX_SAMPLE_EXTENT
+    from phong.raster.state import MAX_SAMPLE_EXTENT
 
     return float(max(2.0, 2.0 * MAX_SAMPLE_EXTENT / max(width, height)))
 

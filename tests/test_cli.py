@@ -329,8 +329,9 @@ def test_too_many_samples_is_refused(tmp_path, capsys):
 
 
 def test_not_enough_memory_is_refused_up_front_with_the_figure(tmp_path, capsys, monkeypatch):
-    pipeline = sys.modules[phong.render.__module__]
-    monkeypatch.setattr(pipeline, "available_bytes", lambda: 2**30)
+    import phong.raster.request
+
+    monkeypatch.setattr(phong.raster.request, "available_bytes", lambda: 2**30)
     scene, out = write(tmp_path), tmp_path / "out.png"
     out.write_bytes(b"known bytes")
     rc, _, err = run(capsys, "render", scene, "-o", out, "--width", 30000, "--height", 30000)

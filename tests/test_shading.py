@@ -8,7 +8,7 @@ from conftest import NO_AMBIENT, ortho_camera, render_wall
 import phong
 from phong import Light, Material, Object, Scene
 from phong.raster import rasterize
-from phong.raster.pipeline import vertex_stage
+from phong.raster.vertex import vertex_stage
 from phong.scene.shapes import cube, sphere
 
 SHINY = Material(ambient=(0, 0, 0), diffuse=(0.3, 0.3, 0.3), specular=(1, 1, 1), shininess=80)
@@ -41,7 +41,7 @@ def _faces_and_image(shading, mesh, n=96):
     img = phong.render(scene, n, n, shading=shading)
     view = scene.camera.view_from_world()
     geo = vertex_stage(scene, view, scene.camera.clip_from_view(1.0))
-    frags = rasterize(geo.clip, geo.faces, n, n)
+    frags = rasterize(geo.vertices.clip, geo.faces, n, n)
     return frags.face_id, img.rgb
 
 

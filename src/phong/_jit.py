@@ -7,10 +7,13 @@ tracebacks, coverage).
 
 from __future__ import annotations
 
+import functools
 import hashlib
+import inspect
 from pathlib import Path
 
 import numba
+import numba.extending
 from numba.core.caching import (
     CacheImpl,
     InTreeCacheLocator,
@@ -75,6 +78,18 @@ if _InTree not in CacheImpl._locator_classes:
 FASTMATH = {"contract", "arcp", "reassoc", "afn", "nsz"}
 
 
+# Two rules for kernels that take NamedTuples of arrays (the stage contracts):
+# 1. Inside a prange loop body (inlined helpers included), never write to an array taken
+#    from a tuple: numba drops such writes without a word (numba issues #5872, #7135; still
+#    so in 0.68). Unpack output tuples before the loop, or write from a kernel the loop calls.
+# 2. In per-sample code, read arrays as ``inputs.colors[i, k]``; an array bound to a local
+#    name across a branch is reference-counted per sample, atomics that the threads contend
+#    on (a third slower, measured). Straight-line bindings are pruned by numba.
+# tests/test_jit_policy.py checks rule 1's numba behaviour and that phong keeps to it.
+KERNELS: list = []
+"""Every kernel compiled under this policy (a test checks that phong has no other)."""
+
+
 def kernel(fn=None, *, parallel: bool = False, inline: bool = False):
     """Compile `fn` with the project's numba settings (``cache=True``, one fastmath policy).
 
@@ -84,10 +99,52 @@ def kernel(fn=None, *, parallel: bool = False, inline: bool = False):
     """
 
     def wrap(f):
-        return numba.njit(cache=True, nogil=True, fastmath=FASTMATH, parallel=parallel,
-                          inline="always" if inline else "never")(f)
+        k = numba.njit(cache=True, nogil=True, fastmath=FASTMATH, parallel=parallel,
+                       inline="always" if inline else "never")(f)
+        KERNELS.append(k)
+        return k
 
     return wrap(fn) if fn is not None else wrap
+
+
+def by_type(generic):
+    """A kernel helper whose implementation is chosen, at compile time, by the NamedTuple
+    class of its first argument: ``@by_type def store(target, ...)``, then
+    ``@store.register(ResolveTarget)`` on each implementation (a `kernel(inline=True)` with
+    the same parameter names). numba compiles one specialisation per class, so a stage
+    swapped by type (a shading model's fragment code, an output target) costs no switch at
+    run time. Called from Python (or with NUMBA_DISABLE_JIT=1) it dispatches on `type()`.
+    """
+    implementations: dict[type, object] = {}
+    params = list(inspect.signature(generic).parameters)
+    args = ", ".join(params)
+    scope: dict = {"implementations": implementations}
+    # numba matches an overload's parameters to its implementation's by name: both are
+    # written with the generic's own
+    exec(f"def dispatch({args}):\n"
+         f"    return implementations[type({params[0]})]({args})\n"
+         f"def choose({args}):\n"
+         f"    impl = implementations.get(getattr({params[0]}, 'instance_class', None))\n"
+         f"    return getattr(impl, 'py_func', None)\n", scope)
+    dispatch = scope["dispatch"]
+    numba.extending.overload(dispatch, inline="always",
+                             jit_options={"fastmath": FASTMATH, "nogil": True})(scope["choose"])
+
+    def register(cls):
+        def add(impl):
+            names = list(inspect.signature(impl).parameters)
+            if names != params:
+                raise TypeError(f"{impl.__name__}{tuple(names)} must take the parameters of "
+                                f"{generic.__name__}{tuple(params)}")
+            implementations[cls] = impl
+            return impl
+
+        return add
+
+    functools.update_wrapper(dispatch, generic)
+    dispatch.register = register
+    dispatch.implementations = implementations
+    return dispatch
 
 
 prange = numba.prange

@@ -1,59 +1,61 @@
-"""Homogeneous clipping, perspective division, viewport transform and triangle setup.
+"""Homogeneous clipping, perspective division, viewport transform and triangle set-up.
 
-Output rows (one per rasterizable triangle, documented once):
-    xy   : (T, 6) int32   window x, y of the 3 vertices in 1/256 sample units (snapped;
-                           the guard band keeps them below 2^24),
-                           counter-clockwise (back faces are re-ordered and flagged)
-    z    : (T, 3) float32 window depth in [0, 1]
-    invw : (T, 3) float32 1 / w_clip, for perspective-correct interpolation
-    bary : (T, 9) float32 row-major 3x3: row k = barycentrics of vertex k with respect to
-                           the original face's vertices; for an unclipped face only
-                           bary[t, 0] is written, as IDENTITY or SWAPPED (see face_weights)
-    face : (T,)   int32   original face, -1 for a triangle that covers no sample
-    back : (T,)   uint8   1 where the triangle is a back face (window-space winding)
-    bbox : (T, 4) int32   covered sample rectangle x0, x1, y0, y1 (inclusive)
+The stage's contract is `SetupTriangles`: one row per rasterizable triangle, which binning,
+rasterization and interpolation read.
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
 from phong._jit import kernel, prange
+from phong._kernels.interpolate import IDENTITY, SWAPPED
+from phong._kernels.state import CULL_BACK, CULL_FRONT
 
 SUBPIXEL = 256  # 8 bits of sub-sample precision, as GL implementations snap vertices
 HALF = SUBPIXEL // 2
 MAX_POLY = 9  # a triangle clipped by 6 planes has at most 3 + 6 vertices
-# bary[t, 0] below zero marks an unclipped triangle: its vertices are the face's own, in
-# order (IDENTITY) or with the last two swapped to counter-clockwise (SWAPPED)
-IDENTITY = -1.0
-SWAPPED = -2.0
 
 
-@kernel(inline=True)
-def interpolation_weights(invw, bary, t, w1, w2):
-    """Perspective-correct weights of the original face's vertices at a sample of set-up
-    triangle t with screen-space barycentrics (1 - w1 - w2, w1, w2): each divided by its
-    vertex's w and renormalised (GL 2.1 spec, eq. 3.6), then mapped through the clip."""
-    q0 = (1.0 - w1 - w2) * invw[t, 0]
-    q1 = w1 * invw[t, 1]
-    q2 = w2 * invw[t, 2]
-    qs = q0 + q1 + q2
-    return face_weights(bary, t, q0 / qs, q1 / qs, q2 / qs)
+class SetupTriangles(NamedTuple):
+    """Set-up triangles, one row each.
+
+    xy : (T, 6) int32 window x, y of the 3 vertices in 1/256 sample units (snapped; the guard
+        band keeps them below 2^24), counter-clockwise (back faces are re-ordered, flagged)
+    z : (T, 3) float32 window depth in [0, 1]
+    invw : (T, 3) float32 1 / w_clip, for perspective-correct interpolation
+    bary : (T, 9) float32 row-major 3x3: row k = barycentrics of vertex k with respect to the
+        original face's vertices; for an unclipped face only bary[t, 0] is written, as
+        IDENTITY or SWAPPED (see `phong._kernels.interpolate.face_weights`)
+    face : (T,) int32 original face, -1 for a triangle that covers no sample
+    back : (T,) uint8 1 where the triangle is a back face (window-space winding)
+    bbox : (T, 4) int32 covered sample rectangle x0, x1, y0, y1 (inclusive)
+    """
+
+    xy: np.ndarray
+    z: np.ndarray
+    invw: np.ndarray
+    bary: np.ndarray
+    face: np.ndarray
+    back: np.ndarray
+    bbox: np.ndarray
 
 
-@kernel(inline=True)
-def face_weights(bary, t, q0, q1, q2):
-    """Weights of the original face's vertices from those of set-up triangle t's vertices."""
-    tag = bary[t, 0]
-    if tag == IDENTITY:
-        return q0, q1, q2
-    if tag == SWAPPED:
-        return q0, q2, q1
-    return (q0 * bary[t, 0] + q1 * bary[t, 3] + q2 * bary[t, 6],
-            q0 * bary[t, 1] + q1 * bary[t, 4] + q2 * bary[t, 7],
-            q0 * bary[t, 2] + q1 * bary[t, 5] + q2 * bary[t, 8])
+def allocate_setup(n: int, alloc=np.empty) -> SetupTriangles:
+    """`SetupTriangles` for n triangles; `clip_and_setup` writes every row, so they need no
+    initialisation. alloc(name, shape, dtype) -> array."""
+    return SetupTriangles(
+        xy=alloc("setup.xy", (n, 6), np.int32),
+        z=alloc("setup.z", (n, 3), np.float32),
+        invw=alloc("setup.invw", (n, 3), np.float32),
+        bary=alloc("setup.bary", (n, 9), np.float32),
+        face=alloc("setup.face", (n,), np.int32),
+        back=alloc("setup.back", (n,), np.uint8),
+        bbox=alloc("setup.bbox", (n, 4), np.int32),
+    )
 
 
 @kernel(inline=True)
@@ -161,18 +163,21 @@ def count_clipped(clip, faces, guard):
     return counts
 
 
-@kernel
-def _emit(xy, z, invw, bary, face, back, bbox, t, f, p, b, i0, i1, i2, vp, cull,
-          front_ccw, identity):
-    """Perspective divide, viewport, snap and set up output triangle t from rows i0, i1, i2
+@kernel(inline=True)
+def _emit(out, t, f, p, b, i0, i1, i2, state, identity):
+    """Perspective divide, viewport, snap and set up triangle t of `out` from rows i0, i1, i2
     of p (clip coordinates) with barycentrics b (identity: the face's own vertices).
-    The output arrays are passed one by one, not as a tuple: unpacking a tuple per
-    triangle costs reference-count updates that the threads contend on."""
+    Inlined into the loop, where a call per triangle would update the arrays' reference
+    counts, which the threads contend on; one exit, as numba's inliner needs."""
+    xy, z, invw, bary, face, back, bbox = out
+    vp = state.viewport
     face[t] = -1
+    drawn = True
     for k in range(3):
         v = i0 if k == 0 else (i1 if k == 1 else i2)
         if not p[v, 3] > 0.0:
-            return  # only the clip-space origin passes every plane with w <= 0: no area
+            drawn = False  # only the clip-space origin passes every plane with w <= 0
+            continue
         iw = 1.0 / p[v, 3]
         xw = (p[v, 0] * iw + 1.0) * 0.5 * vp[2] + vp[0]
         yw = (p[v, 1] * iw + 1.0) * 0.5 * vp[3] + vp[1]
@@ -184,21 +189,22 @@ def _emit(xy, z, invw, bary, face, back, bbox, t, f, p, b, i0, i1, i2, vp, cull,
         if not identity:
             for j in range(3):
                 bary[t, 3 * k + j] = b[v, j]
-    if identity:
-        bary[t, 0] = IDENTITY  # the face's own vertices: nothing more to write or read
-    x0, y0 = np.int64(xy[t, 0]), np.int64(xy[t, 1])
-    x1, y1 = np.int64(xy[t, 2]), np.int64(xy[t, 3])
-    x2, y2 = np.int64(xy[t, 4]), np.int64(xy[t, 5])
-    area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
-    if area == 0:
-        return  # degenerate after snapping: skipped, never fatal
-    is_back = area < 0
-    if not front_ccw:
-        is_back = not is_back
-    back[t] = 1 if is_back else 0
-    if (is_back and (cull & 1) != 0) or ((not is_back) and (cull & 2) != 0):
-        return
-    if area < 0:  # re-order to counter-clockwise so the edge functions are positive inside
+    area = np.int64(0)
+    if drawn:
+        if identity:
+            bary[t, 0] = IDENTITY  # the face's own vertices: nothing more to write or read
+        x0, y0 = np.int64(xy[t, 0]), np.int64(xy[t, 1])
+        x1, y1 = np.int64(xy[t, 2]), np.int64(xy[t, 3])
+        x2, y2 = np.int64(xy[t, 4]), np.int64(xy[t, 5])
+        area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+        drawn = area != 0  # degenerate after snapping: skipped, never fatal
+    if drawn:
+        is_back = area < 0
+        if not state.front_ccw:
+            is_back = not is_back
+        back[t] = 1 if is_back else 0
+        drawn = (state.cull & (CULL_BACK if is_back else CULL_FRONT)) == 0
+    if drawn and area < 0:  # re-order to counter-clockwise: edge functions positive inside
         for j in range(2):
             a = xy[t, 2 + j]
             xy[t, 2 + j] = xy[t, 4 + j]
@@ -216,43 +222,39 @@ def _emit(xy, z, invw, bary, face, back, bbox, t, f, p, b, i0, i1, i2, vp, cull,
                 a = bary[t, 3 + j]
                 bary[t, 3 + j] = bary[t, 6 + j]
                 bary[t, 6 + j] = a
-    xmin = np.int64(min(xy[t, 0], min(xy[t, 2], xy[t, 4])))
-    xmax = np.int64(max(xy[t, 0], max(xy[t, 2], xy[t, 4])))
-    ymin = np.int64(min(xy[t, 1], min(xy[t, 3], xy[t, 5])))
-    ymax = np.int64(max(xy[t, 1], max(xy[t, 3], xy[t, 5])))
-    # samples sit at i·256 + 128: the first centre >= min, the last <= max
-    # ... and within the viewport's part of the sample grid (the guard band lets
-    # triangles reach past the viewport, which GL's frustum clipping would not)
-    sx0 = max(-((HALF - xmin) // SUBPIXEL), vp[4])
-    sx1 = min((xmax - HALF) // SUBPIXEL, vp[5])
-    sy0 = max(-((HALF - ymin) // SUBPIXEL), vp[6])
-    sy1 = min((ymax - HALF) // SUBPIXEL, vp[7])
-    if sx0 > sx1 or sy0 > sy1:
-        return
-    bbox[t, 0] = sx0
-    bbox[t, 1] = sx1
-    bbox[t, 2] = sy0
-    bbox[t, 3] = sy1
-    face[t] = f
+    if drawn:
+        xmin = np.int64(min(xy[t, 0], min(xy[t, 2], xy[t, 4])))
+        xmax = np.int64(max(xy[t, 0], max(xy[t, 2], xy[t, 4])))
+        ymin = np.int64(min(xy[t, 1], min(xy[t, 3], xy[t, 5])))
+        ymax = np.int64(max(xy[t, 1], max(xy[t, 3], xy[t, 5])))
+        # samples sit at i·256 + 128: the first centre >= min, the last <= max
+        # ... and within the viewport's part of the sample grid (the guard band lets
+        # triangles reach past the viewport, which GL's frustum clipping would not)
+        sx0 = max(-((HALF - xmin) // SUBPIXEL), vp[4])
+        sx1 = min((xmax - HALF) // SUBPIXEL, vp[5])
+        sy0 = max(-((HALF - ymin) // SUBPIXEL), vp[6])
+        sy1 = min((ymax - HALF) // SUBPIXEL, vp[7])
+        if sx0 <= sx1 and sy0 <= sy1:
+            bbox[t, 0] = sx0
+            bbox[t, 1] = sx1
+            bbox[t, 2] = sy0
+            bbox[t, 3] = sy1
+            face[t] = f
 
 
-@kernel(parallel=True)
-def clip_and_setup(clip, faces, offsets, guard, vp, cull, front_ccw, out):
-    """Clip every face and set up its triangles at out rows offsets[f] .. offsets[f+1]-1.
+CHUNK = 1024  # faces per task of the parallel set-up loop
 
-    clip : (V, 4) float64 clip coordinates; faces : (F, 3) int32; offsets : (F+1,) int64
-    vp : (8,) int64 viewport x, y, width, height in samples, then the covered sample
-        rectangle x0, x1, y0, y1 (inclusive: viewport ∩ grid); cull : bit 1 back faces,
-        bit 2 front faces
-    """
-    xy, z, invw, bary, face, back, bbox = out
-    for f in prange(faces.shape[0]):
+
+@kernel
+def _setup_faces(clip, faces, offsets, state, out, lo, hi):
+    """Clip and set up faces lo .. hi - 1 (one task of `clip_and_setup`)."""
+    guard = state.guard
+    for f in range(lo, hi):
         t = offsets[f]
         if offsets[f + 1] == t:
             continue
         if offsets[f + 1] - t == 1 and _classify(clip, faces, f, guard) == 1:
-            _emit(xy, z, invw, bary, face, back, bbox, t, f, clip, clip, faces[f, 0],
-                  faces[f, 1], faces[f, 2], vp, cull, front_ccw, True)
+            _emit(out, t, f, clip, clip, faces[f, 0], faces[f, 1], faces[f, 2], state, True)
             continue
         c = np.empty((3, 4), dtype=np.float64)
         _gather(clip, faces, f, c)
@@ -262,20 +264,19 @@ def clip_and_setup(clip, faces, offsets, guard, vp, cull, front_ccw, out):
         tb = np.empty((MAX_POLY, 3), dtype=np.float64)
         n = _clip_polygon(c, guard, poly, pbary, tp, tb)
         for k in range(1, n - 1):  # fan from vertex 0
-            _emit(xy, z, invw, bary, face, back, bbox, t, f, poly, pbary, 0, k, k + 1, vp, cull,
-                  front_ccw, False)
+            _emit(out, t, f, poly, pbary, 0, k, k + 1, state, False)
             t += 1
 
 
-def allocate_setup(n: int, alloc=np.empty):
-    """Setup arrays for n triangles (see the module docstring); every row gets written by
-    `clip_and_setup`, so they need no initialisation. alloc(name, shape, dtype) -> array."""
-    return (
-        alloc("setup.xy", (n, 6), np.int32),
-        alloc("setup.z", (n, 3), np.float32),
-        alloc("setup.invw", (n, 3), np.float32),
-        alloc("setup.bary", (n, 9), np.float32),
-        alloc("setup.face", (n,), np.int32),
-        alloc("setup.back", (n,), np.uint8),
-        alloc("setup.bbox", (n, 4), np.int32),
-    )
+@kernel(parallel=True)
+def clip_and_setup(clip, faces, offsets, state, out):
+    """Clip every face and set up its triangles at `out` rows offsets[f] .. offsets[f+1]-1.
+
+    clip : (V, 4) float64 clip coordinates; faces : (F, 3) int32; offsets : (F+1,) int64
+    state : `RasterState` (viewport, guard band, culling, winding); out : `SetupTriangles`
+    Parallel over chunks of faces, each set up by a call (see `phong._jit`: a loop body
+    never writes to an array taken from a tuple).
+    """
+    n = faces.shape[0]
+    for c in prange((n + CHUNK - 1) // CHUNK):
+        _setup_faces(clip, faces, offsets, state, out, c * CHUNK, min(n, (c + 1) * CHUNK))

@@ -1,76 +1,156 @@
 """The illumination equation, written once: per vertex, per pixel and per ray hit.
 
-Packed layouts (float32 rows), documented once here:
-
-light row (LIGHT_SIZE):
-    0:3 ambient a_cli, 3:6 diffuse d_cli, 6:9 specular s_cli,
-    9:13 position P_pli in view space, divided by w (w = 0: unit direction towards the
-         light, 12 stays 0),
-    13:16 spot direction s_dli (view space, unit), 16 spot exponent s_rli,
-    17 cos(spot cutoff c_rli), 18 1.0 if the light is a spot (c_rli != 180),
-    19:22 constant, linear, quadratic attenuation k0, k1, k2
-model row (MODEL_SIZE):
-    0:3 global ambient a_cs, 3 local viewer, 4 two-sided, 5 separate specular,
-    6 specular form (0 = Blinn-Phong (N·H)^n, GL's; 1 = Phong (R·V)^n), 7 clamp (GL mode),
-    8 normalise the normals given to `light_points` (GL only without GL_NORMALIZE: 0)
-material row: see `phong.scene.materials.pack_materials` (ambient, diffuse, specular, emission,
-shininess).
+`shade_point` is the equation; its callers say where it is evaluated and with what: the
+point, its unit normal, the unit vector towards the viewer, the `Surface` there (a
+material row, a vertex colour under GL's colour material, later a texel), and the
+visibility S_i of each light from that point. `light_vertices` is the one loop that lights
+many points (vertices for Gouraud and GL, face centroids for flat, object centres for
+constant shading). Row layouts: `phong.lighting.layout`.
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
 from phong._jit import kernel, prange
+from phong.lighting.layout import (
+    LIGHT_AMBIENT,
+    LIGHT_ATTENUATION,
+    LIGHT_DIFFUSE,
+    LIGHT_IS_SPOT,
+    LIGHT_POSITION,
+    LIGHT_POSITIONAL,
+    LIGHT_SPECULAR,
+    LIGHT_SPOT_COS_CUTOFF,
+    LIGHT_SPOT_DIRECTION,
+    LIGHT_SPOT_EXPONENT,
+    MAT_ALPHA,
+    MAT_AMBIENT,
+    MAT_DIFFUSE,
+    MAT_EMISSION,
+    MAT_SHININESS,
+    MAT_SPECULAR,
+    MODEL_AMBIENT,
+    MODEL_LOCAL_VIEWER,
+    MODEL_SEPARATE_SPECULAR,
+    MODEL_SPECULAR_FORM,
+)
 
-LIGHT_SIZE = 22
 F0, F1, F2 = np.float32(0.0), np.float32(1.0), np.float32(2.0)
-MODEL_SIZE = 9
+
+# colour-material bits: which material colours the vertex colour replaces (GL 2.1 §2.14.3)
+TRACK_AMBIENT, TRACK_DIFFUSE, TRACK_SPECULAR, TRACK_EMISSION = 1, 2, 4, 8
+
+
+class Surface(NamedTuple):
+    """The material at one point as the equation reads it: a_cm, d_cm, s_cm, e_cm (float32
+    rgb tuples) and s_rm (float32). A texel or a vertex colour replaces a field, not a row."""
+
+    ambient: tuple
+    diffuse: tuple
+    specular: tuple
+    emission: tuple
+    shininess: float
+
+
+class VertexSurfaces(NamedTuple):
+    """Where each lit point's `Surface` comes from (`light_vertices`).
+
+    mats : (M, MAT_SIZE) float32 material rows
+    index : (2, N) or (2, 1) int32, the front and back row of each point (or of all points)
+    colors : (N, 4) or (1, 4) float32, the vertex colour (GL's current colour)
+    tracking : (2,) int32, per side the TRACK_* bits of the material colours that the vertex
+        colour replaces (GL_COLOR_MATERIAL), 0 for none
+    """
+
+    mats: np.ndarray
+    index: np.ndarray
+    colors: np.ndarray
+    tracking: np.ndarray
 
 
 @kernel(inline=True)
-def shade_point(px, py, pz, nx, ny, nz, mats, m, lights, model):
-    """Lit colour at view-space point p with unit normal n: (primary rgb, secondary rgb).
+def _rgb(a, i, k):
+    return (np.float32(a[i, k]), np.float32(a[i, k + 1]), np.float32(a[i, k + 2]))
+
+
+@kernel(inline=True)
+def material_surface(mats, m):
+    """The `Surface` of material row m."""
+    return Surface(_rgb(mats, m, MAT_AMBIENT), _rgb(mats, m, MAT_DIFFUSE),
+                   _rgb(mats, m, MAT_SPECULAR), _rgb(mats, m, MAT_EMISSION),
+                   np.float32(mats[m, MAT_SHININESS]))
+
+
+@kernel(inline=True)
+def tracked_surface(s, color, bits):
+    """`s` with the material colours named by `bits` (TRACK_*) replaced by `color` (rgb):
+    GL's colour material."""
+    return Surface(color if bits & TRACK_AMBIENT else s.ambient,
+                   color if bits & TRACK_DIFFUSE else s.diffuse,
+                   color if bits & TRACK_SPECULAR else s.specular,
+                   color if bits & TRACK_EMISSION else s.emission, s.shininess)
+
+
+@kernel(inline=True)
+def eye_direction(p, model):
+    """VP_e, the unit vector from view-space point p towards the eye: (0, 0, 1) for GL's
+    infinite viewer, normalize(-p) for a local viewer (GL 2.1 §2.14.1)."""
+    if model[MODEL_LOCAL_VIEWER] != 0.0:
+        el = np.sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2])
+        if el > F0:
+            return (-p[0] / el, -p[1] / el, -p[2] / el)
+    return (F0, F0, F1)
+
+
+@kernel(inline=True)
+def shade_point(p, n, v, surface, lights, model, visibility, k):
+    """Lit colour at point p with unit normal n seen from unit direction v: (primary rgb,
+    secondary rgb), float32.
+
+    p, n, v : float32 (x, y, z) tuples in view space; v points towards the viewer
+    surface : `Surface`; lights : (L, LIGHT_SIZE); model : (MODEL_SIZE,)
+    visibility : (K, L) float32, row k holds S_i, the share of light i that reaches p
 
     Notes
     -----
-    OpenGL 2.1 spec, section 2.14.1::
+    OpenGL 2.1 spec, section 2.14.1, with the lecture's shadow factor S_i::
 
-        c = e_cm + a_cm·a_cs + Σ_i att_i·spot_i·[a_cm·a_cli + max(n·VP_i, 0)·d_cm·d_cli
-                                                 + f_i·max(n·h_i, 0)^s_rm·s_cm·s_cli]
+        c = e_cm + a_cm·a_cs + Σ_i att_i·spot_i·[a_cm·a_cli + S_i·(max(n·VP_i, 0)·d_cm·d_cli
+                                                 + f_i·max(n·h_i, 0)^s_rm·s_cm·s_cli)]
 
-    with h_i = normalize(VP_i + VP_e), or the lecture's Phong term (R·V)^n, R = 2(n·L)n - L,
-    when model[6] == 1; `m` is the material's row in `mats`. att_i = 1/(k0 + k1·d + k2·d²)
-    applies to positional lights (w != 0) only; the spot factor to any light whose cutoff is
-    not 180, directional ones included, as Mesa's ffvertex_prog.c does. The specular
-    sum is returned apart (secondary) when the light model asks for a separate specular
-    colour, else it is folded into primary.
+    with h_i = normalize(VP_i + v), or the lecture's Phong term (r·v)^n, r = 2(n·L)n - L,
+    when the model row asks for it. att_i = 1/(k0 + k1·d + k2·d²) applies to positional
+    lights only; the spot factor to any light whose cutoff is not 180, directional ones
+    included, as Mesa's ffvertex_prog.c does. The specular sum is returned apart
+    (secondary) when the light model asks for a separate specular colour, else folded into
+    primary.
     """
     # float32 throughout, as GL implementations light (and twice the sqrt/div throughput)
-    px, py, pz = np.float32(px), np.float32(py), np.float32(pz)
-    nx, ny, nz = np.float32(nx), np.float32(ny), np.float32(nz)
-    r = mats[m, 9] + mats[m, 0] * model[0]
-    g = mats[m, 10] + mats[m, 1] * model[1]
-    b = mats[m, 11] + mats[m, 2] * model[2]
+    px, py, pz = np.float32(p[0]), np.float32(p[1]), np.float32(p[2])
+    nx, ny, nz = np.float32(n[0]), np.float32(n[1]), np.float32(n[2])
+    ex, ey, ez = np.float32(v[0]), np.float32(v[1]), np.float32(v[2])
+    ar, ag, ab = surface.ambient
+    dr, dg, db = surface.diffuse
+    spr, spg, spb = surface.specular
+    r = surface.emission[0] + ar * model[MODEL_AMBIENT]
+    g = surface.emission[1] + ag * model[MODEL_AMBIENT + 1]
+    b = surface.emission[2] + ab * model[MODEL_AMBIENT + 2]
     sr = F0
     sg = F0
     sb = F0
-    if model[3] != 0.0:  # local viewer: VP_e = normalize(-p)
-        el = np.sqrt(px * px + py * py + pz * pz)
-        if el > F0:
-            ex, ey, ez = -px / el, -py / el, -pz / el
-        else:
-            ex, ey, ez = F0, F0, F1
-    else:
-        ex, ey, ez = F0, F0, F1
-    phong_form = model[6] != 0.0
-    shin = mats[m, 12]
+    phong_form = model[MODEL_SPECULAR_FORM] != 0.0
+    separate = model[MODEL_SEPARATE_SPECULAR] != 0.0
+    shin = surface.shininess
     for i in range(lights.shape[0]):
         factor = F1
-        lx, ly, lz = lights[i, 9], lights[i, 10], lights[i, 11]
-        if lights[i, 12] != 0.0:  # positional (stored divided by w)
+        lx = lights[i, LIGHT_POSITION]
+        ly = lights[i, LIGHT_POSITION + 1]
+        lz = lights[i, LIGHT_POSITION + 2]
+        if lights[i, LIGHT_POSITIONAL] != 0.0:  # stored divided by w
             lx -= px
             ly -= py
             lz -= pz
@@ -80,31 +160,36 @@ def shade_point(px, py, pz, nx, ny, nz, mats, m, lights, model):
             lx *= inv_d
             ly *= inv_d
             lz *= inv_d
-            den = lights[i, 19] + lights[i, 20] * d + lights[i, 21] * d2
+            den = (lights[i, LIGHT_ATTENUATION] + lights[i, LIGHT_ATTENUATION + 1] * d
+                   + lights[i, LIGHT_ATTENUATION + 2] * d2)
             factor = F1 / den if den > F0 else F0
         # (directional lights are stored as unit vectors, without attenuation)
-        if lights[i, 18] != 0.0:  # the spot cone, for directional lights too (as Mesa)
-            cos_a = -(lx * lights[i, 13] + ly * lights[i, 14] + lz * lights[i, 15])
-            if cos_a < lights[i, 17]:
+        if lights[i, LIGHT_IS_SPOT] != 0.0:  # the spot cone, for directional lights too
+            cos_a = -(lx * lights[i, LIGHT_SPOT_DIRECTION]
+                      + ly * lights[i, LIGHT_SPOT_DIRECTION + 1]
+                      + lz * lights[i, LIGHT_SPOT_DIRECTION + 2])
+            if cos_a < lights[i, LIGHT_SPOT_COS_CUTOFF]:
                 factor = F0
-            elif lights[i, 16] != 0.0:
-                factor *= max(cos_a, F0) ** lights[i, 16]
+            elif lights[i, LIGHT_SPOT_EXPONENT] != 0.0:
+                factor *= max(cos_a, F0) ** lights[i, LIGHT_SPOT_EXPONENT]
         if factor == 0.0:
             continue
         ndl = nx * lx + ny * ly + nz * lz
-        cr = mats[m, 0] * lights[i, 0]
-        cg = mats[m, 1] * lights[i, 1]
-        cb = mats[m, 2] * lights[i, 2]
-        if ndl > 0.0:
-            cr += ndl * mats[m, 3] * lights[i, 3]
-            cg += ndl * mats[m, 4] * lights[i, 4]
-            cb += ndl * mats[m, 5] * lights[i, 5]
-            if phong_form:  # R = 2(n·L)n - L, term (R·V)^n
+        cr = ar * lights[i, LIGHT_AMBIENT]
+        cg = ag * lights[i, LIGHT_AMBIENT + 1]
+        cb = ab * lights[i, LIGHT_AMBIENT + 2]
+        vis = visibility[k, i]  # S_i dims diffuse and specular, not the light's ambient
+        if ndl > 0.0 and vis != 0.0:
+            dv = vis * ndl
+            cr += dv * dr * lights[i, LIGHT_DIFFUSE]
+            cg += dv * dg * lights[i, LIGHT_DIFFUSE + 1]
+            cb += dv * db * lights[i, LIGHT_DIFFUSE + 2]
+            if phong_form:  # r = 2(n·L)n - L, term (r·v)^n
                 rx = F2 * ndl * nx - lx
                 ry = F2 * ndl * ny - ly
                 rz = F2 * ndl * nz - lz
                 s = rx * ex + ry * ey + rz * ez
-            else:  # h = normalize(L + V), term (n·h)^n
+            else:  # h = normalize(L + v), term (n·h)^n
                 hx = lx + ex
                 hy = ly + ey
                 hz = lz + ez
@@ -115,42 +200,70 @@ def shade_point(px, py, pz, nx, ny, nz, mats, m, lights, model):
                 s = s**shin
             else:
                 s = F1  # GL: 0^0 = 1
-            if model[5] != 0.0:
-                sr += factor * s * mats[m, 6] * lights[i, 6]
-                sg += factor * s * mats[m, 7] * lights[i, 7]
-                sb += factor * s * mats[m, 8] * lights[i, 8]
+            s *= vis
+            if separate:
+                sr += factor * s * spr * lights[i, LIGHT_SPECULAR]
+                sg += factor * s * spg * lights[i, LIGHT_SPECULAR + 1]
+                sb += factor * s * spb * lights[i, LIGHT_SPECULAR + 2]
             else:
-                cr += s * mats[m, 6] * lights[i, 6]
-                cg += s * mats[m, 7] * lights[i, 7]
-                cb += s * mats[m, 8] * lights[i, 8]
+                cr += s * spr * lights[i, LIGHT_SPECULAR]
+                cg += s * spg * lights[i, LIGHT_SPECULAR + 1]
+                cb += s * spb * lights[i, LIGHT_SPECULAR + 2]
         r += factor * cr
         g += factor * cg
         b += factor * cb
     return r, g, b, sr, sg, sb
 
 
+@kernel(inline=True)
+def clamp01(c):
+    return min(max(c, F0), F1)
+
+
 @kernel(parallel=True)
-def light_points(points, normals, mat_index, flip, mats, lights, model, out):
-    """Light many points: out[i] = shade_point(points[i], ±normals[i]) as 6 floats.
+def light_vertices(points, normals, surfaces, lights, model, visibility, sides, normalize,
+                   clamp, out):
+    """Light many points: out[i, side] = shade_point at points[i] with ±normals[i].
 
-    points : (N, 3) float32 view space; normals : (N, 3) float32 (normalised if model[8])
-    mat_index : (N,) int32 rows of `mats`; flip : negate the normal (back faces)
-    out : (N, 6) float32 primary rgb, secondary rgb; clamped to [0, 1] in GL mode (model[7]).
+    points : (N, 3) float32 view space; normals : (N, 3) float32 view space
+    surfaces : `VertexSurfaces`; visibility : (N, L) or (1, L) float32 S_i per point
+    sides : 1 to light the front (normal as given), 2 to light the back too (negated
+        normal, back material: two-sided lighting); side 1 is left unwritten for 1
+    normalize : make the normals unit length first (GL without GL_NORMALIZE: False)
+    clamp : clamp each colour to [0, 1], as GL does per vertex
+    out : (N, 2, 8) float32 per side primary rgba (alpha: the material's diffuse alpha, or
+        the vertex colour's where colour material tracks the diffuse colour), secondary rgb,
+        and a zero.
     """
-    sign = -1.0 if flip else 1.0
-    clamp = model[7] != 0.0
+    mats, index, colors, tracking = surfaces
+    n_index = index.shape[1]
+    n_colors = colors.shape[0]
+    n_vis = visibility.shape[0]
     for i in prange(points.shape[0]):
+        p = (points[i, 0], points[i, 1], points[i, 2])
         nx, ny, nz = normals[i, 0], normals[i, 1], normals[i, 2]
-        nl = sign
-        if model[8] != 0.0:
+        nl = 1.0
+        if normalize:
             nl = math.sqrt(nx * nx + ny * ny + nz * nz)
-            nl = sign / nl if nl > 0.0 else sign
-        nx, ny, nz = nx * nl, ny * nl, nz * nl
-        c = shade_point(points[i, 0], points[i, 1], points[i, 2], nx, ny, nz,
-                        mats, mat_index[i], lights, model)
-        for k in range(6):
-            v = c[k]
-            if clamp:
-                v = min(max(v, 0.0), 1.0)
-            out[i, k] = v
-
+            nl = 1.0 / nl if nl > 0.0 else 1.0
+        v = eye_direction(p, model)
+        c = min(np.int64(i), n_colors - 1)  # one shared row, or one per point
+        color = (np.float32(colors[c, 0]), np.float32(colors[c, 1]), np.float32(colors[c, 2]))
+        k = min(np.int64(i), n_vis - 1)
+        for side in range(sides):
+            sign = -nl if side == 1 else nl
+            m = index[side, min(np.int64(i), n_index - 1)]
+            surface = material_surface(mats, m)
+            alpha = mats[m, MAT_ALPHA]
+            bits = tracking[side]
+            if bits != 0:
+                surface = tracked_surface(surface, color, bits)
+                if bits & TRACK_DIFFUSE:
+                    alpha = colors[c, 3]
+            col = shade_point(p, (nx * sign, ny * sign, nz * sign), v, surface, lights, model,
+                              visibility, k)
+            for j in range(3):
+                out[i, side, j] = clamp01(col[j]) if clamp else col[j]
+                out[i, side, 4 + j] = clamp01(col[3 + j]) if clamp else col[3 + j]
+            out[i, side, 3] = clamp01(alpha) if clamp else alpha
+            out[i, side, 7] = 0.0

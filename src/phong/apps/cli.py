@@ -112,7 +112,7 @@ def _check_arguments(args) -> Path:
 def _check_memory(args, scene, out: Path) -> None:
     """Refuse a render whose image, with its encoded copy, would not fit in memory."""
     from phong.errors import ResourceError
-    from phong.raster.pipeline import available_bytes, estimate_bytes
+    from phong.raster.request import available_bytes, estimate_bytes
 
     st = scene.settings
     width = st.width if args.width is None else args.width

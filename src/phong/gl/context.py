@@ -10,15 +10,11 @@ from __future__ import annotations
 
 import numbers
 
-import numba
 import numpy as np
 
-from phong._kernels.framebuffer import draw_tiles
-from phong._kernels.lighting import MODEL_SIZE
-from phong._kernels.raster import TILE, bin_triangles
-from phong._kernels.vertex import gl_vertex_stage
 from phong.errors import PhongError
 from phong.gl import constants as C
+from phong.gl import draw
 from phong.gl.assembly import triangulate
 from phong.gl.state import (
     MAX_LIGHTS,
@@ -31,16 +27,9 @@ from phong.gl.state import (
     MaterialState,
 )
 from phong.image import Image
+from phong.lighting.layout import model_row, stack_lights
 
 _current: Context | None = None
-
-
-def _floats(a) -> np.ndarray:
-    """A C-contiguous float32 or float64 array, converting only what needs it."""
-    a = np.asarray(a)
-    if a.dtype not in (np.float32, np.float64):
-        a = a.astype(np.float64)
-    return np.ascontiguousarray(a)
 
 
 class GLError(PhongError):
@@ -80,6 +69,7 @@ class Context:
         self.lights = [LightState.default(i) for i in range(MAX_LIGHTS)]
         self.material = [MaterialState(), MaterialState()]  # front, back
         self.light_model = LightModelState()
+        self._lighting: tuple | None = None  # packed lights and light model, until changed
         self.color_material_face = int(C.GL_FRONT_AND_BACK)
         self.color_material_mode = int(C.GL_AMBIENT_AND_DIFFUSE)
         self.shade_model = int(C.GL_SMOOTH)
@@ -143,6 +133,18 @@ class Context:
     def is_enabled(self, cap: int) -> bool:
         return int(cap) in self.enabled
 
+    def lighting_rows(self) -> tuple[np.ndarray, np.ndarray]:
+        """The enabled lights (L, LIGHT_SIZE) and the light-model row, packed once until a
+        glLight, glLightModel or glEnable/glDisable of a light changes them."""
+        if self._lighting is None:
+            lm = self.light_model
+            self._lighting = (stack_lights([li.pack() for li in self.lights if li.enabled]),
+                              model_row(lm.ambient, lm.local_viewer, lm.separate_specular))
+        return self._lighting
+
+    def lighting_changed(self) -> None:
+        self._lighting = None
+
     # ------------------------------------------------------------------ geometry
     def submit(self, mode: int, positions: np.ndarray, normals: np.ndarray,
                colors: np.ndarray, indices: np.ndarray | None = None,
@@ -168,82 +170,12 @@ class Context:
             faces, provoking = indices[faces].astype(np.int32), indices[provoking].astype(np.int32)
         if faces.shape[0] == 0:
             return
-        clip, lit = self._vertex_stage(positions, normals, colors, materials)
-        if self.shade_model != int(C.GL_FLAT):
-            provoking = np.full(faces.shape[0], -1, dtype=np.int32)
-        key = (self.is_enabled(C.GL_CULL_FACE) and self.cull_face_mode,
-               self.front_face, self.is_enabled(C.GL_DEPTH_TEST), self.depth_func,
-               self.depth_mask, self.viewport,
-               self.is_enabled(C.GL_LIGHTING) and self.light_model.two_side)
+        clip, lit = draw.vertex_stage(self, positions, normals, colors, materials)
+        key = draw.batch_key(self)
         if key != self._batch_key:
             self.flush()
             self._batch_key = key
         self._batch.append((clip, lit, faces, provoking))
-
-    def _vertex_stage(self, positions: np.ndarray, normals: np.ndarray, colors: np.ndarray,
-                      materials: tuple | None):
-        """Clip coordinates (n, 4) and lit colours (n, 2, 8) (front/back: primary RGBA,
-        secondary RGB, clamped per vertex), from one call into the compiled vertex stage."""
-        n = positions.shape[0]
-        mv = self.modelview
-        inv = np.linalg.inv(mv[:3, :3])
-        lighting = self.is_enabled(C.GL_LIGHTING)
-        lm = self.light_model
-        scale = 1.0
-        if self.is_enabled(C.GL_RESCALE_NORMAL) and not self.is_enabled(C.GL_NORMALIZE):
-            scale = 1.0 / float(np.linalg.norm(inv[2, :]))  # GL 2.1 §2.11.3: row 3 of M^-1
-        flags = np.array([lighting, lighting and lm.two_side, scale,
-                          self.is_enabled(C.GL_NORMALIZE)], dtype=np.float64)
-        model = np.zeros(MODEL_SIZE, dtype=np.float32)
-        model[0:3] = lm.ambient[:3]
-        model[3], model[4], model[5] = lm.local_viewer, lm.two_side, lm.separate_specular
-        model[6], model[7], model[8] = 0.0, 1.0, 0.0  # Blinn-Phong, GL's clamping
-        lights = np.array([li.pack() for li in self.lights if li.enabled],
-                          dtype=np.float32).reshape(-1, 22)
-        tracking = lighting and self.is_enabled(C.GL_COLOR_MATERIAL)
-        rows, index, alpha = [], np.zeros((2, n), dtype=np.int32), np.empty((2, n))
-        base = 0
-        for side in (0, 1):
-            r, a = self._material_rows(side, colors if tracking else None, n, materials)
-            rows.append(r)
-            index[side] = base + (np.arange(n, dtype=np.int32) if r.shape[0] > 1 else 0)
-            alpha[side] = a
-            base += r.shape[0]
-        clip = np.empty((n, 4), dtype=np.float64)
-        lit = np.empty((n, 2, 8), dtype=np.float32)
-        gl_vertex_stage(_floats(positions), _floats(normals).reshape(-1, 3),
-                        _floats(colors).reshape(-1, 4), mv, self.projection,
-                        np.ascontiguousarray(inv.T), flags,
-                        np.ascontiguousarray(np.concatenate(rows), dtype=np.float32), index,
-                        alpha, lights, model, clip, lit)
-        return clip, lit
-
-    def _material_rows(self, side: int, colors: np.ndarray | None, n: int,
-                       materials: tuple | None = None):
-        """Material rows for light_points: one row, or one per vertex (glMaterial inside
-        glBegin/glEnd, or glColorMaterial), and the lit alpha per vertex."""
-        mat = self.material[side]
-        face = self.color_material_face
-        tracks = colors is not None and (
-            face == int(C.GL_FRONT_AND_BACK) or face == (int(C.GL_FRONT), int(C.GL_BACK))[side])
-        if materials is not None:
-            rows, base_alpha = materials[2 * side].copy(), materials[2 * side + 1]
-        elif not tracks:
-            return mat.pack()[None, :], np.full(n, mat.diffuse[3])
-        else:
-            rows, base_alpha = np.repeat(mat.pack()[None, :], n, axis=0), np.full(n, mat.diffuse[3])
-        if not tracks:
-            return rows, base_alpha
-        c = colors.astype(np.float32)
-        mode = self.color_material_mode
-        slots = {int(C.GL_AMBIENT): (0,), int(C.GL_DIFFUSE): (3,),
-                 int(C.GL_AMBIENT_AND_DIFFUSE): (0, 3), int(C.GL_SPECULAR): (6,),
-                 int(C.GL_EMISSION): (9,)}[mode]
-        for k in slots:
-            rows[:, k:k + 3] = c[:, :3]
-        alpha = c[:, 3] if mode in (int(C.GL_DIFFUSE), int(C.GL_AMBIENT_AND_DIFFUSE)) \
-            else base_alpha
-        return rows, alpha
 
     def track_color(self, color: np.ndarray) -> None:
         """glColor under GL_COLOR_MATERIAL also sets the tracked material (GL 2.1 §2.14.3)."""
@@ -264,40 +196,9 @@ class Context:
     # ------------------------------------------------------------------ raster
     def flush(self) -> None:
         """Rasterize the queued triangles into the framebuffer (GL's glFlush/glFinish)."""
-        if not self._batch:
-            return
-        from phong.raster.pipeline import clip_stage
-
-        parts, self._batch = self._batch, []
-        cull_mode, front_face, depth_test, depth_func, depth_mask, viewport, two_side = \
-            self._batch_key
-        if len(parts) == 1:
-            clip, colors, faces, provoking = parts[0]
-        else:
-            offsets = np.cumsum([0] + [p[0].shape[0] for p in parts])[:-1]
-            clip = np.concatenate([p[0] for p in parts])
-            colors = np.concatenate([p[1] for p in parts])
-            faces = np.concatenate([p[2] + o for p, o in zip(parts, offsets, strict=True)])
-            provoking = np.concatenate([np.where(p[3] >= 0, p[3] + o, -1)
-                                        for p, o in zip(parts, offsets, strict=True)])
-        clip = np.ascontiguousarray(clip, dtype=np.float64)
-        colors = np.ascontiguousarray(colors, dtype=np.float32)
-        faces = np.ascontiguousarray(faces, dtype=np.int32)
-        provoking = np.ascontiguousarray(provoking, dtype=np.int32)
-        cull = 0
-        if cull_mode:
-            cull = {int(C.GL_BACK): 1, int(C.GL_FRONT): 2, int(C.GL_FRONT_AND_BACK): 3}[cull_mode]
-        setup = clip_stage(clip, faces, self.width, self.height, cull,
-                           front_ccw=front_face == int(C.GL_CCW), viewport=viewport)
-        tiles_x = (self.width + TILE - 1) // TILE
-        tiles_y = (self.height + TILE - 1) // TILE
-        start, items = bin_triangles(setup[4], setup[6], tiles_x, tiles_y,
-                                     max(1, numba.get_num_threads() * 4))
-        func = (depth_func - int(C.GL_NEVER)) if depth_test else 7
-        state = np.array([func, 1 if (depth_test and depth_mask) else 0, int(two_side), 0],
-                         dtype=np.int64)
-        draw_tiles(setup, start, items, faces, colors, provoking, state, tiles_x,
-                   tiles_x * tiles_y, self.color, self.depth)
+        if self._batch:
+            parts, self._batch = self._batch, []
+            draw.draw_batch(self, parts, self._batch_key)
 
     def clear(self, mask: int) -> None:
         self.flush()

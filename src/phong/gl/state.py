@@ -5,13 +5,11 @@ Values and defaults are those of the OpenGL 2.1 specification, tables 6.9-6.11.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from phong._kernels.lighting import LIGHT_SIZE
-from phong.scene.materials import MAT_SIZE
+from phong.lighting.layout import light_row, material_row
 
 MAX_LIGHTS = 8
 MAX_MODELVIEW_STACK_DEPTH = 32
@@ -46,25 +44,10 @@ class LightState:
         return light
 
     def pack(self) -> np.ndarray:
-        """The kernel's light row (see `phong._kernels.lighting`)."""
-        row = np.zeros(LIGHT_SIZE, dtype=np.float64)
-        row[0:3], row[3:6], row[6:9] = self.ambient[:3], self.diffuse[:3], self.specular[:3]
-        p = self.position
-        if p[3] != 0.0:
-            row[9:12], row[12] = p[:3] / p[3], 1.0
-            row[19:22] = self.attenuation
-        else:  # directional: no attenuation
-            n = np.linalg.norm(p[:3])
-            row[9:12] = p[:3] / n if n > 0 else p[:3]
-            row[19:22] = (1.0, 0.0, 0.0)
-        is_spot = self.spot_cutoff != 180.0  # the cone applies to directional lights too
-        d = self.spot_direction
-        n = np.linalg.norm(d)
-        row[13:16] = d / n if n > 0 else d
-        row[16] = self.spot_exponent
-        row[17] = math.cos(math.radians(self.spot_cutoff)) if is_spot else -1.0
-        row[18] = 1.0 if is_spot else 0.0
-        return row
+        """The kernel's light row (`phong.lighting.layout.light_row`), eye space."""
+        return light_row(self.ambient, self.diffuse, self.specular, self.position,
+                         self.spot_direction, self.spot_exponent, self.spot_cutoff,
+                         self.attenuation)
 
 
 @dataclass
@@ -76,14 +59,16 @@ class MaterialState:
     specular: np.ndarray = field(default_factory=lambda: _v4(0, 0, 0, 1))
     emission: np.ndarray = field(default_factory=lambda: _v4(0, 0, 0, 1))
     shininess: float = 0.0
+    _row: np.ndarray | None = field(default=None, repr=False, compare=False)
 
     def pack(self) -> np.ndarray:
-        """The kernel's material row (see `phong.scene.materials.pack_materials`)."""
-        row = np.empty(MAT_SIZE, dtype=np.float32)
-        row[0:3], row[3:6] = self.ambient[:3], self.diffuse[:3]
-        row[6:9], row[9:12] = self.specular[:3], self.emission[:3]
-        row[12] = self.shininess
-        return row
+        """The kernel's material row (`phong.lighting.layout.material_row`); its alpha is
+        the diffuse alpha, GL's lit alpha. Packed once: the context changes a material by
+        installing a changed copy (queued vertices keep the one they saw), never in place."""
+        if self._row is None:
+            self._row = material_row(self.ambient, self.diffuse, self.specular, self.emission,
+                                     self.shininess, self.diffuse[3])
+        return self._row
 
     def copy(self) -> MaterialState:
         return MaterialState(self.ambient.copy(), self.diffuse.copy(), self.specular.copy(),

@@ -329,7 +329,7 @@ def _shape_vertices(name: str, params: dict) -> tuple[str, int] | None:
 
 def _shape(r: _Reader, name: str, params: dict):
     """make_shape, refusing sizes beyond memory and naming the key of a bad parameter."""
-    from phong.raster.pipeline import available_bytes
+    from phong.raster.request import available_bytes
     from phong.scene.shapes import make_shape
 
     if "caps" in params:
@@ -455,7 +455,7 @@ def load_scene(path) -> Scene:
     if method == "trace":
         rr.fail("method 'trace' (ray tracing) is not available in this version; "
                 "expected 'raster'", "method")
-    from phong.raster.pipeline import SAMPLES
+    from phong.raster.request import SAMPLES
     from phong.shading.models import SHADING_MODELS
 
     samples = rr.integer("samples", 1)

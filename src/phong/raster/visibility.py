@@ -1,19 +1,20 @@
 """The rasterizer on its own: clip-space triangles in, a visibility buffer out.
 
-`rasterize` is the visibility stage of `phong.render` exposed as a function (the same
-kernels), for users who want fragments rather than colours, and for tests.
+`rasterize` runs the clip, bin and draw stages of `phong.render` (the same kernels) into a
+`VisibilityTarget`, for users who want fragments rather than colours, and for tests.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numba
 import numpy as np
 
-from phong._kernels.raster import TILE, bin_triangles
-from phong._kernels.shade import visibility_tiles
 from phong.errors import InputError
+from phong.raster.bin import bin_stage
+from phong.raster.clip import clip_stage
+from phong.raster.state import CULL, MAX_SAMPLE_EXTENT, raster_state
+from phong.raster.targets import draw_stage, visibility_target
 
 
 @dataclass(frozen=True)
@@ -28,9 +29,6 @@ class Fragments:
     face_id: np.ndarray
     depth: np.ndarray
     bary: np.ndarray
-
-
-CULL = {"none": 0, "back": 1, "front": 2, "front_and_back": 3}
 
 
 def rasterize(clip: np.ndarray, faces: np.ndarray, width: int, height: int,
@@ -50,8 +48,6 @@ def rasterize(clip: np.ndarray, faces: np.ndarray, width: int, height: int,
     Vertices snap to 1/256 of a sample; pixel centres sit at half-integers; coverage uses
     exact integer edge functions with the top-left rule, so a shared edge is drawn once.
     """
-    from phong.raster.pipeline import MAX_SAMPLE_EXTENT, clip_stage
-
     clip = np.asarray(clip)
     faces = np.asarray(faces)
     if clip.ndim != 2 or clip.shape[1] != 4 or not np.issubdtype(clip.dtype, np.number):
@@ -76,14 +72,8 @@ def rasterize(clip: np.ndarray, faces: np.ndarray, width: int, height: int,
     if cull not in CULL:
         raise InputError(f"cull {cull!r}; expected one of {', '.join(CULL)}", where="argument cull")
 
-    setup = clip_stage(clip, faces, width, height, CULL[cull], front_ccw)
-    tiles_x = (width + TILE - 1) // TILE
-    tiles_y = (height + TILE - 1) // TILE
-    start, items = bin_triangles(setup[4], setup[6], tiles_x, tiles_y,
-                                 max(1, numba.get_num_threads() * 4))
-    face_id = np.empty((height, width), dtype=np.int32)
-    depth = np.empty((height, width), dtype=np.float32)
-    bary = np.zeros((height, width, 3), dtype=np.float32)
-    frame = np.array([width, height, 1, tiles_x], dtype=np.int64)
-    visibility_tiles(setup, start, items, frame, face_id, depth, bary)
-    return Fragments(face_id, depth, bary)
+    state = raster_state(width, height, cull=CULL[cull], front_ccw=front_ccw)
+    setup = clip_stage(clip, faces, state)
+    target = visibility_target(width, height)
+    draw_stage(setup, bin_stage(setup, width, height), state, None, target)
+    return Fragments(target.face_id, target.depth, target.bary)

@@ -1,7 +1,7 @@
 """Light sources and the light model, with OpenGL's defaults (glLight, glLightModel).
 
 Positions and directions are given in world space and moved into view space when packed
-for the kernels (lighting happens in eye space, as in GL).
+for the kernels (lighting happens in eye space, as in GL: `phong.lighting.layout`).
 """
 
 from __future__ import annotations
@@ -11,7 +11,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from phong._kernels.lighting import LIGHT_SIZE, MODEL_SIZE
 from phong.errors import InputError
 from phong.scene.materials import RGB, _rgb
 
@@ -85,50 +84,3 @@ class LightModel:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "ambient", _rgb(self.ambient))
-
-
-def pack_light(light: Light, view_from_world: np.ndarray) -> np.ndarray:
-    """One kernel light row (see `phong._kernels.lighting`), in view space."""
-    row = np.zeros(LIGHT_SIZE, dtype=np.float64)
-    row[0:3], row[3:6], row[6:9] = light.ambient, light.diffuse, light.specular
-    p = view_from_world @ light.position4()
-    if p[3] != 0.0:
-        row[9:12], row[12] = p[:3] / p[3], 1.0
-    else:
-        n = np.linalg.norm(p[:3])
-        row[9:12], row[12] = (p[:3] / n if n > 0 else p[:3]), 0.0
-    is_spot = light.type == "spot" and light.spot_cutoff != 180.0
-    d = view_from_world[:3, :3] @ np.asarray(light.spot_direction, dtype=np.float64)
-    n = np.linalg.norm(d)
-    row[13:16] = d / n if n > 0 else d
-    row[16] = light.spot_exponent
-    row[17] = math.cos(math.radians(light.spot_cutoff)) if is_spot else -1.0
-    row[18] = 1.0 if is_spot else 0.0
-    row[19:22] = light.attenuation
-    if light.type == "directional":
-        row[19:22] = (1.0, 0.0, 0.0)
-    return row
-
-
-def pack_lights(lights: list[Light], view_from_world: np.ndarray) -> np.ndarray:
-    """(L, LIGHT_SIZE) float32 rows in view space."""
-    rows = [pack_light(li, view_from_world) for li in lights]
-    if not rows:
-        return np.zeros((0, LIGHT_SIZE), dtype=np.float32)
-    return np.ascontiguousarray(np.array(rows, dtype=np.float32))
-
-
-SPECULAR_FORMS = {"blinn": 0.0, "phong": 1.0}
-
-
-def pack_model(model: LightModel, specular: str, clamp: bool) -> np.ndarray:
-    """(MODEL_SIZE,) float32 light-model row."""
-    row = np.zeros(MODEL_SIZE, dtype=np.float32)
-    row[0:3] = model.ambient
-    row[3] = float(model.local_viewer)
-    row[4] = float(model.two_side)
-    row[5] = float(model.separate_specular)
-    row[6] = SPECULAR_FORMS[specular]
-    row[7] = float(clamp)
-    row[8] = 1.0  # normalise interpolated / transformed normals
-    return row

@@ -54,19 +54,3 @@ class Material:
 
 
 DEFAULT_MATERIAL = Material()
-
-# Packed layout of one material row for the kernels (float32).
-MAT_AMBIENT, MAT_DIFFUSE, MAT_SPECULAR, MAT_EMISSION, MAT_SHININESS = 0, 3, 6, 9, 12
-MAT_SIZE = 13
-
-
-def pack_materials(materials: list[Material]) -> np.ndarray:
-    """(M, MAT_SIZE) float32 rows: ambient, diffuse, specular, emission, shininess."""
-    out = np.zeros((max(len(materials), 1), MAT_SIZE), dtype=np.float32)
-    for i, m in enumerate(materials):
-        out[i, 0:3] = m.ambient
-        out[i, 3:6] = m.diffuse
-        out[i, 6:9] = m.specular
-        out[i, 9:12] = m.emission
-        out[i, 12] = m.shininess
-    return out

@@ -6,6 +6,7 @@ default glFrontFace(GL_CCW)), and optional per-vertex normals and texture coordi
 
 from __future__ import annotations
 
+import weakref
 from dataclasses import dataclass
 
 import numpy as np
@@ -78,3 +79,14 @@ def with_normals(mesh: Mesh, crease_angle: float = 30.0) -> Mesh:
         normals=np.ascontiguousarray(normals),
         uvs=uvs,
     )
+
+
+_normals_cache: weakref.WeakKeyDictionary[Mesh, dict[float, Mesh]] = weakref.WeakKeyDictionary()
+
+
+def mesh_with_normals(mesh: Mesh, crease_angle: float) -> Mesh:
+    """`with_normals`, cached per mesh and crease angle (steady-state renders skip it)."""
+    per_mesh = _normals_cache.setdefault(mesh, {})
+    if crease_angle not in per_mesh:
+        per_mesh[crease_angle] = with_normals(mesh, crease_angle)
+    return per_mesh[crease_angle]

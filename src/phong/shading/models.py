@@ -4,37 +4,60 @@ constant : once per object (at its centre, normal facing the viewer): no depth c
 flat     : once per triangle, at its centroid with its face normal
 gouraud  : once per vertex; colour interpolated across the triangle (GL_SMOOTH)
 phong    : per pixel (sample), from the interpolated, renormalised normal and position
+
+A model is its `prepare` step (the lighting done before rasterization, if any) and the
+fragment inputs it returns, whose class picks the fragment code in
+`phong._kernels.fragment`. `phong.render`, the CLI and the scene files look models up here.
 """
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from phong._arena import scratch
-from phong._kernels.lighting import light_points
-from phong._kernels.shade import CONSTANT, FLAT, GOURAUD, PHONG
+from phong._kernels.fragment import FaceColors, PerSampleLighting, VertexColors
+from phong.lighting.points import VertexSurfaces, light_points, unshadowed
+from phong.raster.vertex import FrameGeometry
+
+
+@dataclass(frozen=True)
+class FrameLighting:
+    """A frame's packed lighting: lights (L, LIGHT_SIZE), the light model (MODEL_SIZE,) and
+    the materials (M, MAT_SIZE) in `FrameGeometry.obj_mat` row order, all float32; whether
+    back faces are lit with the back material (two-sided) and colours clamped (GL mode)."""
+
+    lights: np.ndarray
+    model: np.ndarray
+    mats: np.ndarray
+    two_sided: bool
+    clamp: bool
 
 
 @dataclass(frozen=True)
 class ShadingModel:
+    """name : as the CLI and scene files say it; inputs : the fragment-inputs class that
+    `prepare(geo, lighting)` returns, whose fragment code draws the model."""
+
     name: str
-    code: int
     description: str
+    inputs: type
+    prepare: Callable[[FrameGeometry, FrameLighting], tuple]
 
 
 SHADING_MODELS: dict[str, ShadingModel] = {}
 
 
-def register_shading(name: str, code: int, description: str) -> None:
-    SHADING_MODELS[name] = ShadingModel(name, code, description)
+def register_shading(name: str, description: str, inputs: type):
+    """Register the decorated `prepare(geo, lighting)` as shading model `name`."""
 
+    def add(prepare):
+        SHADING_MODELS[name] = ShadingModel(name, description, inputs, prepare)
+        return prepare
 
-register_shading("constant", CONSTANT, "one colour per object, lit once, no depth cues")
-register_shading("flat", FLAT, "one colour per triangle, from its face normal")
-register_shading("gouraud", GOURAUD, "lit per vertex, colour interpolated (GL_SMOOTH)")
-register_shading("phong", PHONG, "normal interpolated, renormalised and lit per pixel")
+    return add
 
 
 def face_normals(pos: np.ndarray, faces: np.ndarray) -> np.ndarray:
@@ -44,27 +67,45 @@ def face_normals(pos: np.ndarray, faces: np.ndarray) -> np.ndarray:
     return np.cross(b - a, c - a).astype(np.float32)
 
 
-def prelight(code: int, geo, lights: np.ndarray, model: np.ndarray) -> np.ndarray:
-    """Colours lit before rasterization: (K, 2, 6) float32, front and back, per object
-    (constant), face (flat) or vertex (Gouraud); a (1, 2, 6) placeholder for Phong shading.
-    """
-    if code == CONSTANT:
-        points = geo.obj_centre.astype(np.float32)
-        normals = np.tile(np.float32([0.0, 0.0, 1.0]), (points.shape[0], 1))
-        obj = np.arange(points.shape[0])
-    elif code == FLAT:
-        f = geo.faces
-        points = ((geo.pos[f[:, 0]] + geo.pos[f[:, 1]] + geo.pos[f[:, 2]]) / 3.0).astype(np.float32)
-        normals = face_normals(geo.pos, f)
-        obj = geo.face_obj
-    elif code == GOURAUD:
-        points, normals, obj = geo.pos, geo.nrm, geo.vert_obj
-    else:
-        return np.zeros((1, 2, 6), dtype=np.float32)
-    out = scratch("prelight.colors", (points.shape[0], 2, 6), np.float32)
-    points = np.ascontiguousarray(points)
-    normals = np.ascontiguousarray(normals)
-    for side in (0, 1) if model[4] != 0.0 else (0,):  # two-sided: back material and -n
-        light_points(points, normals, np.ascontiguousarray(geo.obj_mat[obj, side]), side == 1,
-                     geo.mats, lights, model, out[:, side])
-    return out
+def _light(points, normals, objects, geo: FrameGeometry, lit: FrameLighting) -> np.ndarray:
+    """(N, 2, 8) float32 colours of N points of the given objects, their materials' rows."""
+    surfaces = VertexSurfaces(mats=lit.mats,
+                              index=np.ascontiguousarray(geo.obj_mat[objects].T),
+                              colors=np.zeros((1, 4), dtype=np.float32),
+                              tracking=np.zeros(2, dtype=np.int32))
+    out = scratch("prelight.colors", (points.shape[0], 2, 8), np.float32)
+    return light_points(points, normals, surfaces, lit.lights, lit.model,
+                        two_sided=lit.two_sided, normalize=True, clamp=lit.clamp, out=out)
+
+
+@register_shading("constant", "one colour per object, lit once, no depth cues", FaceColors)
+def _constant(geo: FrameGeometry, lit: FrameLighting) -> FaceColors:
+    points = geo.obj_centre.astype(np.float32)
+    normals = np.tile(np.float32([0.0, 0.0, 1.0]), (points.shape[0], 1))
+    colors = _light(points, normals, np.arange(points.shape[0]), geo, lit)
+    return FaceColors(key=geo.face_obj, colors=colors)
+
+
+@register_shading("flat", "one colour per triangle, from its face normal", FaceColors)
+def _flat(geo: FrameGeometry, lit: FrameLighting) -> FaceColors:
+    f, pos = geo.faces, geo.vertices.view_pos
+    points = ((pos[f[:, 0]] + pos[f[:, 1]] + pos[f[:, 2]]) / 3.0).astype(np.float32)
+    colors = _light(points, face_normals(pos, f), geo.face_obj, geo, lit)
+    return FaceColors(key=np.arange(f.shape[0], dtype=np.int32), colors=colors)
+
+
+@register_shading("gouraud", "lit per vertex, colour interpolated (GL_SMOOTH)", VertexColors)
+def _gouraud(geo: FrameGeometry, lit: FrameLighting) -> VertexColors:
+    v = geo.vertices
+    return VertexColors(faces=geo.faces,
+                        colors=_light(v.view_pos, v.view_nrm, geo.vert_obj, geo, lit))
+
+
+@register_shading("phong", "normal interpolated, renormalised and lit per pixel",
+                  PerSampleLighting)
+def _phong(geo: FrameGeometry, lit: FrameLighting) -> PerSampleLighting:
+    v = geo.vertices
+    return PerSampleLighting(faces=geo.faces, view_pos=v.view_pos, view_nrm=v.view_nrm,
+                             face_obj=geo.face_obj, obj_mat=geo.obj_mat, mats=lit.mats,
+                             lights=lit.lights, model=lit.model,
+                             visibility=unshadowed(lit.lights))

@@ -15,6 +15,7 @@ from phong.errors import PhongWarning
 from phong.gl import constants as C
 from phong.gl.api.command import _bad_enum, command
 from phong.gl.assembly import OTHER_MODES, TRIANGLE_MODES
+from phong.lighting.layout import MAT_SIZE
 
 ALL_MODES = {int(m) for m in TRIANGLE_MODES + OTHER_MODES}
 TYPES = {int(C.GL_BYTE): np.int8, int(C.GL_UNSIGNED_BYTE): np.uint8, int(C.GL_SHORT): np.int16,
@@ -70,8 +71,8 @@ def _replay_block(ctx, block) -> None:
 
 
 def _per_vertex_materials(marks: list, n: int):
-    """None if no glMaterial came between glBegin and glEnd, else packed rows per vertex
-    and side: ((n, 13) front rows, (n,) front alpha, (n, 13) back rows, (n,) back alpha).
+    """None if no glMaterial came between glBegin and glEnd, else the material rows of
+    each vertex: ((n, MAT_SIZE) front rows, (n, MAT_SIZE) back rows), float32.
 
     marks : [(first vertex, front, back), ...], the materials in force from that vertex on
     """
@@ -80,12 +81,10 @@ def _per_vertex_materials(marks: list, n: int):
     starts = [k for k, _, _ in marks] + [n]
     out = []
     for side in (1, 2):
-        rows = np.empty((n, 13), dtype=np.float32)
-        alpha = np.empty(n)
+        rows = np.empty((n, MAT_SIZE), dtype=np.float32)
         for i, mark in enumerate(marks):
             rows[starts[i]:starts[i + 1]] = mark[side].pack()
-            alpha[starts[i]:starts[i + 1]] = mark[side].diffuse[3]
-        out += [rows, alpha]
+        out.append(rows)
     return tuple(out)
 
 

@@ -15,6 +15,7 @@ ATTENUATION = {int(C.GL_CONSTANT_ATTENUATION): 0, int(C.GL_LINEAR_ATTENUATION): 
 
 
 def _light(ctx, light, pname, values: np.ndarray, call: str, vector: bool) -> None:
+    ctx.lighting_changed()
     light, pname = int(light), int(pname)
     if light not in LIGHTS:
         return _bad_enum(ctx, call, "light", light)
@@ -178,6 +179,7 @@ def glGetMaterialfv(ctx, face, pname):
 
 
 def _light_model(ctx, pname, values: np.ndarray, call: str, vector: bool) -> None:
+    ctx.lighting_changed()
     pname = int(pname)
     lm = ctx.light_model
     if pname == int(C.GL_LIGHT_MODEL_AMBIENT):

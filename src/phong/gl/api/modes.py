@@ -32,6 +32,7 @@ def _set_cap(ctx: Context, cap, on: bool, call: str) -> None:
                       "and is ignored", PhongWarning, stacklevel=3)
     if cap in LIGHTS:
         ctx.lights[cap - LIGHTS[0]].enabled = on
+        ctx.lighting_changed()
     if on:
         ctx.enabled.add(cap)
     else:

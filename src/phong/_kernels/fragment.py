@@ -1,0 +1,151 @@
+"""The fragment stage: the colour of a visible sample, by shading model, then GL's colour sum.
+
+Each shading model hands the tile loop its fragment inputs, a NamedTuple whose class picks
+the fragment code at compile time (`phong._jit.by_type`):
+
+    FaceColors        constant, flat (phong.render), GL_FLAT (phong.gl): one colour per face
+    VertexColors      Gouraud (phong.render), GL_SMOOTH (phong.gl): colours interpolated
+    PerSampleLighting Phong shading: normal interpolated, renormalised and lit per sample
+
+`fragment` returns primary RGBA and secondary RGB; `shade_sample` picks the face's side and
+adds them (`color_sum`), which is what every target stores.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from phong._jit import by_type, kernel
+from phong._kernels.interpolate import interpolation_weights
+from phong._kernels.lighting import clamp01, eye_direction, material_surface, shade_point
+from phong.lighting.layout import MAT_ALPHA
+
+
+class FaceColors(NamedTuple):
+    """One lit colour per face: constant and flat shading, GL_FLAT.
+
+    key : (F,) int32, the row of `colors` each face takes (its object, the face itself, or
+        its provoking vertex)
+    colors : (K, 2, 8) float32, per row and side (front, back): primary RGBA, secondary RGB, 0
+    """
+
+    key: np.ndarray
+    colors: np.ndarray
+
+
+class VertexColors(NamedTuple):
+    """Colours lit per vertex, interpolated perspective-correct: Gouraud, GL_SMOOTH.
+
+    faces : (F, 3) int32; colors : (V, 2, 8) float32, as `FaceColors.colors` per vertex
+    """
+
+    faces: np.ndarray
+    colors: np.ndarray
+
+
+class PerSampleLighting(NamedTuple):
+    """What Phong shading lights each sample with.
+
+    faces : (F, 3) int32; view_pos, view_nrm : (V, 3) float32 (`VertexOutput`)
+    face_obj : (F,) int32 object of each face; obj_mat : (O, 2) int32 front and back
+        material row of each object; mats : (M, MAT_SIZE) float32
+    lights : (L, LIGHT_SIZE) float32; model : (MODEL_SIZE,) float32
+    visibility : (1, L) float32 S_i (shadows will make it per sample)
+    """
+
+    faces: np.ndarray
+    view_pos: np.ndarray
+    view_nrm: np.ndarray
+    face_obj: np.ndarray
+    obj_mat: np.ndarray
+    mats: np.ndarray
+    lights: np.ndarray
+    model: np.ndarray
+    visibility: np.ndarray
+
+
+@by_type
+def fragment(inputs, setup, t, w1, w2, side):
+    """Primary RGBA and secondary RGB of set-up triangle t at screen-space barycentrics
+    (1 - w1 - w2, w1, w2), for side 0 (front) or 1 (back), by the class of `inputs`."""
+
+
+@fragment.register(FaceColors)
+@kernel(inline=True)
+def _face_color(inputs, setup, t, w1, w2, side):
+    c = inputs.colors
+    k = inputs.key[setup.face[t]]
+    return (c[k, side, 0], c[k, side, 1], c[k, side, 2], c[k, side, 3],
+            c[k, side, 4], c[k, side, 5], c[k, side, 6])
+
+
+@kernel(inline=True)
+def _corners(inputs, setup, t, w1, w2):
+    """The face's vertices (rows of its `inputs.faces`) and their perspective-correct
+    weights at the sample."""
+    f = setup.face[t]
+    i0, i1, i2 = inputs.faces[f, 0], inputs.faces[f, 1], inputs.faces[f, 2]
+    o0, o1, o2 = interpolation_weights(setup, t, w1, w2)
+    return i0, i1, i2, o0, o1, o2
+
+
+@kernel(inline=True)
+def _mix(c, i0, i1, i2, side, k, o0, o1, o2):
+    return o0 * c[i0, side, k] + o1 * c[i1, side, k] + o2 * c[i2, side, k]
+
+
+@fragment.register(VertexColors)
+@kernel(inline=True)
+def _vertex_color(inputs, setup, t, w1, w2, side):
+    i0, i1, i2, o0, o1, o2 = _corners(inputs, setup, t, w1, w2)
+    c = inputs.colors
+    return (_mix(c, i0, i1, i2, side, 0, o0, o1, o2), _mix(c, i0, i1, i2, side, 1, o0, o1, o2),
+            _mix(c, i0, i1, i2, side, 2, o0, o1, o2), _mix(c, i0, i1, i2, side, 3, o0, o1, o2),
+            _mix(c, i0, i1, i2, side, 4, o0, o1, o2), _mix(c, i0, i1, i2, side, 5, o0, o1, o2),
+            _mix(c, i0, i1, i2, side, 6, o0, o1, o2))
+
+
+@kernel(inline=True)
+def _lerp3(a, i0, i1, i2, o0, o1, o2):
+    return (o0 * a[i0, 0] + o1 * a[i1, 0] + o2 * a[i2, 0],
+            o0 * a[i0, 1] + o1 * a[i1, 1] + o2 * a[i2, 1],
+            o0 * a[i0, 2] + o1 * a[i1, 2] + o2 * a[i2, 2])
+
+
+@fragment.register(PerSampleLighting)
+@kernel(inline=True)
+def _phong_shading(inputs, setup, t, w1, w2, side):
+    i0, i1, i2, o0, o1, o2 = _corners(inputs, setup, t, w1, w2)
+    p = _lerp3(inputs.view_pos, i0, i1, i2, o0, o1, o2)
+    nx, ny, nz = _lerp3(inputs.view_nrm, i0, i1, i2, o0, o1, o2)
+    nl = math.sqrt(nx * nx + ny * ny + nz * nz)  # renormalise after interpolating
+    if nl > 0.0:
+        nl = 1.0 / nl
+    if side == 1:
+        nl = -nl
+    m = inputs.obj_mat[inputs.face_obj[setup.face[t]], side]
+    pf = (np.float32(p[0]), np.float32(p[1]), np.float32(p[2]))
+    c = shade_point(pf, (nx * nl, ny * nl, nz * nl), eye_direction(pf, inputs.model),
+                    material_surface(inputs.mats, m), inputs.lights, inputs.model,
+                    inputs.visibility, 0)
+    return c[0], c[1], c[2], inputs.mats[m, MAT_ALPHA], c[3], c[4], c[5]
+
+
+@kernel(inline=True)
+def color_sum(c, clamp):
+    """RGBA = primary + secondary; GL clamps each, then the sum (GL 2.1 §3.9, §2.14.1)."""
+    if clamp:
+        return (min(clamp01(c[0]) + clamp01(c[4]), 1.0), min(clamp01(c[1]) + clamp01(c[5]), 1.0),
+                min(clamp01(c[2]) + clamp01(c[6]), 1.0), clamp01(c[3]))
+    return c[0] + c[4], c[1] + c[5], c[2] + c[6], c[3]
+
+
+@kernel(inline=True)
+def shade_sample(inputs, setup, state, t, w1, w2):
+    """The RGBA a target stores for set-up triangle t at (w1, w2): the fragment of the side
+    the triangle shows (back faces take the back colour under two-sided lighting), summed."""
+    side = 1 if (state.two_side and setup.back[t] != 0) else 0
+    return color_sum(fragment(inputs, setup, t, w1, w2, side), state.clamp)

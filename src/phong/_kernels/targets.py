@@ -1,0 +1,179 @@
+"""The targets a frame is drawn into, and the tile loop of each: one back end for every
+front end.
+
+`draw_tiles(target, ...)` runs the loop of the target's class, parallel over screen tiles
+(each tile owns its pixels, so threads never write the same pixel). Per tile: the target's
+depth is loaded, the tile's bin rasterized (`rasterize_tile` gives the `TileVisibility`),
+and every visible sample shaded once (`shade_sample`) and stored:
+
+    ResolveTarget      phong.render: s x s samples box-filtered into float pixels
+    FramebufferTarget  phong.gl: a persistent RGBA8 + 24-bit depth framebuffer
+    VisibilityTarget   phong.raster.rasterize: the visible face and its barycentrics
+
+Each loop unpacks its target before the parallel loop (see `phong._jit` on writes through
+tuples). Points and lines, when they come, rasterize into the same `TileVisibility` and
+reach the same targets.
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple
+
+import numpy as np
+
+from phong._jit import by_type, kernel, prange
+from phong._kernels.bin import TILE, tile_rect
+from phong._kernels.fragment import shade_sample
+from phong._kernels.interpolate import interpolation_weights
+from phong._kernels.rasterize import rasterize_tile
+
+
+class ResolveTarget(NamedTuple):
+    """phong.render's image, top row first.
+
+    rgb : (H, W, 3) float32, the mean of each pixel's s x s samples
+    depth : (H, W) float32, the nearest sample's window depth (1.0 where none is covered)
+    samples : int, s, samples per pixel along each axis (an ordered grid)
+    background : (3,) float32, the colour of uncovered samples
+    """
+
+    rgb: np.ndarray
+    depth: np.ndarray
+    samples: int
+    background: np.ndarray
+
+
+class FramebufferTarget(NamedTuple):
+    """phong.gl's framebuffer, bottom row first (GL's window coordinates), kept between draws.
+
+    color : (H, W, 4) uint8 RGBA; depth : (H, W) float32 in [0, 1], 24-bit values
+    """
+
+    color: np.ndarray
+    depth: np.ndarray
+
+
+class VisibilityTarget(NamedTuple):
+    """The visibility buffer at sample resolution, top row first (phong.raster.rasterize).
+
+    face_id : (H, W) int32 original face, -1 where empty; depth : (H, W) float32
+    bary : (H, W, 3) float32 perspective-correct barycentrics of the original face
+    """
+
+    face_id: np.ndarray
+    depth: np.ndarray
+    bary: np.ndarray
+
+
+@by_type
+def draw_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs):
+    """Draw tiles tile_lo .. tile_hi - 1 into `target`.
+
+    setup : `SetupTriangles`; bins : `TileBins`; state : `RasterState`
+    inputs : the shading model's fragment inputs (`phong._kernels.fragment`); None for a
+        `VisibilityTarget`, which shades nothing
+    """
+
+
+@kernel(inline=True)
+def _unorm8(c):
+    c = min(max(c, 0.0), 1.0)
+    return np.uint8(np.rint(np.float32(c) * np.float32(255.0)))  # nearest, ties to even
+
+
+@draw_tiles.register(ResolveTarget)
+@kernel(parallel=True)
+def _draw_resolve(target, tile_lo, tile_hi, setup, bins, state, inputs):
+    rgb, depth, s, bg = target
+    height = rgb.shape[0]
+    inv_n = 1.0 / (s * s)
+    for tile in prange(tile_lo, tile_hi):
+        x0, y0, x1, y1 = tile_rect(bins, tile)
+        if bins.start[tile] == bins.start[tile + 1]:  # nothing binned: background only
+            for py in range(y0 // s, y1 // s):
+                row = height - 1 - py
+                for px in range(x0 // s, x1 // s):
+                    rgb[row, px, 0] = bg[0]
+                    rgb[row, px, 1] = bg[1]
+                    rgb[row, px, 2] = bg[2]
+                    depth[row, px] = 1.0
+            continue
+        zbuf = np.ones((TILE, TILE), dtype=np.float32)  # a render starts cleared
+        tri, bw = rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf)
+        for py in range(y0 // s, y1 // s):
+            for px in range(x0 // s, x1 // s):
+                r = 0.0
+                g = 0.0
+                b = 0.0
+                dmin = np.float32(1.0)
+                for sy in range(py * s - y0, py * s - y0 + s):
+                    for sx in range(px * s - x0, px * s - x0 + s):
+                        t = tri[sy, sx]
+                        if t < 0:
+                            r += bg[0]
+                            g += bg[1]
+                            b += bg[2]
+                            continue
+                        c = shade_sample(inputs, setup, state, t, bw[sy, sx, 0], bw[sy, sx, 1])
+                        r += c[0]
+                        g += c[1]
+                        b += c[2]
+                        dmin = min(dmin, zbuf[sy, sx])
+                row = height - 1 - py
+                rgb[row, px, 0] = r * inv_n
+                rgb[row, px, 1] = g * inv_n
+                rgb[row, px, 2] = b * inv_n
+                depth[row, px] = dmin
+
+
+@draw_tiles.register(FramebufferTarget)
+@kernel(parallel=True)
+def _draw_framebuffer(target, tile_lo, tile_hi, setup, bins, state, inputs):
+    fb_color, fb_depth = target
+    for tile in prange(tile_lo, tile_hi):
+        x0, y0, x1, y1 = tile_rect(bins, tile)
+        if bins.start[tile] == bins.start[tile + 1]:
+            continue
+        zbuf = np.empty((TILE, TILE), dtype=np.float32)
+        for sy in range(y0, y1):  # fragments are tested against the framebuffer's depth
+            for sx in range(x0, x1):
+                zbuf[sy - y0, sx - x0] = fb_depth[sy, sx]
+        tri, bw = rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf)
+        for sy in range(y0, y1):
+            for sx in range(x0, x1):
+                t = tri[sy - y0, sx - x0]
+                if t < 0:
+                    continue
+                if state.depth_write:
+                    fb_depth[sy, sx] = zbuf[sy - y0, sx - x0]
+                c = shade_sample(inputs, setup, state, t, bw[sy - y0, sx - x0, 0],
+                                 bw[sy - y0, sx - x0, 1])
+                fb_color[sy, sx, 0] = _unorm8(c[0])
+                fb_color[sy, sx, 1] = _unorm8(c[1])
+                fb_color[sy, sx, 2] = _unorm8(c[2])
+                fb_color[sy, sx, 3] = _unorm8(c[3])
+
+
+@draw_tiles.register(VisibilityTarget)
+@kernel(parallel=True)
+def _draw_visibility(target, tile_lo, tile_hi, setup, bins, state, inputs):
+    face_id, depth, bary = target
+    hs = face_id.shape[0]
+    for tile in prange(tile_lo, tile_hi):
+        x0, y0, x1, y1 = tile_rect(bins, tile)
+        zbuf = np.ones((TILE, TILE), dtype=np.float32)
+        tri, bw = rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf)
+        for sy in range(y0, y1):
+            row = hs - 1 - sy
+            for sx in range(x0, x1):
+                t = tri[sy - y0, sx - x0]
+                depth[row, sx] = zbuf[sy - y0, sx - x0]
+                if t < 0:
+                    face_id[row, sx] = -1
+                    continue
+                face_id[row, sx] = setup.face[t]
+                o0, o1, o2 = interpolation_weights(setup, t, bw[sy - y0, sx - x0, 0],
+                                                   bw[sy - y0, sx - x0, 1])
+                bary[row, sx, 0] = o0
+                bary[row, sx, 1] = o1
+                bary[row, sx, 2] = o2

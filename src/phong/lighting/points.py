@@ -1,0 +1,38 @@
+"""Lighting many points at once: vertices, face centroids, object centres.
+
+`light_points` is the Python face of `phong._kernels.lighting.light_vertices`, the one loop
+that evaluates the illumination equation per point, for `phong.render`'s constant, flat and
+Gouraud shading and for `phong.gl`'s per-vertex lighting.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from phong._kernels.lighting import VertexSurfaces, light_vertices
+
+__all__ = ["VertexSurfaces", "light_points", "unshadowed"]
+
+
+def unshadowed(lights: np.ndarray) -> np.ndarray:
+    """Visibility S_i = 1 for every light: (1, L) float32 (no shadows)."""
+    return np.ones((1, lights.shape[0]), dtype=np.float32)
+
+
+def light_points(points: np.ndarray, normals: np.ndarray, surfaces: VertexSurfaces,
+                 lights: np.ndarray, model: np.ndarray, *, two_sided: bool, normalize: bool,
+                 clamp: bool, visibility: np.ndarray | None = None,
+                 out: np.ndarray | None = None) -> np.ndarray:
+    """(N, 2, 8) float32 lit colours of N points, front and back (see `light_vertices`).
+
+    points, normals : (N, 3) float32 view space; two_sided : also light the back (negated
+    normal, back material), else side 1 is left unwritten; visibility : (N, L) or (1, L)
+    float32 S_i, all ones by default.
+    """
+    if out is None:
+        out = np.empty((points.shape[0], 2, 8), dtype=np.float32)
+    if visibility is None:
+        visibility = unshadowed(lights)
+    light_vertices(np.ascontiguousarray(points), np.ascontiguousarray(normals), surfaces,
+                   lights, model, visibility, 2 if two_sided else 1, normalize, clamp, out)
+    return out

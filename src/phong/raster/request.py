@@ -1,0 +1,64 @@
+"""Checks a render request before any work: its arguments, and the memory it will need."""
+
+from __future__ import annotations
+
+import os
+
+import numba
+import numpy as np
+
+from phong._kernels.bin import TILE
+from phong.errors import InputError, ResourceError
+from phong.lighting.layout import SPECULAR_FORMS
+from phong.raster.state import MAX_SAMPLE_EXTENT
+from phong.shading.models import SHADING_MODELS
+
+SAMPLES = {1: 1, 4: 2, 16: 4}  # samples per pixel -> samples per axis (ordered grid)
+
+
+def estimate_bytes(n_faces: int, n_vertices: int, width: int, height: int) -> int:
+    """Peak working memory of a render, roughly: output, geometry, set-up triangles, bins."""
+    return (width * height * 16 + n_vertices * (12 + 12 + 32 + 4 + 64) + n_faces * (12 + 4)
+            + int(n_faces * 1.3) * (129 + 8 * 2) + numba.get_num_threads() * TILE * TILE * 16)
+
+
+def available_bytes() -> int:
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+
+
+def check_request(width: int, height: int, samples: int, shading: str, specular: str) -> int:
+    """Validate the render arguments; returns samples per axis."""
+    for key, v in (("width", width), ("height", height)):
+        if not isinstance(v, (int, np.integer)) or isinstance(v, bool) or v < 1:
+            raise InputError(f"{key} = {v!r}; expected a whole number of pixels >= 1",
+                             where=f"key render.{key}")
+    if samples not in SAMPLES:
+        raise InputError(f"samples = {samples!r}; expected one of 1, 4, 16",
+                         where="key render.samples")
+    if shading not in SHADING_MODELS:
+        raise InputError(f"shading {shading!r}; expected one of {', '.join(SHADING_MODELS)}",
+                         where="key render.shading")
+    if specular not in SPECULAR_FORMS:
+        raise InputError(f"specular {specular!r}; expected one of {', '.join(SPECULAR_FORMS)}",
+                         where="key render.specular")
+    s = SAMPLES[samples]
+    if max(width, height) * s > MAX_SAMPLE_EXTENT:
+        raise ResourceError(f"{width}x{height} with {samples} samples is {width * s}x{height * s}"
+                            f" samples; at most {MAX_SAMPLE_EXTENT} along an axis")
+    return s
+
+
+def check_memory(n_faces: int, n_vertices: int, width: int, height: int) -> None:
+    """Raise ResourceError when a render would need more memory than is free."""
+    need = estimate_bytes(n_faces, n_vertices, width, height)
+    have = available_bytes()
+    if need > have:
+        raise ResourceError(f"a {width}x{height} render of {n_faces} triangles needs about "
+                            f"{need / 2**30:.1f} GiB; {have / 2**30:.1f} GiB free")

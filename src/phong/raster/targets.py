@@ -1,0 +1,54 @@
+"""Targets and the tile loop that draws into them (`phong._kernels.targets`).
+
+`draw_stage` is the back end both front ends share: `phong.render` draws into a
+`ResolveTarget`, `phong.gl` into its `FramebufferTarget`, `phong.raster.rasterize` into a
+`VisibilityTarget`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numba
+import numpy as np
+
+from phong._kernels.bin import TileBins
+from phong._kernels.clip import SetupTriangles
+from phong._kernels.state import RasterState
+from phong._kernels.targets import FramebufferTarget, ResolveTarget, VisibilityTarget, draw_tiles
+from phong.raster.bin import tile_count
+
+Progress = Callable[[int, int], None]
+
+__all__ = ["FramebufferTarget", "ResolveTarget", "VisibilityTarget", "draw_stage",
+           "resolve_target", "visibility_target"]
+
+
+def resolve_target(width: int, height: int, samples_per_axis: int,
+                   background) -> ResolveTarget:
+    """A width x height float image resolved from s x s samples per pixel."""
+    return ResolveTarget(rgb=np.empty((height, width, 3), dtype=np.float32),
+                         depth=np.empty((height, width), dtype=np.float32),
+                         samples=int(samples_per_axis),
+                         background=np.asarray(background, dtype=np.float32).reshape(3))
+
+
+def visibility_target(width: int, height: int) -> VisibilityTarget:
+    return VisibilityTarget(face_id=np.empty((height, width), dtype=np.int32),
+                            depth=np.empty((height, width), dtype=np.float32),
+                            bary=np.zeros((height, width, 3), dtype=np.float32))
+
+
+def draw_stage(setup: SetupTriangles, bins: TileBins, state: RasterState, inputs, target,
+               progress: Progress | None = None) -> None:
+    """Rasterize every tile, shade its visible samples with `inputs` (a shading model's
+    fragment inputs), store them in `target`; in a few batches when `progress` is given,
+    which is called with (tiles done, tiles)."""
+    n_tiles = tile_count(bins)
+    batches = 1 if progress is None else min(n_tiles, 20)
+    edges = np.linspace(0, n_tiles, batches + 1).astype(np.int64)
+    with numba.parallel_chunksize(2):
+        for b in range(batches):
+            draw_tiles(target, edges[b], edges[b + 1], setup, bins, state, inputs)
+            if progress is not None:
+                progress(int(edges[b + 1]), n_tiles)
