@@ -18,6 +18,8 @@ from gl.mesa import edge_mask, glut_available, mesa_namespace, run_mesa, run_pho
 from gl.programs import PROGRAMS
 from PIL import Image
 
+pytestmark = pytest.mark.nojit  # fast enough for CI's NUMBA_DISABLE_JIT=1 run
+
 OUTPUT = Path(__file__).resolve().parent / "output" / "gl"
 INTERIOR_TOLERANCE = 2  # /255, per channel, away from edges
 OUTLIER_BUDGET = 0.005  # share of pixels allowed to differ by more than that

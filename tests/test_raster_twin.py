@@ -1,4 +1,4 @@
-"""`phong.raster.rasterize` against its plain NumPy twin, `tests/reference_raster.py`.
+"""`phong.raster.rasterize` against its plain NumPy twin, `tests/reference/raster.py`.
 
 The twin implements the documented conventions independently (viewport, 1/256 snapping,
 integer edge functions, top-left rule, GL_LESS in draw order, perspective-correct
@@ -13,12 +13,14 @@ import math
 
 import numpy as np
 import pytest
-import reference_raster as ref
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from reference import raster as ref
 
 from phong.errors import InputError
 from phong.raster import Fragments, rasterize
+
+pytestmark = pytest.mark.nojit  # fast enough for CI's NUMBA_DISABLE_JIT=1 run
 
 CULLS = ("none", "back", "front", "front_and_back")
 SIZES = [(17, 13), (64, 64), (100, 37), (130, 70), (1, 1), (1, 29), (65, 2)]

@@ -3,10 +3,13 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 import phong
 from phong import Camera, Light, LightModel, Material, Mesh, Object, Scene
 from phong.scene.shapes import plane, sphere
+
+pytestmark = pytest.mark.nojit  # fast enough for CI's NUMBA_DISABLE_JIT=1 run
 
 LIT = Material(ambient=(0, 0, 0), diffuse=(1, 1, 1))
 

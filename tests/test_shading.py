@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from conftest import NO_AMBIENT, ortho_camera, render_wall
 
 import phong
@@ -10,6 +11,8 @@ from phong import Light, Material, Object, Scene
 from phong.raster import rasterize
 from phong.raster.vertex import vertex_stage
 from phong.scene.shapes import cube, sphere
+
+pytestmark = pytest.mark.nojit  # fast enough for CI's NUMBA_DISABLE_JIT=1 run
 
 SHINY = Material(ambient=(0, 0, 0), diffuse=(0.3, 0.3, 0.3), specular=(1, 1, 1), shininess=80)
 

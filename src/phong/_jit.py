@@ -1,7 +1,8 @@
 """The one JIT policy of the project: every compiled kernel is decorated with `kernel`.
 
 All kernels are cached on disk (``cache=True``) so a second process starts warm, and share
-one fastmath setting. Set ``NUMBA_DISABLE_JIT=1`` to run them as plain Python (readable
+one fastmath setting. `by_type` picks a helper's implementation by its argument's class at
+compile time. Set ``NUMBA_DISABLE_JIT=1`` to run every kernel as plain Python (readable
 tracebacks, coverage).
 """
 
@@ -22,11 +23,18 @@ from numba.core.caching import (
 )
 
 _PACKAGE = Path(__file__).resolve().parent
-# numba checks a cached kernel against its own file only; a kernel inlines helpers from
-# other kernel files, so the stamp here covers all of them: any edit recompiles them all.
-_STAMP = hashlib.sha1(b"".join(
-    p.read_bytes() for p in sorted((_PACKAGE / "_kernels").glob("*.py")) + [Path(__file__)]
-)).hexdigest()
+# Kernels inline helpers and freeze module constants (the row columns) from other files, but
+# numba checks a cached kernel against its own file only: the stamp covers every file a
+# kernel reads, so that an edit to any of them recompiles them all (tests/test_jit_policy.py
+# checks that this list holds every module the kernels import).
+KERNEL_SOURCES = ("_jit.py", "_kernels/*.py", "lighting/layout.py")
+
+
+def kernel_source_files() -> list[Path]:
+    return sorted({p for pattern in KERNEL_SOURCES for p in _PACKAGE.glob(pattern)})
+
+
+_STAMP = hashlib.sha1(b"".join(p.read_bytes() for p in kernel_source_files())).hexdigest()
 
 
 class _KernelStamp:
@@ -70,7 +78,15 @@ def mark_compiled() -> None:
         pass
 
 
-if _InTree not in CacheImpl._locator_classes:
+# numba takes cache locators from a private list; these versions are checked to keep it
+# (tests/test_jit_policy.py: a second process loads the kernels from the cache). Outside
+# them numba's own per-file stamp applies: right for an installed package, stale only while
+# editing kernel files.
+LOCATOR_NUMBA_VERSIONS = ((0, 59), (0, 70))  # [first, past the last)
+_version = tuple(int(x) for x in numba.__version__.split(".")[:2])
+STAMPED_CACHE = (LOCATOR_NUMBA_VERSIONS[0] <= _version < LOCATOR_NUMBA_VERSIONS[1]
+                 and isinstance(getattr(CacheImpl, "_locator_classes", None), list))
+if STAMPED_CACHE and _InTree not in CacheImpl._locator_classes:
     CacheImpl._locator_classes[0:0] = [_UserProvided, _InTree, _UserWide]
 
 # Reassociation and contraction speed up the lighting sums; no-NaN/no-inf flags are left

@@ -60,14 +60,14 @@ class VertexSurfaces(NamedTuple):
     """Where each lit point's `Surface` comes from (`light_vertices`).
 
     mats : (M, MAT_SIZE) float32 material rows
-    index : (2, N) or (2, 1) int32, the front and back row of each point (or of all points)
+    rows : (2, N) or (2, 1) int32, the front and back row of each point (or of all points)
     colors : (N, 4) or (1, 4) float32, the vertex colour (GL's current colour)
     tracking : (2,) int32, per side the TRACK_* bits of the material colours that the vertex
         colour replaces (GL_COLOR_MATERIAL), 0 for none
     """
 
     mats: np.ndarray
-    index: np.ndarray
+    rows: np.ndarray
     colors: np.ndarray
     tracking: np.ndarray
 
@@ -235,8 +235,8 @@ def light_vertices(points, normals, surfaces, lights, model, visibility, sides, 
         the vertex colour's where colour material tracks the diffuse colour), secondary rgb,
         and a zero.
     """
-    mats, index, colors, tracking = surfaces
-    n_index = index.shape[1]
+    mats, rows, colors, tracking = surfaces
+    n_rows = rows.shape[1]
     n_colors = colors.shape[0]
     n_vis = visibility.shape[0]
     for i in prange(points.shape[0]):
@@ -252,7 +252,7 @@ def light_vertices(points, normals, surfaces, lights, model, visibility, sides, 
         k = min(np.int64(i), n_vis - 1)
         for side in range(sides):
             sign = -nl if side == 1 else nl
-            m = index[side, min(np.int64(i), n_index - 1)]
+            m = rows[side, min(np.int64(i), n_rows - 1)]
             surface = material_surface(mats, m)
             alpha = mats[m, MAT_ALPHA]
             bits = tracking[side]

@@ -98,7 +98,7 @@ class Context:
         self.compiling: tuple[int, int] | None = None  # (list, mode)
         self.list_depth = 0
         self._batch: list = []
-        self._batch_key = None
+        self._batch_key: tuple | None = None
         self.make_current()
 
     # ------------------------------------------------------------------ basics
@@ -196,7 +196,7 @@ class Context:
     # ------------------------------------------------------------------ raster
     def flush(self) -> None:
         """Rasterize the queued triangles into the framebuffer (GL's glFlush/glFinish)."""
-        if self._batch:
+        if self._batch and self._batch_key is not None:
             parts, self._batch = self._batch, []
             draw.draw_batch(self, parts, self._batch_key)
 

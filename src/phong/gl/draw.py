@@ -76,17 +76,17 @@ def surfaces(ctx, colors: np.ndarray, n: int, materials: tuple | None) -> Vertex
     """Each vertex's material rows (front, back) and GL_COLOR_MATERIAL's tracking."""
     if materials is None:
         mats = np.stack([ctx.material[0].pack(), ctx.material[1].pack()])
-        index = np.array([[0], [1]], dtype=np.int32)
+        rows = np.array([[0], [1]], dtype=np.int32)
     else:
         mats = np.concatenate(materials)
-        index = np.stack([np.arange(n, dtype=np.int32), np.arange(n, 2 * n, dtype=np.int32)])
+        rows = np.stack([np.arange(n, dtype=np.int32), np.arange(n, 2 * n, dtype=np.int32)])
     tracking = np.zeros(2, dtype=np.int32)
     if ctx.is_enabled(C.GL_COLOR_MATERIAL):
         bits = TRACKING[ctx.color_material_mode]
         face = ctx.color_material_face
         tracking[0] = bits if face in (int(C.GL_FRONT), int(C.GL_FRONT_AND_BACK)) else 0
         tracking[1] = bits if face in (int(C.GL_BACK), int(C.GL_FRONT_AND_BACK)) else 0
-    return VertexSurfaces(mats=np.ascontiguousarray(mats, dtype=np.float32), index=index,
+    return VertexSurfaces(mats=np.ascontiguousarray(mats, dtype=np.float32), rows=rows,
                           colors=np.ascontiguousarray(colors, dtype=np.float32),
                           tracking=tracking)
 

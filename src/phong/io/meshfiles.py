@@ -95,21 +95,19 @@ def _load_with_trimesh(path: Path, ext: str) -> list[MeshPart]:
     except Exception as e:  # trimesh raises many types; the user needs the file and reason
         reason = f"{type(e).__name__}: {e}" if isinstance(e, KeyError | OSError) else str(e)
         raise InputError(f"could not read as {ext[1:].upper()}: {reason}", source=src) from e
+    items: list[tuple[str, Any, np.ndarray | None, str | None]] = []
     if isinstance(loaded, trimesh.Scene):
-        items = []
         for node in loaded.graph.nodes_geometry:
             transform, geometry_name = loaded.graph[node]
             geometry = loaded.geometry.get(geometry_name)
             if isinstance(geometry, trimesh.Trimesh):
-                transform = np.asarray(transform, dtype=np.float64)
-                items.append((str(node), geometry, transform, f'node "{node}"'))
+                items.append((str(node), geometry, np.asarray(transform, dtype=np.float64),
+                              f'node "{node}"'))
     elif isinstance(loaded, trimesh.Trimesh):
-        items = [(path.stem, loaded, None, None)]
-    else:
-        items = []
+        items.append((path.stem, loaded, None, None))
     parts = []
-    for name, geometry, transform, where in items:
-        mesh = _part_mesh(geometry, transform, merge=ext == ".stl", src=src, where=where)
+    for name, geometry, placement, where in items:
+        mesh = _part_mesh(geometry, placement, merge=ext == ".stl", src=src, where=where)
         if mesh is not None:
             parts.append(MeshPart(mesh, _material(geometry), name))
     if not parts:
@@ -148,8 +146,9 @@ def _part_mesh(
     normals = _file_normals(geometry)
     uvs = None
     visual = getattr(geometry, "visual", None)
-    if getattr(visual, "kind", None) == "texture" and getattr(visual, "uv", None) is not None:
-        uv = np.asarray(visual.uv, dtype=np.float64)
+    uv_source = getattr(visual, "uv", None) if getattr(visual, "kind", None) == "texture" else None
+    if uv_source is not None:
+        uv = np.asarray(uv_source, dtype=np.float64)
         if uv.shape == (len(positions), 2):
             uvs = uv
     if transform is not None and not np.allclose(transform, np.eye(4)):
@@ -221,12 +220,12 @@ def _material(geometry: Any) -> Material | None:
             value = getattr(material, key, None)
             if value is not None:
                 extra[key] = value
-        rgb = tuple(float(x) for x in base[:3])
+        color = (float(base[0]), float(base[1]), float(base[2]))
         return Material(
-            ambient=rgb,
-            diffuse=rgb,
+            ambient=color,
+            diffuse=color,
             specular=(0.04, 0.04, 0.04),
-            emission=tuple(float(x) for x in emissive[:3]),
+            emission=(float(emissive[0]), float(emissive[1]), float(emissive[2])),
             shininess=shininess,
             name=material.name or "gltf",
             extra=extra,

@@ -203,6 +203,7 @@ def _numbers(
     except ValueError:
         pass
     # Slow path: optional components (v's w and colour, vt's v and w), or an error.
+    counts: tuple[int, ...]
     if keyword == "v":
         counts, what = (3, 4, 6, 7), "3 numbers"
     elif keyword == "vt":

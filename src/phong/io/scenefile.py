@@ -13,7 +13,7 @@ import os
 import re
 import tomllib
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 from phong.errors import InputError, ResourceError
 from phong.scene.camera import Camera
@@ -104,7 +104,7 @@ class _Reader:
         full = f"{self.path}.{key}" if self.path and key else (key or self.path)
         return f"key {full}"
 
-    def fail(self, message: str, key: str | None = None):
+    def fail(self, message: str, key: str | None = None) -> NoReturn:
         raise InputError(message, source=self.source, where=self.where(key))
 
     def has(self, key: str) -> bool:
@@ -154,18 +154,19 @@ class _Reader:
             self.fail(f"unknown {key} {_show(v)}; expected one of {', '.join(choices)}", key)
         return v
 
-    def vector(self, key: str, default=None, n: int = 3, lo=None) -> tuple[float, ...]:
+    def vector(self, key: str, default=None, lo=None) -> tuple[float, float, float]:
         if key not in self.table:
             return default
         v = self.table[key]
-        if not (isinstance(v, list) and len(v) == n and all(_is_number(x) for x in v)):
-            self.fail(f"expected a list of {n} numbers, got {_show(v)}", key)
+        if not (isinstance(v, list) and len(v) == 3 and all(_is_number(x) for x in v)):
+            self.fail(f"expected a list of 3 numbers, got {_show(v)}", key)
         f = [_finite(x) for x in v]
         if None in f:
             self.fail(f"{_show(v)} has a value that is not finite; expected finite numbers", key)
-        if lo is not None and min(f) < lo:
+        x, y, z = (float(c) for c in f if c is not None)
+        if lo is not None and min(x, y, z) < lo:
             self.fail(f"{_show(v)} has a value below {lo}; expected values >= {lo}", key)
-        return tuple(f)
+        return x, y, z
 
     def image(self, key: str, base: Path) -> str | None:
         """An image file's resolved path; it must exist and be readable as an image."""

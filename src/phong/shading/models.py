@@ -70,7 +70,7 @@ def face_normals(pos: np.ndarray, faces: np.ndarray) -> np.ndarray:
 def _light(points, normals, objects, geo: FrameGeometry, lit: FrameLighting) -> np.ndarray:
     """(N, 2, 8) float32 colours of N points of the given objects, their materials' rows."""
     surfaces = VertexSurfaces(mats=lit.mats,
-                              index=np.ascontiguousarray(geo.obj_mat[objects].T),
+                              rows=np.ascontiguousarray(geo.obj_mat[objects].T),
                               colors=np.zeros((1, 4), dtype=np.float32),
                               tracking=np.zeros(2, dtype=np.int32))
     out = scratch("prelight.colors", (points.shape[0], 2, 8), np.float32)
@@ -81,7 +81,7 @@ def _light(points, normals, objects, geo: FrameGeometry, lit: FrameLighting) -> 
 @register_shading("constant", "one colour per object, lit once, no depth cues", FaceColors)
 def _constant(geo: FrameGeometry, lit: FrameLighting) -> FaceColors:
     points = geo.obj_centre.astype(np.float32)
-    normals = np.tile(np.float32([0.0, 0.0, 1.0]), (points.shape[0], 1))
+    normals = np.tile(np.array([0.0, 0.0, 1.0], dtype=np.float32), (points.shape[0], 1))
     colors = _light(points, normals, np.arange(points.shape[0]), geo, lit)
     return FaceColors(key=geo.face_obj, colors=colors)
 

@@ -155,14 +155,15 @@ def _set_color(ctx, rgba) -> None:
 
 
 def _color_command(name: str, size: int, scale: float, vector: bool):
-    if vector:
-        def f(ctx, v):
-            c = [float(x) * scale for x in np.asarray(v).reshape(-1)[:size]]
-            _set_color(ctx, (*c, 1.0) if size == 3 else c)
-    else:
-        def f(ctx, *v):
-            c = [float(x) * scale for x in v[:size]]
-            _set_color(ctx, (*c, 1.0) if size == 3 else c)
+    def from_array(ctx, v):
+        c = [float(x) * scale for x in np.asarray(v).reshape(-1)[:size]]
+        _set_color(ctx, (*c, 1.0) if size == 3 else c)
+
+    def from_values(ctx, *v):
+        c = [float(x) * scale for x in v[:size]]
+        _set_color(ctx, (*c, 1.0) if size == 3 else c)
+
+    f = from_array if vector else from_values
     f.__name__ = name
     return command(f, in_begin=True)
 
@@ -251,7 +252,7 @@ def _gather(ctx, count: int):
         c = _resolve(ca, count).astype(np.float64)
         kind = np.dtype(TYPES[ca.type])
         if kind.kind in "iu":  # normalised integers
-            c = c / float(np.iinfo(kind).max)
+            c = c / float(np.iinfo(kind.name).max)
         if ca.size == 3:
             c = np.hstack([c, np.ones((count, 1))])
     else:
@@ -286,8 +287,9 @@ def _draw_arrays(ctx, mode, count: int, indices, call: str, first: int = 0):
     _draw(ctx, *block, call=call, indexed=indexed)
 
 
-def _replay_arrays(ctx, block, call) -> None:
-    _draw(ctx, *block, call=call, indexed=True)  # Mesa lists draw indexed
+def _replay_arrays(ctx, block: tuple, call) -> None:
+    mode, p, n, c, indices = block
+    _draw(ctx, mode, p, n, c, indices, call=call, indexed=True)  # Mesa lists draw indexed
 
 
 @command(listable=False)

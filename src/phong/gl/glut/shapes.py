@@ -108,9 +108,9 @@ def glut_solid_cone(base, height, slices, stacks) -> list[DrawCall]:
         norms.append(side_n)
         z = _F(z + zstep)
         r = _F(r - rstep)
-    verts, norms = np.concatenate(verts), np.concatenate(norms)
     idx = _base_and_side_strips(slices, stacks)
-    return _strips(verts, norms, np.concatenate([a.reshape(-1) for a in idx]), stacks + 1)
+    return _strips(np.concatenate(verts), np.concatenate(norms),
+                   np.concatenate([a.reshape(-1) for a in idx]), stacks + 1)
 
 
 def _base_and_side_strips(slices: int, stacks: int) -> list[np.ndarray]:
@@ -148,12 +148,12 @@ def glut_solid_cylinder(radius, height, slices, stacks) -> list[DrawCall]:
     z = _F(z - zstep)
     verts += [_xyz(cost * radf, sint * radf, z), _xyz(0, 0, height)]
     norms += [np.tile(_xyz(0, 0, 1), (slices, 1)), _xyz(0, 0, 1)]
-    verts, norms = np.concatenate(verts), np.concatenate(norms)
     j = np.arange(slices)
     idx = _base_and_side_strips(slices, stacks)
     off = 1 + (stacks + 2) * slices
     idx.append(np.stack([np.append(off + j, off), np.full(slices + 1, nvert - 1)], 1))
-    return _strips(verts, norms, np.concatenate([a.reshape(-1) for a in idx]), stacks + 2)
+    return _strips(np.concatenate(verts), np.concatenate(norms),
+                   np.concatenate([a.reshape(-1) for a in idx]), stacks + 2)
 
 
 def glut_solid_torus(inner_radius, outer_radius, sides, rings) -> list[DrawCall]:
@@ -227,9 +227,9 @@ def _bernstein(n: int) -> tuple[np.ndarray, np.ndarray]:
 def _eval_patch(cp: np.ndarray, b0: np.ndarray, b1: np.ndarray):
     """``evalBezierWithNorm`` for one patch: (n*n, 3) vertices and unit normals, u-major."""
     n = len(b0)
-    verts = np.zeros((n, n, 3), dtype=_F)
-    tan1 = np.zeros((n, n, 3), dtype=_F)
-    tan2 = np.zeros((n, n, 3), dtype=_F)
+    verts: np.ndarray = np.zeros((n, n, 3), dtype=_F)
+    tan1: np.ndarray = np.zeros((n, n, 3), dtype=_F)
+    tan2: np.ndarray = np.zeros((n, n, 3), dtype=_F)
     for i in range(4):
         v0 = np.zeros((n, 3), dtype=_F)        # indexed by v
         v1 = np.zeros((n, 3), dtype=_F)
@@ -289,12 +289,12 @@ def glut_solid_teapot(size) -> list[DrawCall]:
         flag = 4 if p < 6 else 2
         verts.append(_rot_or_reflect(flag, v, n))
         norms.append(_rot_or_reflect(flag, nn, n))
-    verts, norms = np.concatenate(verts), np.concatenate(norms)
-    npatch = len(verts) // (n * n)
+    all_verts, all_norms = np.concatenate(verts), np.concatenate(norms)
+    npatch = len(all_verts) // (n * n)
     r, c = np.meshgrid(np.arange(n - 1), np.arange(n - 1), indexing="ij")
     row1 = (r * n + c).reshape(-1)
     row2 = row1 + n
     quad = np.stack([row1, row2, row2 + 1, row1, row2 + 1, row1 + 1], axis=1).reshape(-1)
     idx = (np.arange(npatch)[:, None] * n * n + quad[None, :]).reshape(-1)
-    return [_prim(GL_TRIANGLES, verts[idx], norms[idx])]
+    return [_prim(GL_TRIANGLES, all_verts[idx], all_norms[idx])]
 
