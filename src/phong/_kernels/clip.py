@@ -142,6 +142,20 @@ def _gather(clip, faces, f, c):
             c[k, j] = clip[v, j]
 
 
+@kernel
+def _clip_face(clip, faces, f, guard):
+    """Face f clipped by the 6 planes: (vertex count n, polygon (MAX_POLY, 4) clip
+    coordinates, weights (MAX_POLY, 3) of the face's vertices); n < 3 when nothing is left."""
+    c = np.empty((3, 4), dtype=np.float64)
+    _gather(clip, faces, f, c)
+    poly = np.empty((MAX_POLY, 4), dtype=np.float64)
+    bary = np.zeros((MAX_POLY, 3), dtype=np.float64)
+    tp = np.empty((MAX_POLY, 4), dtype=np.float64)
+    tb = np.empty((MAX_POLY, 3), dtype=np.float64)
+    n = _clip_polygon(c, guard, poly, bary, tp, tb)
+    return n, poly, bary
+
+
 @kernel(parallel=True)
 def count_clipped(clip, faces, guard):
     """Number of triangles each face becomes after clipping: (F,) int64."""
@@ -152,13 +166,7 @@ def count_clipped(clip, faces, guard):
         if cls == 1:
             counts[f] = 1
         elif cls == 2:
-            c = np.empty((3, 4), dtype=np.float64)
-            _gather(clip, faces, f, c)
-            poly = np.empty((MAX_POLY, 4), dtype=np.float64)
-            bary = np.empty((MAX_POLY, 3), dtype=np.float64)
-            tp = np.empty((MAX_POLY, 4), dtype=np.float64)
-            tb = np.empty((MAX_POLY, 3), dtype=np.float64)
-            n = _clip_polygon(c, guard, poly, bary, tp, tb)
+            n, _poly, _bary = _clip_face(clip, faces, f, guard)
             counts[f] = max(n - 2, 0)
     return counts
 
@@ -256,13 +264,7 @@ def _setup_faces(clip, faces, offsets, state, out, lo, hi):
         if offsets[f + 1] - t == 1 and _classify(clip, faces, f, guard) == 1:
             _emit(out, t, f, clip, clip, faces[f, 0], faces[f, 1], faces[f, 2], state, True)
             continue
-        c = np.empty((3, 4), dtype=np.float64)
-        _gather(clip, faces, f, c)
-        poly = np.empty((MAX_POLY, 4), dtype=np.float64)
-        pbary = np.zeros((MAX_POLY, 3), dtype=np.float64)
-        tp = np.empty((MAX_POLY, 4), dtype=np.float64)
-        tb = np.empty((MAX_POLY, 3), dtype=np.float64)
-        n = _clip_polygon(c, guard, poly, pbary, tp, tb)
+        n, poly, pbary = _clip_face(clip, faces, f, guard)
         for k in range(1, n - 1):  # fan from vertex 0
             _emit(out, t, f, poly, pbary, 0, k, k + 1, state, False)
             t += 1
