@@ -2,10 +2,12 @@
 
     python benchmarks/bench_gl.py [--quick]
 
-Each row draws a mesh from client arrays (glDrawElements, GL_TRIANGLES) with fixed-function
-lighting, then glFinish; ms per frame is the median over repeats, after a warm-up frame.
-Ratio = phong.gl / Mesa (below 1.0: phong.gl faster). A last table times immediate mode:
-the cost of one glVertex3f/glNormal3f pair in each.
+Each row of the first table draws a mesh from client arrays (glDrawElements, GL_TRIANGLES)
+with fixed-function lighting, then glFinish; the second table runs classic programs made
+of many small draws (a height field of strips with GLU quadrics, immediate mode under
+GL_COLOR_MATERIAL, quadrics with material changes). ms per frame is the median over
+repeats, after a warm-up frame. Ratio = phong.gl / Mesa (below 1.0: phong.gl faster). A last
+line times immediate mode: the cost of one glVertex3f/glNormal3f pair in each.
 """
 
 from __future__ import annotations
@@ -76,6 +78,101 @@ def make_program(arrays, w, h, n_lights, shading):
         g.glFinish()
 
     return setup, frame
+
+
+def lit_view(g, w, h, n_lights=1):
+    g.glViewport(0, 0, w, h)
+    g.glEnable(g.GL_DEPTH_TEST)
+    g.glEnable(g.GL_LIGHTING)
+    for i in range(n_lights):
+        g.glEnable(g.GL_LIGHT0 + i)
+        g.glLightfv(g.GL_LIGHT0 + i, g.GL_POSITION, (np.cos(i), 2.0, np.sin(i), 1.0))
+        g.glLightfv(g.GL_LIGHT0 + i, g.GL_DIFFUSE, (0.4, 0.4, 0.4, 1.0))
+    g.glMatrixMode(g.GL_PROJECTION)
+    g.glLoadIdentity()
+    g.gluPerspective(40.0, w / h, 0.5, 20.0)
+    g.glMatrixMode(g.GL_MODELVIEW)
+    g.glLoadIdentity()
+    g.gluLookAt(0, 1, 6, 0, 0, 0, 0, 1, 0)
+
+
+def height_field_program(n=64):
+    """A 64 x 64 height field as 63 glDrawElements(GL_TRIANGLE_STRIP) rows, a gluCylinder
+    and a gluSphere: many small indexed draws."""
+    x = np.linspace(-2, 2, n)
+    gx, gz = np.meshgrid(x, x)
+    gy = 0.3 * np.sin(2 * gx) * np.cos(2 * gz) - 1.0
+    p = np.stack([gx, gy, gz], -1).reshape(-1, 3).astype(np.float32)
+    nrm = np.tile(np.float32([0.0, 1.0, 0.0]), (n * n, 1))
+    rows = [np.stack([np.arange(n) + r * n, np.arange(n) + (r + 1) * n], 1).reshape(-1)
+            .astype(np.uint32) for r in range(n - 1)]
+
+    def setup(g):
+        lit_view(g, 640, 480, 2)
+
+    def frame(g):
+        g.glClear(g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT)
+        g.glEnableClientState(g.GL_VERTEX_ARRAY)
+        g.glEnableClientState(g.GL_NORMAL_ARRAY)
+        g.glVertexPointer(3, g.GL_FLOAT, 0, p)
+        g.glNormalPointer(g.GL_FLOAT, 0, nrm)
+        for idx in rows:
+            g.glDrawElements(g.GL_TRIANGLE_STRIP, idx.size, g.GL_UNSIGNED_INT, idx)
+        g.glDisableClientState(g.GL_VERTEX_ARRAY)
+        g.glDisableClientState(g.GL_NORMAL_ARRAY)
+        q = g.gluNewQuadric()
+        g.gluCylinder(q, 0.3, 0.3, 1.0, 24, 4)
+        g.gluSphere(q, 0.5, 24, 16)
+        g.glFinish()
+
+    return setup, frame
+
+
+def colour_material_program(n=3300):
+    """~10,000 glColor3f / glNormal3f / glVertex3f calls in one glBegin(GL_TRIANGLES), under
+    GL_COLOR_MATERIAL."""
+    def setup(g):
+        lit_view(g, 640, 480)
+        g.glEnable(g.GL_COLOR_MATERIAL)
+
+    def frame(g):
+        g.glClear(g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT)
+        g.glBegin(g.GL_TRIANGLES)
+        for i in range(n):
+            g.glColor3f((i % 7) / 7.0, 0.5, 0.2)
+            g.glNormal3f(0.0, 0.0, 1.0)
+            g.glVertex3f((i % 50) / 25.0 - 1.0, (i // 50) / 33.0 - 1.0, 0.0)
+        g.glEnd()
+        g.glFinish()
+
+    return setup, frame
+
+
+def quadrics_program():
+    """Twenty gluSphere / gluCylinder calls, each with its own glMaterialfv and matrix."""
+    def setup(g):
+        lit_view(g, 640, 480)
+
+    def frame(g):
+        g.glClear(g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT)
+        q = g.gluNewQuadric()
+        for i in range(20):
+            g.glMaterialfv(g.GL_FRONT, g.GL_DIFFUSE, (0.1 * (i % 10), 0.5, 0.3, 1.0))
+            g.glPushMatrix()
+            g.glTranslatef((i % 5) - 2.0, (i // 5) - 2.0, 0.0)
+            if i % 2:
+                g.gluSphere(q, 0.4, 20, 16)
+            else:
+                g.gluCylinder(q, 0.3, 0.3, 0.6, 20, 4)
+            g.glPopMatrix()
+        g.glFinish()
+
+    return setup, frame
+
+
+CLASSICS = [("height field: 63 strips + 2 quadrics", height_field_program),
+            ("10k immediate calls, colour material", colour_material_program),
+            ("20 quadrics, a material each", quadrics_program)]
 
 
 def median_ms(frame, g, repeats):
@@ -152,6 +249,14 @@ def main() -> None:
         ratio = f"{a / b:.2f}" if b else "-"
         print(f"| {name} | {w}x{h} | {n} | {s} | {a:.1f} | {b and f'{b:.1f}' or '-'} | "
               f"{ratio} |")
+    classics = [(name, make()) for name, make in CLASSICS]
+    ours = [time_phong(s, f, 640, 480, repeats) for _, (s, f) in classics]
+    theirs = [time_mesa(s, f, 640, 480, repeats) for _, (s, f) in classics]
+    print("\n| classic program (640x480) | phong.gl ms | Mesa ms | ratio |")
+    print("|---|---|---|---|")
+    for (name, _), a, b in zip(classics, ours, theirs, strict=True):
+        ratio = f"{a / b:.2f}" if b else "-"
+        print(f"| {name} | {a:.1f} | {b and f'{b:.1f}' or '-'} | {ratio} |")
     gl.Context(64, 64)
     ours_us = immediate_us(gl)
     print(f"\nimmediate mode, per glNormal3f + glVertex3f: phong.gl {ours_us:.2f} us", end="")

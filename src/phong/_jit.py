@@ -11,10 +11,13 @@ from __future__ import annotations
 import functools
 import hashlib
 import inspect
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numba
 import numba.extending
+import numpy as np
 from numba.core.caching import (
     CacheImpl,
     InTreeCacheLocator,
@@ -123,13 +126,24 @@ def kernel(fn=None, *, parallel: bool = False, inline: bool = False):
     return wrap(fn) if fn is not None else wrap
 
 
-def by_type(generic):
-    """A kernel helper whose implementation is chosen, at compile time, by the NamedTuple
-    class of its first argument: ``@by_type def store(target, ...)``, then
-    ``@store.register(ResolveTarget)`` on each implementation (a `kernel(inline=True)` with
-    the same parameter names). numba compiles one specialisation per class, so a stage
-    swapped by type (a shading model's fragment code, an output target) costs no switch at
-    run time. Called from Python (or with NUMBA_DISABLE_JIT=1) it dispatches on `type()`.
+def _python_class(numba_type) -> type | None:
+    """The Python class a numba type stands for, where `by_type` can dispatch on it: a
+    NamedTuple class, None's class, or numpy.ndarray."""
+    if isinstance(numba_type, numba.types.NoneType):
+        return type(None)
+    if isinstance(numba_type, numba.types.Array):
+        return np.ndarray
+    return getattr(numba_type, "instance_class", None)
+
+
+def by_type(generic: Callable) -> Any:
+    """A kernel helper whose implementation is chosen, at compile time, by the class of its
+    first argument (a NamedTuple class, None's class or numpy.ndarray): ``@by_type def
+    store(target, ...)``, then ``@store.register(ResolveTarget)`` on each implementation (a
+    `kernel(inline=True)` with the same parameter names). numba compiles one specialisation
+    per class, so a stage swapped by type (a shading model's fragment code, shadows or none)
+    costs no switch at run time. Called from Python (or with NUMBA_DISABLE_JIT=1) it
+    dispatches on `type()`.
     """
     implementations: dict[type, object] = {}
     params = list(inspect.signature(generic).parameters)
@@ -140,14 +154,15 @@ def by_type(generic):
     exec(f"def dispatch({args}):\n"
          f"    return implementations[type({params[0]})]({args})\n"
          f"def choose({args}):\n"
-         f"    impl = implementations.get(getattr({params[0]}, 'instance_class', None))\n"
-         f"    return getattr(impl, 'py_func', None)\n", scope)
+         f"    impl = implementations.get(python_class({params[0]}))\n"
+         f"    return getattr(impl, 'py_func', None)\n",
+         {**scope, "python_class": _python_class}, scope)
     dispatch = scope["dispatch"]
     numba.extending.overload(dispatch, inline="always",
                              jit_options={"fastmath": FASTMATH, "nogil": True})(scope["choose"])
 
-    def register(cls):
-        def add(impl):
+    def register(cls: type) -> Callable:
+        def add(impl: Callable) -> Callable:
             names = list(inspect.signature(impl).parameters)
             if names != params:
                 raise TypeError(f"{impl.__name__}{tuple(names)} must take the parameters of "

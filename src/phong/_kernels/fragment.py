@@ -53,7 +53,7 @@ class PerSampleLighting(NamedTuple):
     face_obj : (F,) int32 object of each face; obj_mat : (O, 2) int32 front and back
         material row of each object; mats : (M, MAT_SIZE) float32
     lights : (L, LIGHT_SIZE) float32; model : (MODEL_SIZE,) float32
-    visibility : (1, L) float32 S_i (shadows will make it per sample)
+    visibility : None (no shadows), or (1, L) float32 S_i (shadows will make it per sample)
     """
 
     faces: np.ndarray
@@ -64,7 +64,7 @@ class PerSampleLighting(NamedTuple):
     mats: np.ndarray
     lights: np.ndarray
     model: np.ndarray
-    visibility: np.ndarray
+    visibility: np.ndarray | None
 
 
 @by_type

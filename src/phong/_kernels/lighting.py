@@ -15,7 +15,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from phong._jit import kernel, prange
+from phong._jit import by_type, kernel, prange
 from phong.lighting.layout import (
     LIGHT_AMBIENT,
     LIGHT_ATTENUATION,
@@ -54,6 +54,25 @@ class Surface(NamedTuple):
     specular: tuple
     emission: tuple
     shininess: float
+
+
+@by_type
+def light_visibility(visibility, k, i):
+    """S_i, the share of light i that reaches point k: 1 where `visibility` is None (no
+    shadows; compiled apart, free), else visibility[k, i] of a (K, L) float32 array (one row,
+    K = 1, for every point)."""
+
+
+@light_visibility.register(type(None))
+@kernel(inline=True)
+def _unshadowed(visibility, k, i):
+    return F1
+
+
+@light_visibility.register(np.ndarray)
+@kernel(inline=True)
+def _per_point(visibility, k, i):
+    return np.float32(visibility[min(np.int64(k), visibility.shape[0] - 1), i])
 
 
 class VertexSurfaces(NamedTuple):
@@ -113,7 +132,7 @@ def shade_point(p, n, v, surface, lights, model, visibility, k):
 
     p, n, v : float32 (x, y, z) tuples in view space; v points towards the viewer
     surface : `Surface`; lights : (L, LIGHT_SIZE); model : (MODEL_SIZE,)
-    visibility : (K, L) float32, row k holds S_i, the share of light i that reaches p
+    visibility : None (no shadows) or (K, L) float32, S_i of each light at point k
 
     Notes
     -----
@@ -178,7 +197,7 @@ def shade_point(p, n, v, surface, lights, model, visibility, k):
         cr = ar * lights[i, LIGHT_AMBIENT]
         cg = ag * lights[i, LIGHT_AMBIENT + 1]
         cb = ab * lights[i, LIGHT_AMBIENT + 2]
-        vis = visibility[k, i]  # S_i dims diffuse and specular, not the light's ambient
+        vis = light_visibility(visibility, k, i)  # S_i dims diffuse and specular, not ambient
         if ndl > 0.0 and vis != 0.0:
             dv = vis * ndl
             cr += dv * dr * lights[i, LIGHT_DIFFUSE]
@@ -226,7 +245,7 @@ def light_vertices(points, normals, surfaces, lights, model, visibility, sides, 
     """Light many points: out[i, side] = shade_point at points[i] with ±normals[i].
 
     points : (N, 3) float32 view space; normals : (N, 3) float32 view space
-    surfaces : `VertexSurfaces`; visibility : (N, L) or (1, L) float32 S_i per point
+    surfaces : `VertexSurfaces`; visibility : None, or (N, L) or (1, L) float32 S_i per point
     sides : 1 to light the front (normal as given), 2 to light the back too (negated
         normal, back material: two-sided lighting); side 1 is left unwritten for 1
     normalize : make the normals unit length first (GL without GL_NORMALIZE: False)
@@ -238,7 +257,6 @@ def light_vertices(points, normals, surfaces, lights, model, visibility, sides, 
     mats, rows, colors, tracking = surfaces
     n_rows = rows.shape[1]
     n_colors = colors.shape[0]
-    n_vis = visibility.shape[0]
     for i in prange(points.shape[0]):
         p = (points[i, 0], points[i, 1], points[i, 2])
         nx, ny, nz = normals[i, 0], normals[i, 1], normals[i, 2]
@@ -249,7 +267,6 @@ def light_vertices(points, normals, surfaces, lights, model, visibility, sides, 
         v = eye_direction(p, model)
         c = min(np.int64(i), n_colors - 1)  # one shared row, or one per point
         color = (np.float32(colors[c, 0]), np.float32(colors[c, 1]), np.float32(colors[c, 2]))
-        k = min(np.int64(i), n_vis - 1)
         for side in range(sides):
             sign = -nl if side == 1 else nl
             m = rows[side, min(np.int64(i), n_rows - 1)]
@@ -261,7 +278,7 @@ def light_vertices(points, normals, surfaces, lights, model, visibility, sides, 
                 if bits & TRACK_DIFFUSE:
                     alpha = colors[c, 3]
             col = shade_point(p, (nx * sign, ny * sign, nz * sign), v, surface, lights, model,
-                              visibility, k)
+                              visibility, i)
             for j in range(3):
                 out[i, side, j] = clamp01(col[j]) if clamp else col[j]
                 out[i, side, 4 + j] = clamp01(col[3 + j]) if clamp else col[3 + j]

@@ -11,12 +11,7 @@ import numpy as np
 
 from phong._kernels.lighting import VertexSurfaces, light_vertices
 
-__all__ = ["VertexSurfaces", "light_points", "unshadowed"]
-
-
-def unshadowed(lights: np.ndarray) -> np.ndarray:
-    """Visibility S_i = 1 for every light: (1, L) float32 (no shadows)."""
-    return np.ones((1, lights.shape[0]), dtype=np.float32)
+__all__ = ["VertexSurfaces", "light_points"]
 
 
 def light_points(points: np.ndarray, normals: np.ndarray, surfaces: VertexSurfaces,
@@ -27,12 +22,11 @@ def light_points(points: np.ndarray, normals: np.ndarray, surfaces: VertexSurfac
 
     points, normals : (N, 3) float32 view space; two_sided : also light the back (negated
     normal, back material), else side 1 is left unwritten; visibility : (N, L) or (1, L)
-    float32 S_i, all ones by default.
+    float32 S_i; None: no shadows (every S_i = 1, at no cost).
     """
     if out is None:
         out = np.empty((points.shape[0], 2, 8), dtype=np.float32)
-    if visibility is None:
-        visibility = unshadowed(lights)
+    vis = None if visibility is None else np.ascontiguousarray(visibility, dtype=np.float32)
     light_vertices(np.ascontiguousarray(points), np.ascontiguousarray(normals), surfaces,
-                   lights, model, visibility, 2 if two_sided else 1, normalize, clamp, out)
+                   lights, model, vis, 2 if two_sided else 1, normalize, clamp, out)
     return out

@@ -19,7 +19,7 @@ import numpy as np
 
 from phong._arena import scratch
 from phong._kernels.fragment import FaceColors, PerSampleLighting, VertexColors
-from phong.lighting.points import VertexSurfaces, light_points, unshadowed
+from phong.lighting.points import VertexSurfaces, light_points
 from phong.raster.vertex import FrameGeometry
 
 
@@ -108,4 +108,4 @@ def _phong(geo: FrameGeometry, lit: FrameLighting) -> PerSampleLighting:
     return PerSampleLighting(faces=geo.faces, view_pos=v.view_pos, view_nrm=v.view_nrm,
                              face_obj=geo.face_obj, obj_mat=geo.obj_mat, mats=lit.mats,
                              lights=lit.lights, model=lit.model,
-                             visibility=unshadowed(lit.lights))
+                             visibility=None)
