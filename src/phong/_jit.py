@@ -141,8 +141,8 @@ def by_type(generic: Callable) -> Any:
     first argument (a NamedTuple class, None's class or numpy.ndarray): ``@by_type def
     store(target, ...)``, then ``@store.register(ResolveTarget)`` on each implementation (a
     `kernel(inline=True)` with the same parameter names). numba compiles one specialisation
-    per class, so a stage swapped by type (a shading model's fragment code, shadows or none)
-    costs no switch at run time. Called from Python (or with NUMBA_DISABLE_JIT=1) it
+    per class, so a stage swapped by type (a shading model's fragment code, shadows or
+    none) costs no switch at run time. Called from Python (or with NUMBA_DISABLE_JIT=1) it
     dispatches on `type()`.
     """
     implementations: dict[type, object] = {}

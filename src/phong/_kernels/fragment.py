@@ -144,8 +144,9 @@ def color_sum(c, clamp):
 
 
 @kernel(inline=True)
-def shade_sample(inputs, setup, state, t, w1, w2):
+def shade_sample(inputs, setup, two_side, clamp, t, w1, w2):
     """The RGBA a target stores for set-up triangle t at (w1, w2): the fragment of the side
-    the triangle shows (back faces take the back colour under two-sided lighting), summed."""
-    side = 1 if (state.two_side and setup.back[t] != 0) else 0
-    return color_sum(fragment(inputs, setup, t, w1, w2, side), state.clamp)
+    the triangle shows (back faces take the back colour under two-sided lighting), summed.
+    Tile loops pass two_side as a constant: per-sample code then indexes one side."""
+    side = 1 if (two_side and setup.back[t] != 0) else 0
+    return color_sum(fragment(inputs, setup, t, w1, w2, side), clamp)

@@ -31,10 +31,12 @@ def face_weights(setup, t, q0, q1, q2):
     """
     tag = setup.bary[t, 0]
     if tag == IDENTITY:
-        return q0, q1, q2
-    if tag == SWAPPED:
-        return q0, q2, q1
-    b = setup.bary
-    return (q0 * b[t, 0] + q1 * b[t, 3] + q2 * b[t, 6],
-            q0 * b[t, 1] + q1 * b[t, 4] + q2 * b[t, 7],
-            q0 * b[t, 2] + q1 * b[t, 5] + q2 * b[t, 8])
+        o0, o1, o2 = q0, q1, q2
+    elif tag == SWAPPED:
+        o0, o1, o2 = q0, q2, q1
+    else:
+        b = setup.bary
+        o0 = q0 * b[t, 0] + q1 * b[t, 3] + q2 * b[t, 6]
+        o1 = q0 * b[t, 1] + q1 * b[t, 4] + q2 * b[t, 7]
+        o2 = q0 * b[t, 2] + q1 * b[t, 5] + q2 * b[t, 8]
+    return o0, o1, o2  # one exit: numba's inliner keeps its IR in SSA form

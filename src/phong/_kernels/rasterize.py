@@ -12,7 +12,6 @@ from typing import NamedTuple
 import numpy as np
 
 from phong._jit import kernel
-from phong._kernels.bin import TILE
 from phong._kernels.clip import HALF, SUBPIXEL
 from phong._kernels.state import (
     DEPTH_ALWAYS,
@@ -27,6 +26,9 @@ from phong._kernels.state import (
 
 class TileVisibility(NamedTuple):
     """The visibility buffer of one tile, indexed [y - y0, x - x0] (window space, y up).
+    The tile loops allocate its arrays in their parallel loop body, where the compiler knows
+    their shape, and read them there by name: per-sample reads then cost a fixed-stride load
+    (a tenth faster than arrays of unknown shape, measured on Phong shading).
 
     tri : (TILE, TILE) int32 set-up triangle per sample, -1 where none passed
     bw : (TILE, TILE, 2) float32 screen-space barycentrics of vertices 1 and 2 there
@@ -65,20 +67,19 @@ def _depth_pass(func, z, d):
 
 
 @kernel
-def rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, depth):
-    """Rasterize tile `tile`, the samples [x0, x1) x [y0, y1), of `bins`: its visibility.
+def rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, depth, vis):
+    """Rasterize tile `tile`, the samples [x0, x1) x [y0, y1), of `bins` into `vis`.
 
     setup : `SetupTriangles`; bins : `TileBins`; state : `RasterState` (depth function,
     depth mask, 24-bit quantisation); depth : (TILE, TILE) float32, the target's depth on
-    entry, the nearest passing fragment's on return (unchanged where the mask is off).
-    Returns the `TileVisibility` of the tile.
+    entry, the nearest passing fragment's on return (unchanged where the mask is off);
+    vis : the tile's `TileVisibility`, its `tri` all -1 on entry.
 
     Edge functions are exact int64 on snapped coordinates, with the top-left fill rule (in
     image space; see `_is_top_left`), so a sample on an edge shared by two triangles is
     drawn exactly once.
     """
-    tri = np.full((TILE, TILE), -1, dtype=np.int32)
-    bw = np.empty((TILE, TILE, 2), dtype=np.float32)
+    tri, bw = vis
     lo, hi = bins.start[tile], bins.start[tile + 1]
     f, w, q = state.depth_func, state.depth_write, state.depth_quant
     # the common depth states are compiled apart, so that their samples test one comparison
@@ -90,7 +91,6 @@ def rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, depth):
                    True, q)
     else:
         _rasterize(setup, bins.items, lo, hi, x0, y0, x1, y1, depth, tri, bw, f, w, q)
-    return TileVisibility(tri, bw)
 
 
 @kernel(inline=True)

@@ -11,8 +11,8 @@ and every visible sample shaded once (`shade_sample`) and stored:
     VisibilityTarget   phong.raster.rasterize: the visible face and its barycentrics
 
 Each loop unpacks its target before the parallel loop (see `phong._jit` on writes through
-tuples). Points and lines, when they come, rasterize into the same `TileVisibility` and
-reach the same targets.
+tuples) and allocates the tile's buffers inside it, where their shape is known. Points and
+lines, when they come, rasterize into the same `TileVisibility` and reach the same targets.
 """
 
 from __future__ import annotations
@@ -21,11 +21,11 @@ from typing import NamedTuple
 
 import numpy as np
 
-from phong._jit import by_type, kernel, prange
+from phong._jit import kernel, prange
 from phong._kernels.bin import TILE, tile_rect
 from phong._kernels.fragment import shade_sample
 from phong._kernels.interpolate import interpolation_weights
-from phong._kernels.rasterize import rasterize_tile
+from phong._kernels.rasterize import TileVisibility, rasterize_tile
 
 
 class ResolveTarget(NamedTuple):
@@ -65,28 +65,50 @@ class VisibilityTarget(NamedTuple):
     bary: np.ndarray
 
 
-@by_type
-def draw_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs):
-    """Draw tiles tile_lo .. tile_hi - 1 into `target`.
-
-    setup : `SetupTriangles`; bins : `TileBins`; state : `RasterState`
-    inputs : the shading model's fragment inputs (`phong._kernels.fragment`); None for a
-        `VisibilityTarget`, which shades nothing
-    """
-
-
 @kernel(inline=True)
 def _unorm8(c):
     c = min(max(c, 0.0), 1.0)
     return np.uint8(np.rint(np.float32(c) * np.float32(255.0)))  # nearest, ties to even
 
 
-@draw_tiles.register(ResolveTarget)
-@kernel(parallel=True)
-def _draw_resolve(target, tile_lo, tile_hi, setup, bins, state, inputs):
-    rgb, depth, s, bg = target
+# --------------------------------------------------------------------------- ResolveTarget
+@kernel(inline=True)
+def _resolve_tile(rgb, depth, s, bg, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs, two_side,
+                  clamp):
+    """Shade a rasterized tile's samples and average each pixel's s x s of them."""
     height = rgb.shape[0]
     inv_n = 1.0 / (s * s)
+    for py in range(y0 // s, y1 // s):
+        for px in range(x0 // s, x1 // s):
+            r = 0.0
+            g = 0.0
+            b = 0.0
+            dmin = np.float32(1.0)
+            for sy in range(py * s - y0, py * s - y0 + s):
+                for sx in range(px * s - x0, px * s - x0 + s):
+                    t = tri[sy, sx]
+                    if t < 0:
+                        r += bg[0]
+                        g += bg[1]
+                        b += bg[2]
+                        continue
+                    c = shade_sample(inputs, setup, two_side, clamp, t, bw[sy, sx, 0],
+                                     bw[sy, sx, 1])
+                    r += c[0]
+                    g += c[1]
+                    b += c[2]
+                    dmin = min(dmin, zbuf[sy, sx])
+            row = height - 1 - py
+            rgb[row, px, 0] = r * inv_n
+            rgb[row, px, 1] = g * inv_n
+            rgb[row, px, 2] = b * inv_n
+            depth[row, px] = dmin
+
+
+@kernel(inline=True)
+def _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, two_side):
+    rgb, depth, s, bg = target
+    height = rgb.shape[0]
     for tile in prange(tile_lo, tile_hi):
         x0, y0, x1, y1 = tile_rect(bins, tile)
         if bins.start[tile] == bins.start[tile + 1]:  # nothing binned: background only
@@ -99,36 +121,46 @@ def _draw_resolve(target, tile_lo, tile_hi, setup, bins, state, inputs):
                     depth[row, px] = 1.0
             continue
         zbuf = np.ones((TILE, TILE), dtype=np.float32)  # a render starts cleared
-        tri, bw = rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf)
-        for py in range(y0 // s, y1 // s):
-            for px in range(x0 // s, x1 // s):
-                r = 0.0
-                g = 0.0
-                b = 0.0
-                dmin = np.float32(1.0)
-                for sy in range(py * s - y0, py * s - y0 + s):
-                    for sx in range(px * s - x0, px * s - x0 + s):
-                        t = tri[sy, sx]
-                        if t < 0:
-                            r += bg[0]
-                            g += bg[1]
-                            b += bg[2]
-                            continue
-                        c = shade_sample(inputs, setup, state, t, bw[sy, sx, 0], bw[sy, sx, 1])
-                        r += c[0]
-                        g += c[1]
-                        b += c[2]
-                        dmin = min(dmin, zbuf[sy, sx])
-                row = height - 1 - py
-                rgb[row, px, 0] = r * inv_n
-                rgb[row, px, 1] = g * inv_n
-                rgb[row, px, 2] = b * inv_n
-                depth[row, px] = dmin
+        tri = np.full((TILE, TILE), -1, dtype=np.int32)
+        bw = np.empty((TILE, TILE, 2), dtype=np.float32)
+        rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw))
+        _resolve_tile(rgb, depth, s, bg, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs, two_side,
+                      state.clamp)
 
 
-@draw_tiles.register(FramebufferTarget)
 @kernel(parallel=True)
-def _draw_framebuffer(target, tile_lo, tile_hi, setup, bins, state, inputs):
+def _draw_resolve_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs):
+    _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, False)
+
+
+@kernel(parallel=True)
+def _draw_resolve_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs):
+    _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, True)
+
+
+# --------------------------------------------------------------------------- FramebufferTarget
+@kernel(inline=True)
+def _store_tile(fb_color, fb_depth, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs, depth_write,
+                two_side):
+    """Write a rasterized tile's passing fragments: depth (where the mask allows), RGBA8."""
+    for sy in range(y0, y1):
+        for sx in range(x0, x1):
+            t = tri[sy - y0, sx - x0]
+            if t < 0:
+                continue
+            if depth_write:
+                fb_depth[sy, sx] = zbuf[sy - y0, sx - x0]
+            # GL clamps: colours are clamped per vertex and in the colour sum
+            c = shade_sample(inputs, setup, two_side, True, t, bw[sy - y0, sx - x0, 0],
+                             bw[sy - y0, sx - x0, 1])
+            fb_color[sy, sx, 0] = _unorm8(c[0])
+            fb_color[sy, sx, 1] = _unorm8(c[1])
+            fb_color[sy, sx, 2] = _unorm8(c[2])
+            fb_color[sy, sx, 3] = _unorm8(c[3])
+
+
+@kernel(inline=True)
+def _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, two_side):
     fb_color, fb_depth = target
     for tile in prange(tile_lo, tile_hi):
         x0, y0, x1, y1 = tile_rect(bins, tile)
@@ -138,23 +170,24 @@ def _draw_framebuffer(target, tile_lo, tile_hi, setup, bins, state, inputs):
         for sy in range(y0, y1):  # fragments are tested against the framebuffer's depth
             for sx in range(x0, x1):
                 zbuf[sy - y0, sx - x0] = fb_depth[sy, sx]
-        tri, bw = rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf)
-        for sy in range(y0, y1):
-            for sx in range(x0, x1):
-                t = tri[sy - y0, sx - x0]
-                if t < 0:
-                    continue
-                if state.depth_write:
-                    fb_depth[sy, sx] = zbuf[sy - y0, sx - x0]
-                c = shade_sample(inputs, setup, state, t, bw[sy - y0, sx - x0, 0],
-                                 bw[sy - y0, sx - x0, 1])
-                fb_color[sy, sx, 0] = _unorm8(c[0])
-                fb_color[sy, sx, 1] = _unorm8(c[1])
-                fb_color[sy, sx, 2] = _unorm8(c[2])
-                fb_color[sy, sx, 3] = _unorm8(c[3])
+        tri = np.full((TILE, TILE), -1, dtype=np.int32)
+        bw = np.empty((TILE, TILE, 2), dtype=np.float32)
+        rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw))
+        _store_tile(fb_color, fb_depth, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs,
+                    state.depth_write, two_side)
 
 
-@draw_tiles.register(VisibilityTarget)
+@kernel(parallel=True)
+def _draw_framebuffer_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs):
+    _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, False)
+
+
+@kernel(parallel=True)
+def _draw_framebuffer_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs):
+    _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, True)
+
+
+# --------------------------------------------------------------------------- VisibilityTarget
 @kernel(parallel=True)
 def _draw_visibility(target, tile_lo, tile_hi, setup, bins, state, inputs):
     face_id, depth, bary = target
@@ -162,7 +195,9 @@ def _draw_visibility(target, tile_lo, tile_hi, setup, bins, state, inputs):
     for tile in prange(tile_lo, tile_hi):
         x0, y0, x1, y1 = tile_rect(bins, tile)
         zbuf = np.ones((TILE, TILE), dtype=np.float32)
-        tri, bw = rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf)
+        tri = np.full((TILE, TILE), -1, dtype=np.int32)
+        bw = np.empty((TILE, TILE, 2), dtype=np.float32)
+        rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw))
         for sy in range(y0, y1):
             row = hs - 1 - sy
             for sx in range(x0, x1):
@@ -177,3 +212,26 @@ def _draw_visibility(target, tile_lo, tile_hi, setup, bins, state, inputs):
                 bary[row, sx, 0] = o0
                 bary[row, sx, 1] = o1
                 bary[row, sx, 2] = o2
+
+
+# one tile loop per target, compiled apart for one- and two-sided faces, so that the per-sample
+# code of one-sided lighting indexes one side (a tenth faster on Gouraud shading, measured)
+_TILE_LOOPS = {
+    (ResolveTarget, False): _draw_resolve_one_sided,
+    (ResolveTarget, True): _draw_resolve_two_sided,
+    (FramebufferTarget, False): _draw_framebuffer_one_sided,
+    (FramebufferTarget, True): _draw_framebuffer_two_sided,
+    (VisibilityTarget, False): _draw_visibility,
+    (VisibilityTarget, True): _draw_visibility,
+}
+
+
+def draw_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs) -> None:
+    """Draw tiles tile_lo .. tile_hi - 1 into `target`, by the tile loop of its class.
+
+    setup : `SetupTriangles`; bins : `TileBins`; state : `RasterState`
+    inputs : the shading model's fragment inputs (`phong._kernels.fragment`); None for a
+        `VisibilityTarget`, which shades nothing
+    """
+    _TILE_LOOPS[type(target), bool(state.two_side)](target, tile_lo, tile_hi, setup, bins,
+                                                    state, inputs)
