@@ -139,7 +139,7 @@ def _render(args) -> int:
 
     first = not compiled_before()
     if first and not args.quiet and sys.stderr.isatty():
-        print("phong: compiling the renderer's kernels on first use (once, about 20 s)",
+        print("phong: compiling the renderer's kernels on first use (once, 20-30 s)",
               file=sys.stderr)
     progress = _Progress(not args.quiet)
     try:
