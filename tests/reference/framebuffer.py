@@ -39,10 +39,7 @@ def draw(color, depth, clip, faces, colors, provoking=None, depth_func=1, depth_
         jj, ii, _e0, e1, e2 = raster_ref.coverage(tri, width, height)
         if jj.size == 0:
             continue
-        w1 = e1.astype(np.float64) / tri.area
-        w2 = e2.astype(np.float64) / tri.area
-        z = tri.z.astype(np.float64)
-        zz = (z[0] + w1 * (z[1] - z[0]) + w2 * (z[2] - z[0])).astype(np.float32)
+        w1, w2, zz = raster_ref.weights_and_depth(tri, e1, e2)
         zz = (np.floor(zz.astype(np.float64) * QUANT + 0.5) / QUANT).astype(np.float32)
         ok = depth_test(depth_func, zz, depth[jj, ii])
         jj, ii, w1, w2, zz = jj[ok], ii[ok], w1[ok], w2[ok], zz[ok]

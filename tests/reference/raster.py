@@ -176,6 +176,15 @@ def coverage(tri: Tri, width: int, height: int):
     return jj[inside], ii[inside], es[0][inside], es[1][inside], es[2][inside]
 
 
+def weights_and_depth(tri: Tri, e1: np.ndarray, e2: np.ndarray):
+    """(w1, w2, z): screen-space barycentrics of vertices 1 and 2 from their edge values,
+    and the window depth z0 + w1 (z1 - z0) + w2 (z2 - z0) as float32."""
+    w1 = e1.astype(np.float64) / tri.area
+    w2 = e2.astype(np.float64) / tri.area
+    z = tri.z.astype(np.float64)
+    return w1, w2, (z[0] + w1 * (z[1] - z[0]) + w2 * (z[2] - z[0])).astype(np.float32)
+
+
 def coverage_mask(tri: Tri, width: int, height: int) -> np.ndarray:
     """(H, W) bool, top row first: the samples `tri` covers (ignoring depth)."""
     jj, ii = coverage(tri, width, height)[:2]
@@ -194,10 +203,7 @@ def rasterize(clip, faces, width, height, cull="none", front_ccw=True, guard=Non
         jj, ii, _e0, e1, e2 = coverage(tri, width, height)
         if jj.size == 0:
             continue
-        w1 = e1.astype(np.float64) / tri.area
-        w2 = e2.astype(np.float64) / tri.area
-        z = tri.z.astype(np.float64)
-        zz = (z[0] + w1 * (z[1] - z[0]) + w2 * (z[2] - z[0])).astype(np.float32)
+        w1, w2, zz = weights_and_depth(tri, e1, e2)
         rows = height - 1 - jj
         win = zz < depth[rows, ii]
         rows, cols, w1, w2, zz = rows[win], ii[win], w1[win], w2[win], zz[win]
