@@ -218,8 +218,8 @@ def _make_material(name: str, keys: dict[str, Any]) -> Material:
         if key in keys:
             fields[field] = keys[key]
     if "Ns" in keys:
-        fields["shininess"] = keys["Ns"]
-    if "Ni" in keys:
+        fields["shininess"] = max(float(keys["Ns"]), 0.0)  # the MTL range is 0..1000
+    if "Ni" in keys and float(keys["Ni"]) > 0.0:  # exporters write Ni 0 for "not set"
         fields["ior"] = keys["Ni"]
     if "Tf" in keys and keys.get("illum") in (4, 6, 7, 9):
         # Tf is a transmission filter only under the refracting illumination models;

@@ -10,12 +10,12 @@ from __future__ import annotations
 
 import warnings
 
-from phong.errors import PhongWarning
+from phong.errors import InputError, PhongWarning
 from phong.image import Image
 from phong.lighting.layout import pack_lights, pack_materials, pack_model
 from phong.raster.bin import bin_stage
 from phong.raster.clip import clip_stage
-from phong.raster.request import check_memory, check_request
+from phong.raster.request import check_memory, check_options, check_request
 from phong.raster.state import CULL, raster_state
 from phong.raster.targets import Progress, draw_stage, resolve_target
 from phong.raster.vertex import vertex_stage
@@ -57,6 +57,9 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     -------
     Image with rgb (H, W, 3) float32 linear and depth (H, W) float32, top row first.
     """
+    if not isinstance(scene, Scene):
+        raise InputError(f"scene is {type(scene).__name__}; expected a phong.Scene (build one, "
+                         "or phong.load_scene(path))", where="argument scene")
     st = scene.settings
     width = st.width if width is None else width
     height = st.height if height is None else height
@@ -66,6 +69,7 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     background = st.background if background is None else background
     cull = st.cull if cull is None else cull
     s = check_request(width, height, samples, shading, specular)
+    background = check_options(background, cull, clamp, progress)
     check_memory(scene.triangle_count(), sum(o.mesh.positions.shape[0] for o in scene.objects),
                  width, height)
     _warn_unsupported(scene)

@@ -39,7 +39,8 @@ def check_request(width: int, height: int, samples: int, shading: str, specular:
         if not isinstance(v, (int, np.integer)) or isinstance(v, bool) or v < 1:
             raise InputError(f"{key} = {v!r}; expected a whole number of pixels >= 1",
                              where=f"key render.{key}")
-    if samples not in SAMPLES:
+    if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)) or \
+            samples not in SAMPLES:
         raise InputError(f"samples = {samples!r}; expected one of 1, 4, 16",
                          where="key render.samples")
     if shading not in SHADING_MODELS:
@@ -48,11 +49,27 @@ def check_request(width: int, height: int, samples: int, shading: str, specular:
     if specular not in SPECULAR_FORMS:
         raise InputError(f"specular {specular!r}; expected one of {', '.join(SPECULAR_FORMS)}",
                          where="key render.specular")
-    s = SAMPLES[samples]
+    s = SAMPLES[int(samples)]
     if max(width, height) * s > MAX_SAMPLE_EXTENT:
         raise ResourceError(f"{width}x{height} with {samples} samples is {width * s}x{height * s}"
                             f" samples; at most {MAX_SAMPLE_EXTENT} along an axis")
     return s
+
+
+def check_options(background, cull, clamp, progress) -> np.ndarray:
+    """The background as (3,) float32; InputError for an argument of the wrong kind."""
+    bg = np.asarray(background)
+    if bg.dtype.kind not in "iuf" or bg.shape not in ((3,), ()) or not np.isfinite(bg).all():
+        raise InputError(f"background = {background!r}; expected 3 finite numbers (linear RGB)",
+                         where="argument background")
+    for key, value in (("cull", cull), ("clamp", clamp)):
+        if not isinstance(value, (bool, np.bool_)):
+            raise InputError(f"{key} = {value!r}; expected True or False",
+                             where=f"argument {key}")
+    if progress is not None and not callable(progress):
+        raise InputError(f"progress = {progress!r}; expected a function of (done, total) or "
+                         "None", where="argument progress")
+    return np.broadcast_to(bg.astype(np.float32), (3,)).copy()
 
 
 def check_memory(n_faces: int, n_vertices: int, width: int, height: int) -> None:

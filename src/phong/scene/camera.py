@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from phong.errors import InputError
+from phong.scene._checks import number, vector3
 
 
 def look_at(eye, target, up) -> np.ndarray:
@@ -77,6 +78,10 @@ class Camera:
     height: float = 2.0
 
     def __post_init__(self) -> None:
+        for key in ("eye", "target", "up"):
+            object.__setattr__(self, key, vector3(f"camera.{key}", getattr(self, key)))
+        for key in ("fov_y", "near", "far", "height"):
+            object.__setattr__(self, key, number(f"camera.{key}", getattr(self, key)))
         if self.projection not in ("perspective", "ortho"):
             raise InputError(f"projection {self.projection!r}; expected 'perspective' or 'ortho'",
                              where="key camera.projection")

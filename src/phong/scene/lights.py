@@ -6,13 +6,12 @@ for the kernels (lighting happens in eye space, as in GL: `phong.lighting.layout
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from phong.errors import InputError
-from phong.scene.materials import RGB, _rgb
+from phong.scene._checks import RGB, flag, number, vector3
 
 LIGHT_TYPES = ("directional", "point", "spot")
 
@@ -38,31 +37,30 @@ class Light:
     shadows: bool = False
 
     def __post_init__(self) -> None:
-        for key in ("ambient", "diffuse", "specular"):
-            object.__setattr__(self, key, _rgb(getattr(self, key)))
         if self.type not in LIGHT_TYPES:
             raise InputError(f"light type {self.type!r}; expected one of {', '.join(LIGHT_TYPES)}",
                              where="key type")
-        att = tuple(float(a) for a in self.attenuation)
-        if len(att) != 3 or min(att) < 0.0 or not all(map(math.isfinite, att)):
-            raise InputError(f"attenuation {list(self.attenuation)}; expected 3 values >= 0",
-                             where="key attenuation")
+        for key in ("ambient", "diffuse", "specular"):
+            object.__setattr__(self, key, vector3(key, getattr(self, key)))
+        for key in ("position", "direction", "spot_direction"):
+            object.__setattr__(self, key, vector3(key, getattr(self, key)))
+        att = vector3("attenuation", self.attenuation, lo=0.0)
         if sum(att) == 0.0:
             raise InputError("attenuation [0, 0, 0] divides by zero; expected a term > 0",
                              where="key attenuation")
         object.__setattr__(self, "attenuation", att)
-        c = float(self.spot_cutoff)
+        c = number("spot_cutoff", self.spot_cutoff)
         if not (0.0 <= c <= 90.0 or c == 180.0):
             raise InputError(f"spot_cutoff = {c}; expected degrees in [0, 90] or 180",
                              where="key spot_cutoff")
-        e = float(self.spot_exponent)
-        if not 0.0 <= e <= 128.0:
-            raise InputError(f"spot_exponent = {e}; expected a value in [0, 128]",
-                             where="key spot_exponent")
-        if self.type == "directional" and not np.any(self.direction):
+        object.__setattr__(self, "spot_cutoff", c)
+        object.__setattr__(self, "spot_exponent",
+                           number("spot_exponent", self.spot_exponent, lo=0.0, hi=128.0))
+        object.__setattr__(self, "shadows", flag("shadows", self.shadows))
+        if self.type == "directional" and not any(self.direction):
             raise InputError("direction [0, 0, 0]; expected a non-zero vector",
                              where="key direction")
-        if self.type == "spot" and not np.any(self.spot_direction):
+        if self.type == "spot" and not any(self.spot_direction):
             raise InputError("spot_direction [0, 0, 0]; expected a non-zero vector",
                              where="key spot_direction")
 
@@ -83,4 +81,6 @@ class LightModel:
     separate_specular: bool = False
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "ambient", _rgb(self.ambient))
+        object.__setattr__(self, "ambient", vector3("ambient", self.ambient))
+        for key in ("local_viewer", "two_side", "separate_specular"):
+            object.__setattr__(self, key, flag(key, getattr(self, key)))

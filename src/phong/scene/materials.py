@@ -9,16 +9,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-import numpy as np
+from phong.errors import InputError
+from phong.scene._checks import RGB, number, vector3
 
-RGB = tuple[float, float, float]
-
-
-def _rgb(value: Any) -> RGB:
-    a = np.asarray(value, dtype=np.float64).reshape(-1)
-    if a.size == 1:
-        a = np.repeat(a, 3)
-    return (float(a[0]), float(a[1]), float(a[2]))
+__all__ = ["DEFAULT_MATERIAL", "RGB", "Material"]
 
 
 @dataclass(frozen=True)
@@ -47,10 +41,15 @@ class Material:
     extra: dict[str, Any] = field(default_factory=dict, compare=False)
 
     def __post_init__(self) -> None:
-        for key in ("ambient", "diffuse", "specular", "emission", "reflective", "transmissive"):
-            object.__setattr__(self, key, _rgb(getattr(self, key)))
-        object.__setattr__(self, "shininess", float(self.shininess))
-        object.__setattr__(self, "ior", float(self.ior))
+        for key in ("ambient", "diffuse", "specular", "emission"):
+            object.__setattr__(self, key, vector3(key, getattr(self, key)))
+        for key in ("reflective", "transmissive"):
+            object.__setattr__(self, key, vector3(key, getattr(self, key), lo=0.0))
+        object.__setattr__(self, "shininess", number("shininess", self.shininess, lo=0.0))
+        object.__setattr__(self, "ior", number("ior", self.ior, lo=0.0, lo_open=True))
+        if self.texture is not None and not isinstance(self.texture, str):
+            raise InputError(f"texture = {self.texture!r}; expected a file path or None",
+                             where="key texture")
 
 
 DEFAULT_MATERIAL = Material()

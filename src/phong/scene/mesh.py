@@ -11,6 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from phong.errors import InputError
+
 
 @dataclass(frozen=True, eq=False)
 class Mesh:
@@ -18,8 +20,14 @@ class Mesh:
 
     positions : (V, 3) float32, object space
     faces : (F, 3) int32, indices into positions, counter-clockwise front faces
-    normals : (V, 3) float32 unit per-vertex normals, or None (computed on use)
+    normals : (V, 3) float32 per-vertex normals (renormalised where used), or None
+        (computed on use)
     uvs : (V, 2) float32 texture coordinates, or None
+
+    Checked once, on construction: any array of numbers of those shapes is taken (copied to
+    the dtypes above only where it differs), finite values and face indices within
+    0 .. V - 1, else `phong.errors.InputError` names the argument. The kernels read a
+    Mesh's arrays without checking them again.
 
     Meshes compare and hash by identity, so derived data (normals) can be cached per mesh.
     """
@@ -28,6 +36,48 @@ class Mesh:
     faces: np.ndarray
     normals: np.ndarray | None = None
     uvs: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        positions = _numbers("positions", self.positions, 3, np.float32)
+        n = positions.shape[0]
+        faces = np.asarray(self.faces)
+        if faces.size == 0 and faces.dtype.kind not in "biu":
+            faces = faces.astype(np.int32)  # an empty list is a mesh without faces
+        if faces.dtype.kind not in "iu" or faces.ndim != 2 or faces.shape[1] != 3:
+            raise InputError(f"faces has shape {faces.shape} and dtype {faces.dtype}; expected "
+                             "(F, 3) integers", where="argument Mesh.faces")
+        if faces.size and (faces.min() < 0 or faces.max() >= n):
+            raise InputError(f"faces hold indices {faces.min()}..{faces.max()}, but there are "
+                             f"{n} vertices; expected indices 0..{n - 1}",
+                             where="argument Mesh.faces")
+        object.__setattr__(self, "positions", positions)
+        object.__setattr__(self, "faces", np.ascontiguousarray(faces, dtype=np.int32))
+        for key, width in (("normals", 3), ("uvs", 2)):
+            value = getattr(self, key)
+            if value is not None:
+                a = _numbers(key, value, width, np.float32)
+                if a.shape[0] != n:
+                    raise InputError(f"{key} has {a.shape[0]} rows for {n} vertices; expected "
+                                     f"one per vertex", where=f"argument Mesh.{key}")
+                object.__setattr__(self, key, a)
+
+
+def _numbers(key: str, value, width: int, dtype) -> np.ndarray:
+    """`value` as a C-contiguous (N, width) array of `dtype`, finite, or InputError."""
+    a = np.asarray(value)
+    if a.dtype.kind not in "iuf" or a.ndim != 2 or a.shape[1] != width:
+        if a.size == 0 and a.dtype.kind not in "biuf":
+            return np.zeros((0, width), dtype=dtype)
+        raise InputError(f"{key} has shape {a.shape} and dtype {a.dtype}; expected (N, {width}) "
+                         "numbers", where=f"argument Mesh.{key}")
+    with np.errstate(over="ignore"):
+        a = np.ascontiguousarray(a, dtype=dtype)  # beyond float32's range becomes inf
+    finite = np.isfinite(a).all(axis=1)
+    if not finite.all():
+        row = int(np.argmin(finite))
+        raise InputError(f"{key} row {row} is {a[row].tolist()}; expected finite "
+                         f"{dtype.__name__} values", where=f"argument Mesh.{key}")
+    return a
 
 
 def float32_positions(positions: np.ndarray) -> tuple[np.ndarray, int | None]:

@@ -3,14 +3,27 @@
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from phong.errors import InputError
 from phong.scene.camera import Camera
 from phong.scene.lights import Light, LightModel
 from phong.scene.materials import DEFAULT_MATERIAL, Material
 from phong.scene.mesh import Mesh
+
+
+def _show(value, limit: int = 60) -> str:
+    text = repr(value)
+    return text if len(text) <= limit else text[:limit] + "..."
+
+
+def _check_type(key: str, value, kind: type, expected: str) -> None:
+    if not isinstance(value, kind):
+        raise InputError(f"{key} is {type(value).__name__} {_show(value)}; expected {expected}",
+                         where=f"argument {key}")
 
 
 def transform_matrix(translate=(0.0, 0.0, 0.0), rotate=(0.0, 0.0, 0.0), scale=1.0) -> np.ndarray:
@@ -43,6 +56,24 @@ class Object:
     crease_angle: float = 30.0
     name: str = "object"
 
+    def __post_init__(self) -> None:
+        _check_type("Object.mesh", self.mesh, Mesh, "a phong.Mesh")
+        _check_type("Object.material", self.material, Material, "a phong.Material")
+        if self.back_material is not None:
+            _check_type("Object.back_material", self.back_material, Material,
+                        "a phong.Material or None")
+        m = np.asarray(self.transform)
+        if m.shape != (4, 4) or m.dtype.kind not in "iuf" or not np.isfinite(m).all():
+            raise InputError(f"transform {_show(self.transform)}; expected a (4, 4) matrix of "
+                             "finite numbers (world_from_object)",
+                             where="argument Object.transform")
+        object.__setattr__(self, "transform", m.astype(np.float64))
+        c = self.crease_angle
+        if isinstance(c, bool) or not isinstance(c, numbers.Real) or not 0.0 <= c <= 180.0:
+            raise InputError(f"crease_angle = {c!r}; expected degrees in [0, 180]",
+                             where="argument Object.crease_angle")
+        object.__setattr__(self, "crease_angle", float(c))
+
 
 @dataclass(frozen=True)
 class RenderSettings:
@@ -68,6 +99,20 @@ class Scene:
     light_model: LightModel = field(default_factory=LightModel)
     settings: RenderSettings = field(default_factory=RenderSettings)
     source: str | None = None
+
+    def __post_init__(self) -> None:
+        _check_type("Scene.camera", self.camera, Camera, "a phong.Camera")
+        _check_type("Scene.light_model", self.light_model, LightModel, "a phong.LightModel")
+        _check_type("Scene.settings", self.settings, RenderSettings, "a phong.RenderSettings")
+        for key, kind in (("lights", Light), ("objects", Object)):
+            given = getattr(self, key)
+            if isinstance(given, (str, bytes)) or not hasattr(given, "__iter__"):
+                raise InputError(f"{key} = {_show(given)}; expected a list of "
+                                 f"phong.{kind.__name__}", where=f"argument Scene.{key}")
+            items = list(given)
+            for i, item in enumerate(items):
+                _check_type(f"Scene.{key}[{i}]", item, kind, f"a phong.{kind.__name__}")
+            object.__setattr__(self, key, items)
 
     def triangle_count(self) -> int:
         return sum(int(o.mesh.faces.shape[0]) for o in self.objects)

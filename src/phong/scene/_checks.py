@@ -1,0 +1,60 @@
+"""Checks the scene model's types run on their arguments (one place for the rules).
+
+Each raises `phong.errors.InputError` with ``where="key NAME"``, which the scene-file
+reader qualifies with the file and the table (``key lights[0].diffuse``).
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from typing import Any
+
+import numpy as np
+
+from phong.errors import InputError
+
+RGB = tuple[float, float, float]
+
+
+def _show(value: Any, limit: int = 60) -> str:
+    text = repr(value)
+    return text if len(text) <= limit else text[:limit] + "..."
+
+
+def number(key: str, value: Any, lo: float | None = None, hi: float | None = None,
+           lo_open: bool = False) -> float:
+    """A finite real number within [lo, hi] (lo excluded when lo_open)."""
+    if isinstance(value, bool) or not isinstance(value, numbers.Real) or \
+            not math.isfinite(float(value)):
+        raise InputError(f"{key} = {_show(value)}; expected a finite number", where=f"key {key}")
+    v = float(value)
+    if lo is not None and (v < lo or (lo_open and v == lo)):
+        raise InputError(f"{key} = {v} is out of range; expected {'>' if lo_open else '>='} {lo}",
+                         where=f"key {key}")
+    if hi is not None and v > hi:
+        raise InputError(f"{key} = {v} is out of range; expected <= {hi}", where=f"key {key}")
+    return v
+
+
+def vector3(key: str, value: Any, lo: float | None = None) -> RGB:
+    """Three finite numbers (a colour given as one number is grey: r = g = b)."""
+    try:
+        a = np.asarray(value, dtype=np.float64).reshape(-1)
+    except (TypeError, ValueError):
+        a = np.zeros(0)
+    if a.size == 1:
+        a = np.repeat(a, 3)
+    if a.size != 3 or not np.isfinite(a).all():
+        raise InputError(f"{key} = {_show(value)}; expected 3 finite numbers",
+                         where=f"key {key}")
+    if lo is not None and a.min() < lo:
+        raise InputError(f"{key} = {a.tolist()} has a value below {lo}; expected values >= {lo}",
+                         where=f"key {key}")
+    return float(a[0]), float(a[1]), float(a[2])
+
+
+def flag(key: str, value: Any) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise InputError(f"{key} = {_show(value)}; expected true or false", where=f"key {key}")
+    return bool(value)
