@@ -569,3 +569,86 @@ def draw_arrays_from_an_offset(g):
     g.glDrawArrays(g.GL_QUADS, 1, 4)
     g.glDisableClientState(g.GL_COLOR_ARRAY)
     g.glDisableClientState(g.GL_VERTEX_ARRAY)
+
+
+def _shadow_matrix(plane, light):
+    """The classic planar projected-shadow matrix (column-major, as glMultMatrixf takes):
+    projects onto `plane` (a, b, c, d) from `light` (x, y, z, w). Singular by design."""
+    p, l = np.asarray(plane, float), np.asarray(light, float)
+    m = np.dot(p, l) * np.eye(4) - np.outer(l, p)
+    return m.T.reshape(-1)
+
+
+def _dome(g, r=0.5, n=12):
+    """A sphere's cap down to 60 degrees from its pole, as quads with smooth normals: an open
+    surface that a flattening does not fold onto itself (and, stopping short of the equator,
+    does not turn into slivers, whose Gouraud colours hang on the last bit of rasterization)."""
+    g.glBegin(g.GL_QUADS)
+    for i in range(n):
+        for j in range(2 * n):
+            for di, dj in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                t = (i + di) / n * math.pi / 3  # from the pole down to 60 degrees
+                p = (j + dj) / (2 * n) * 2 * math.pi
+                nx, ny, nz = math.sin(t) * math.cos(p), math.cos(t), -math.sin(t) * math.sin(p)
+                g.glNormal3f(nx, ny, nz)
+                g.glVertex3f(r * nx, r * ny, r * nz)
+    g.glEnd()
+
+
+@program()
+def planar_shadow_and_flattened(g):
+    """A singular modelview draws as in GL: a sphere's shadow by the projected-shadow matrix
+    (lighting off, as shadow programs draw it), and a lit dome flattened by glScalef(1, 0, 1)
+    (Mesa's identity normal matrix). Lighting under the projective shadow matrix itself is
+    left out: its normal matrix, the inverse of a singular matrix, is undefined in GL, and
+    Mesa's float32 elimination returns rounding noise for it."""
+    setup_view(g, eye=(0.5, 3.0, 5.0))
+    g.glEnable(g.GL_LIGHTING)
+    g.glEnable(g.GL_LIGHT0)
+    light = (1.5, 3.0, 1.0, 1.0)
+    g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, light)
+    material(g, diffuse=(0.8, 0.6, 0.3, 1), specular=(0.5, 0.5, 0.5, 1), shininess=20)
+    grid(g, 16, 5.0, -1.0)
+    g.glPushMatrix()
+    g.glTranslatef(-0.8, 0.0, 0.0)
+    sphere(g, 0.6, 24, 12)
+    g.glPopMatrix()
+    g.glPushMatrix()
+    g.glMultMatrixf(_shadow_matrix((0.0, 1.0, 0.0, 0.99), light))  # just above the floor
+    g.glTranslatef(-0.8, 0.0, 0.0)
+    g.glDisable(g.GL_LIGHTING)
+    g.glColor3f(0.1, 0.1, 0.15)
+    sphere(g, 0.6, 24, 12)
+    g.glEnable(g.GL_LIGHTING)
+    g.glPopMatrix()
+    g.glPushMatrix()
+    g.glTranslatef(1.3, 0.2, 0.2)
+    g.glScalef(1.0, 0.0, 1.0)
+    material(g, diffuse=(0.3, 0.7, 0.9, 1), specular=(0.4, 0.4, 0.4, 1), shininess=10)
+    _dome(g, 0.6)
+    g.glPopMatrix()
+
+
+@program()
+def homogeneous_vertices_lit(g):
+    """glVertex4f with w != 1 under a point light and a local viewer: Mesa lights the
+    undivided eye-space x, y, z (the vector to the light is P_light - V without V / w), so a
+    floor given at w = 2 and one given at w = 0.5 light apart though they lie in one plane."""
+    setup_view(g, eye=(0.0, 2.5, 5.0))
+    g.glEnable(g.GL_LIGHTING)
+    g.glEnable(g.GL_LIGHT0)
+    g.glLightModeli(g.GL_LIGHT_MODEL_LOCAL_VIEWER, g.GL_TRUE)
+    g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, (0.0, 1.0, 0.5, 1.0))
+    g.glLightf(g.GL_LIGHT0, g.GL_LINEAR_ATTENUATION, 0.3)
+    material(g, diffuse=(0.7, 0.7, 0.5, 1), specular=(0.6, 0.6, 0.6, 1), shininess=16)
+    n, size = 16, 2.0
+    step = size / n
+    g.glNormal3f(0.0, 1.0, 0.0)
+    g.glBegin(g.GL_QUADS)
+    for x0, w in ((-2.0, 2.0), (0.0, 0.5)):
+        for i in range(n):
+            for j in range(n):
+                xa, za = x0 + i * step, -1.0 + j * step
+                for dx, dz in ((0, 0), (0, step), (step, step), (step, 0)):
+                    g.glVertex4f((xa + dx) * w, -1.0 * w, (za + dz) * w, w)
+    g.glEnd()

@@ -1,8 +1,8 @@
 """NumPy twin of the vertex stage (`phong._kernels.vertex`), in float64.
 
 OpenGL 2.1 spec, section 2.11: eye = M·v with v = (x, y, z, w) (z = 0, w = 1 where not
-given), clip = P·eye, lighting's eye-space point eye.xyz / eye.w; normals n' = (M^-T n)·f,
-normalised under GL_NORMALIZE.
+given), clip = P·eye, lighting's eye-space point eye.xyz (Mesa does not divide by eye.w);
+normals n' = (M^-T n)·f, normalised under GL_NORMALIZE.
 """
 
 from __future__ import annotations
@@ -19,8 +19,7 @@ def transform(positions, normals, view_from_object, clip_from_view, normal_scale
     v[:, :p.shape[1]] = p
     eye = v @ np.asarray(view_from_object, np.float64).T
     clip = eye @ np.asarray(clip_from_view, np.float64).T
-    w = eye[:, 3:4]
-    view_pos = np.where((w != 0) & (w != 1), eye[:, :3] / np.where(w != 0, w, 1.0), eye[:, :3])
+    view_pos = eye[:, :3]  # undivided, as Mesa's fixed-function lighting reads it
     q = np.linalg.inv(np.asarray(view_from_object, np.float64)[:3, :3]).T
     n = np.broadcast_to(np.asarray(normals, np.float64), (len(p), 3))
     view_nrm = (n @ q.T) * normal_scale

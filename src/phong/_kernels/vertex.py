@@ -34,7 +34,8 @@ class VertexTransform(NamedTuple):
 class VertexOutput(NamedTuple):
     """The vertex stage's output, one row per vertex.
 
-    view_pos : (V, 3) float32 view-space positions (divided by the eye-space w)
+    view_pos : (V, 3) float32 view-space positions x, y, z (w, 1 but for a projective
+        modelview, is left out, as Mesa's fixed-function lighting leaves it)
     view_nrm : (V, 3) float32 view-space normals (unit only where the transform normalised)
     clip : (V, 4) float64 clip coordinates, clip_from_view · view_from_object · (x, y, z, w)
     """
@@ -55,7 +56,9 @@ def transform_vertices(positions, normals, xf, out, base):
     Notes
     -----
     OpenGL 2.1 spec, section 2.11: eye = M·v, clip = P·eye (w kept), the eye-space normal
-    n' = (M^-T n)·f, normalised under GL_NORMALIZE (section 2.11.3).
+    n' = (M^-T n)·f, normalised under GL_NORMALIZE (section 2.11.3). Lighting takes eye's
+    x, y, z undivided, as Mesa does (the spec divides by w; only projective modelviews, such
+    as the planar-shadow matrix, tell the two apart).
     """
     m, q, c, scale, normalize = xf
     view_pos, view_nrm, clip = out
@@ -72,8 +75,8 @@ def transform_vertices(positions, normals, xf, out, base):
         r = base + i
         for k in range(4):
             clip[r, k] = c[k, 0] * ex + c[k, 1] * ey + c[k, 2] * ez + c[k, 3] * ew
-        if ew != 0.0 and ew != 1.0:  # lighting reads the eye-space point divided by w
-            ex, ey, ez = ex / ew, ey / ew, ez / ew
+        # lighting reads the eye-space point's x, y, z as they are, not divided by its w
+        # (Mesa's ffvertex_prog.c does so; it matters only for projective modelviews)
         view_pos[r, 0] = ex
         view_pos[r, 1] = ey
         view_pos[r, 2] = ez

@@ -21,7 +21,7 @@ from phong.raster.bin import bin_stage
 from phong.raster.clip import clip_stage
 from phong.raster.state import DEPTH_BITS_24, raster_state
 from phong.raster.targets import FramebufferTarget, draw_stage
-from phong.raster.vertex import VertexTransform, transform
+from phong.raster.vertex import VertexTransform, inverse_upper3, transform
 
 TRACKING = {int(C.GL_AMBIENT): TRACK_AMBIENT, int(C.GL_DIFFUSE): TRACK_DIFFUSE,
             int(C.GL_AMBIENT_AND_DIFFUSE): TRACK_AMBIENT | TRACK_DIFFUSE,
@@ -48,11 +48,12 @@ def vertex_stage(ctx, positions: np.ndarray, normals: np.ndarray, colors: np.nda
         between glBegin and glEnd; None: the context's current materials
     """
     mv = ctx.modelview
-    inv = np.linalg.inv(mv[:3, :3])
+    inv = inverse_upper3(mv)
     lighting = ctx.is_enabled(C.GL_LIGHTING)
     scale = 1.0
     if ctx.is_enabled(C.GL_RESCALE_NORMAL) and not ctx.is_enabled(C.GL_NORMALIZE):
-        scale = 1.0 / float(np.linalg.norm(inv[2, :]))  # GL 2.1 §2.11.3: row 3 of M^-1
+        row = float(np.linalg.norm(inv[2, :]))  # GL 2.1 §2.11.3: row 3 of M^-1
+        scale = 1.0 / row if row > 0.0 else 1.0
     xf = VertexTransform(view_from_object=mv, normal_matrix=np.ascontiguousarray(inv.T),
                          clip_from_view=ctx.projection, normal_scale=scale,
                          normalize=ctx.is_enabled(C.GL_NORMALIZE))

@@ -11,7 +11,8 @@ from phong._kernels.vertex import VertexOutput, VertexTransform, transform_verti
 from phong.scene.mesh import mesh_with_normals
 from phong.scene.scene import Scene
 
-__all__ = ["FrameGeometry", "VertexOutput", "VertexTransform", "transform", "vertex_stage"]
+__all__ = ["FrameGeometry", "VertexOutput", "VertexTransform", "inverse_upper3", "transform",
+           "vertex_stage"]
 
 
 @dataclass(frozen=True)
@@ -32,6 +33,30 @@ class FrameGeometry:
     obj_mat: np.ndarray
     materials: list
     obj_centre: np.ndarray
+
+
+def inverse_upper3(m: np.ndarray) -> np.ndarray:
+    """The upper 3x3 of m's inverse, (3, 3) float64, as Mesa computes it for normals; the
+    identity where Mesa finds m singular (m_matrix.c: a singular matrix gets the identity
+    as its inverse), so that a flattening or projective shadow matrix draws as in GL.
+
+    Mesa's test depends on the matrix's kind: an affine matrix whose 3x3 part keeps angles
+    (a rotation times one scale) is singular only at scale 0; another affine one when its
+    determinant squared is below 1e-25; a projective one when elimination meets a zero pivot.
+    """
+    m = np.asarray(m, dtype=np.float64)
+    a = m[:3, :3]
+    if np.array_equal(m[3], [0.0, 0.0, 0.0, 1.0]):
+        gram = a.T @ a
+        scale = gram[0, 0]
+        if np.allclose(gram, scale * np.eye(3), rtol=1e-6, atol=0.0):  # angle-preserving
+            return a.T / scale if scale > 0.0 else np.eye(3)
+        det = float(np.linalg.det(a))
+        return np.linalg.inv(a) if det * det >= 1e-25 else np.eye(3)
+    try:
+        return np.linalg.inv(m)[:3, :3]
+    except np.linalg.LinAlgError:
+        return np.eye(3)
 
 
 def transform(positions: np.ndarray, normals: np.ndarray, xf: VertexTransform) -> VertexOutput:
@@ -76,7 +101,7 @@ def vertex_stage(scene: Scene, view_from_world: np.ndarray,
     for i, (obj, mesh) in enumerate(zip(scene.objects, meshes, strict=True)):
         m = view_from_world @ obj.transform
         n, nf = mesh.positions.shape[0], mesh.faces.shape[0]
-        xf = VertexTransform(view_from_object=m, normal_matrix=np.linalg.inv(m[:3, :3]).T,
+        xf = VertexTransform(view_from_object=m, normal_matrix=inverse_upper3(m).T,
                              clip_from_view=clip_from_view, normal_scale=1.0, normalize=False)
         transform_vertices(mesh.positions, mesh.normals, xf, out, base)
         np.add(mesh.faces, base, out=faces[fbase:fbase + nf])
