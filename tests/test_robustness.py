@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 import pytest
 
@@ -55,9 +57,42 @@ def test_degenerate_and_non_finite_free_meshes_render():
         assert (img.depth < 1.0).sum() > 50  # the one good triangle
 
 
-def test_empty_scene_is_background():
-    img = phong.render(Scene(), 16, 8, background=(0.1, 0.2, 0.3))
+def test_empty_scene_is_background_and_says_so():
+    with pytest.warns(phong.errors.PhongWarning, match="no objects: the image is the background"):
+        img = phong.render(Scene(), 16, 8, background=(0.1, 0.2, 0.3))
     assert np.allclose(img.rgb, (0.1, 0.2, 0.3)) and (img.depth == 1.0).all()
+    faceless = Object(Mesh(np.zeros((3, 3)), np.zeros((0, 3), np.int32)))
+    with pytest.warns(phong.errors.PhongWarning, match="no triangles"):
+        phong.render(Scene(objects=[faceless]), 16, 8)
+
+
+@pytest.mark.parametrize("near,drawn", [(1e-5, True), (1e-7, False), (1e-8, False)])
+def test_a_near_plane_float32_depth_cannot_resolve_is_named(near, drawn):
+    """1 - depth ~ near / z: with near = 1e-7 a sphere 5 away rounds to the far plane and
+    is dropped by the depth test; the warning says so and what near would do."""
+    scene = Scene(camera=Camera(near=near, far=100.0), lights=[Light()],
+                  objects=[Object(sphere(), LIT)])
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        img = phong.render(scene, 32, 32)
+    said = [str(w.message) for w in caught if issubclass(w.category, phong.errors.PhongWarning)]
+    assert ((img.depth < 1.0).any()) == drawn
+    assert bool(said) != drawn
+    if said:
+        assert f"near = {near:g} is too small" in said[0] and "set near >= 6e-06" in said[0]
+
+
+@pytest.mark.parametrize("scale,transform", [(1e30, 1e20), (1e38, 10.0)])
+def test_positions_that_overflow_float32_in_view_space_are_refused(scale, transform):
+    m = sphere()
+    big = Mesh(m.positions.astype(np.float64) * scale, m.faces)
+    scene = Scene(lights=[Light()], objects=[Object(big, LIT, name="huge",
+                                                    transform=np.diag([transform] * 3 + [1.0]))])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # and no NumPy warning on the way
+        with pytest.raises(phong.InputError, match="'huge': its positions in view space "
+                                                   "overflow float32"):
+            phong.render(scene, 16, 16)
 
 
 def test_non_square_and_odd_sizes_cross_tile_borders():

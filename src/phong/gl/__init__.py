@@ -8,7 +8,8 @@
     ctx.image().save("out.png")
 
 Errors are recorded for glGetError as GL does; `gl.Context(..., strict=True)` raises
-`gl.GLError` at the call instead.
+`gl.GLError` at the call instead. A call with the wrong number or kind of arguments raises
+`gl.GLArgumentError` (a TypeError, where PyOpenGL's ctypes raises ArgumentError) at once.
 """
 
 from phong.gl.api import accepted as _accepted
@@ -21,7 +22,7 @@ from phong.gl.api import modes as _modes
 from phong.gl.api import queries as _queries
 from phong.gl.constants import *  # noqa: F403
 from phong.gl.constants import NAMES as _NAMES
-from phong.gl.context import Context, GLError, current
+from phong.gl.context import Context, GLArgumentError, GLError, current
 from phong.gl.glu import errors as _glu_errors
 from phong.gl.glu import matrices as _glu_matrices
 from phong.gl.glu import quadrics as _glu_quadrics
@@ -36,7 +37,7 @@ for _module in (_modes, _framebuffer, _queries, _lighting, _matrices, _geometry,
 globals().update(_FUNCTIONS)
 GLUquadric = _glu_quadrics.GLUquadric
 
-__all__ = ["Context", "GLError", "current", "GLUquadric", *_NAMES, *_FUNCTIONS]
+__all__ = ["Context", "GLError", "GLArgumentError", "current", "GLUquadric", *_NAMES, *_FUNCTIONS]
 
 
 def _stub() -> str:
@@ -48,6 +49,7 @@ def _stub() -> str:
              "", "from typing import Any", "",
              "from phong.gl.constants import *  # noqa: F403",
              "from phong.gl.context import Context as Context",
+             "from phong.gl.context import GLArgumentError as GLArgumentError",
              "from phong.gl.context import GLError as GLError",
              "from phong.gl.context import current as current",
              "from phong.gl.glu.quadrics import GLUquadric as GLUquadric", "",

@@ -12,7 +12,7 @@ import numbers
 
 import numpy as np
 
-from phong.errors import PhongError
+from phong.errors import InputError, PhongError, ResourceError
 from phong.gl import constants as C
 from phong.gl import draw
 from phong.gl.assembly import triangulate
@@ -21,6 +21,7 @@ from phong.gl.state import (
     MAX_MODELVIEW_STACK_DEPTH,
     MAX_PROJECTION_STACK_DEPTH,
     MAX_TEXTURE_STACK_DEPTH,
+    MAX_VIEWPORT_DIMS,
     ClientArray,
     LightModelState,
     LightState,
@@ -28,8 +29,14 @@ from phong.gl.state import (
 )
 from phong.image import Image
 from phong.lighting.layout import model_row, stack_lights
+from phong.raster.request import available_bytes
 
 _current: Context | None = None
+# colour and depth (4 + 4), the image read back (12) and a frame's working buffers (8)
+CONTEXT_BYTES_PER_PIXEL = 28
+# queued vertices that make a batch draw before the next glFlush: big enough that classic
+# programs draw in a few batches, small enough that queueing is not what runs out of memory
+BATCH_VERTICES = 1 << 20
 
 
 class GLError(PhongError):
@@ -38,6 +45,11 @@ class GLError(PhongError):
     def __init__(self, code: int, call: str, why: str):
         self.code, self.call = code, call
         super().__init__(f"{call}: {C.name_of(code)}: {why}")
+
+
+class GLArgumentError(PhongError, TypeError):
+    """A GL command called with the wrong number or kind of arguments (where PyOpenGL's
+    ctypes layer raises ArgumentError): raised at the call, strict or not."""
 
 
 def current() -> Context:
@@ -59,8 +71,18 @@ class Context:
     def __init__(self, width: int, height: int, strict: bool = False):
         if not all(isinstance(v, numbers.Integral) and not isinstance(v, bool) and v > 0
                    for v in (width, height)):
-            raise PhongError(f"context size {width}x{height}; expected whole numbers >= 1")
+            raise InputError(f"context size {width!r}x{height!r}; expected whole numbers >= 1",
+                             where="gl.Context")
         width, height = int(width), int(height)
+        if max(width, height) > MAX_VIEWPORT_DIMS:
+            raise InputError(f"context size {width}x{height}; at most {MAX_VIEWPORT_DIMS} "
+                             "pixels along an axis (GL_MAX_VIEWPORT_DIMS, as Mesa)",
+                             where="gl.Context")
+        need = width * height * CONTEXT_BYTES_PER_PIXEL
+        if need > available_bytes():
+            raise ResourceError(f"gl.Context({width}, {height}) needs about "
+                                f"{need / 2**30:.1f} GiB; {available_bytes() / 2**30:.1f} GiB "
+                                "free")
         self.width, self.height, self.strict = width, height, strict
         self.color = np.zeros((height, width, 4), dtype=np.uint8)  # bottom row first
         self.depth = np.ones((height, width), dtype=np.float32)
@@ -94,11 +116,15 @@ class Context:
         self.arrays = {int(C.GL_VERTEX_ARRAY): ClientArray(size=4),
                        int(C.GL_NORMAL_ARRAY): ClientArray(size=3),
                        int(C.GL_COLOR_ARRAY): ClientArray(size=4)}
-        self.lists: dict[int, list] = {}
+        self.lists: dict[int, list] = {}  # compiled display lists, by name
+        self.reserved_lists: list[tuple[int, int]] = []  # glGenLists' [first, end) blocks
+        self.list_base = 0
+        self.max_list_name = 0  # the largest name ever used (glGenLists looks past it)
         self.compiling: tuple[int, int] | None = None  # (list, mode)
         self.list_depth = 0
         self._batch: list = []
         self._batch_key: tuple | None = None
+        self._batch_vertices = 0
         self.make_current()
 
     # ------------------------------------------------------------------ basics
@@ -176,6 +202,9 @@ class Context:
             self.flush()
             self._batch_key = key
         self._batch.append((clip, lit, faces, provoking))
+        self._batch_vertices += clip.shape[0]
+        if self._batch_vertices > BATCH_VERTICES:  # bounded memory; drawing order is kept
+            self.flush()
 
     def track_color(self, color: np.ndarray) -> None:
         """glColor under GL_COLOR_MATERIAL also sets the tracked material (GL 2.1 §2.14.3)."""
@@ -198,6 +227,7 @@ class Context:
         """Rasterize the queued triangles into the framebuffer (GL's glFlush/glFinish)."""
         if self._batch and self._batch_key is not None:
             parts, self._batch = self._batch, []
+            self._batch_vertices = 0
             draw.draw_batch(self, parts, self._batch_key)
 
     def clear(self, mask: int) -> None:

@@ -21,6 +21,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from phong.errors import ResourceError
+from phong.raster.request import available_bytes
+
 __all__ = [
     "GL_TRIANGLES", "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS", "GL_QUAD_STRIP",
     "GL_POLYGON", "DrawCall", "draw", "triangulate",
@@ -85,6 +88,24 @@ def _xyz(x, y, z) -> np.ndarray:
     x, y, z = np.broadcast_arrays(np.asarray(x, _F), np.asarray(y, _F), np.asarray(z, _F))
     out = np.stack([x, y, z], axis=-1).astype(_F)
     return out.reshape(1, 3) if out.ndim == 1 else out
+
+
+# a shape's peak memory per (slices + 1)(stacks + 1) through the pipeline (measured: 750 B
+# for glutSolidSphere and glutSolidTorus, whose strips repeat each ring vertex): positions,
+# normals, lit colours, clip coordinates and their share of the triangles
+SHAPE_BYTES_PER_VERTEX = 1024
+
+
+def check_size(call: str, *counts: int) -> None:
+    """Refuse a tessellation (slices, stacks, ...) whose vertices, about the product of
+    (count + 1), would not fit in the memory available: ResourceError, not MemoryError."""
+    n = 1
+    for c in counts:
+        n *= abs(int(c)) + 1
+    need = n * SHAPE_BYTES_PER_VERTEX
+    if need > available_bytes():
+        raise ResourceError(f"{call}{tuple(int(c) for c in counts)}: about {n} vertices, "
+                            f"{need / 2**30:.1f} GiB; {available_bytes() / 2**30:.1f} GiB free")
 
 
 def draw(ctx, calls: list[DrawCall]) -> None:

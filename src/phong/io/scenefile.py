@@ -8,7 +8,6 @@ Paths are relative to the scene file.
 from __future__ import annotations
 
 import json
-import math
 import os
 import re
 import tomllib
@@ -16,6 +15,7 @@ from pathlib import Path
 from typing import Any, NoReturn
 
 from phong.errors import InputError, ResourceError
+from phong.scene import _checks as checks
 from phong.scene.camera import Camera
 from phong.scene.lights import LIGHT_TYPES, Light, LightModel
 from phong.scene.materials import Material
@@ -56,15 +56,6 @@ def _json_object(pairs: list[tuple[str, Any]]) -> _Table:
         table[key] = value
     table.duplicates = tuple(dups)
     return table
-
-
-def _finite(x) -> float | None:
-    """float(x) if finite (integers beyond float range included), else None."""
-    try:
-        v = float(x)
-    except OverflowError:
-        return None
-    return v if math.isfinite(v) else None
 
 
 def _show(value, limit: int = 60) -> str:
@@ -111,20 +102,13 @@ class _Reader:
         return key in self.table
 
     def number(self, key: str, default=None, lo=None, hi=None, lo_open=False) -> float:
+        """The types' rule (`phong.scene._checks.number`), with this file's key path."""
         if key not in self.table:
             return default
-        v = self.table[key]
-        if not _is_number(v):
-            self.fail(f"expected a number, got {_show(v)}", key)
-        f = _finite(v)
-        if f is None:
-            self.fail(f"{_show(v)} is not a finite number; expected a finite number", key)
-        v = f
-        if lo is not None and (v < lo or (lo_open and v == lo)):
-            self.fail(f"{v} is out of range; expected {'>' if lo_open else '>='} {lo}", key)
-        if hi is not None and v > hi:
-            self.fail(f"{v} is out of range; expected <= {hi}", key)
-        return v
+        try:
+            return checks.number(key, self.table[key], lo=lo, hi=hi, lo_open=lo_open)
+        except InputError as e:
+            self.fail(e.message, key)
 
     def integer(self, key: str, default=None, lo=None) -> int:
         if key not in self.table:
@@ -155,18 +139,16 @@ class _Reader:
         return v
 
     def vector(self, key: str, default=None, lo=None) -> tuple[float, float, float]:
+        """A list of 3 numbers, then the types' rule (`phong.scene._checks.vector3`)."""
         if key not in self.table:
             return default
         v = self.table[key]
         if not (isinstance(v, list) and len(v) == 3 and all(_is_number(x) for x in v)):
             self.fail(f"expected a list of 3 numbers, got {_show(v)}", key)
-        f = [_finite(x) for x in v]
-        if None in f:
-            self.fail(f"{_show(v)} has a value that is not finite; expected finite numbers", key)
-        x, y, z = (float(c) for c in f if c is not None)
-        if lo is not None and min(x, y, z) < lo:
-            self.fail(f"{_show(v)} has a value below {lo}; expected values >= {lo}", key)
-        return x, y, z
+        try:
+            return checks.vector3(key, v, lo=lo)
+        except InputError as e:
+            self.fail(e.message, key)
 
     def image(self, key: str, base: Path) -> str | None:
         """An image file's resolved path; it must exist and be readable as an image."""

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import warnings
 
+import numpy as np
+
 from phong.errors import InputError, PhongWarning
 from phong.image import Image
 from phong.lighting.layout import pack_lights, pack_materials, pack_model
@@ -37,6 +39,39 @@ def _warn_unsupported(scene: Scene) -> None:
     if unused:
         warnings.warn(f"{', '.join(unused)} are not drawn by this version's rasterizer; "
                       "the image shows local illumination only", PhongWarning, stacklevel=3)
+
+
+# beyond this far/near ratio, float32 depth may round geometry in front of the far plane to
+# it (1 - depth ~ near/z for z << far): `_warn_depth_precision` then looks at the vertices
+DEPTH_RATIO_CHECKED = 4e6
+
+
+def _warn_empty(scene: Scene) -> None:
+    if scene.triangle_count() == 0:
+        what = "no objects" if not scene.objects else "no triangles (its meshes have no faces)"
+        warnings.warn(f"the scene has {what}: the image is the background only", PhongWarning,
+                      stacklevel=3)
+
+
+def _warn_depth_precision(scene: Scene, clip: np.ndarray) -> None:
+    """Say so when float32 window depth rounds vertices inside the view volume to the far
+    plane, where the depth test (less than the cleared 1.0) drops them: a near plane too
+    small for the distance of the geometry (near = 1e-8 with a sphere 5 away draws nothing)."""
+    cam = scene.camera
+    if cam.projection != "perspective" or cam.far / cam.near <= DEPTH_RATIO_CHECKED:
+        return
+    w = clip[:, 3]
+    inside = (w > 0) & (np.abs(clip[:, :3]) <= w[:, None]).all(axis=1)
+    if not inside.any():
+        return
+    z = (clip[inside, 2] / w[inside] + 1.0) * 0.5
+    lost = (z.astype(np.float32) >= np.float32(1.0)) & (w[inside] < cam.far * 0.5)
+    if lost.any():
+        dist = float(w[inside][lost].max())
+        warnings.warn(f"near = {cam.near:g} is too small for geometry {dist:.3g} away: float32 "
+                      f"depth puts {int(lost.sum())} of the {int(inside.sum())} vertices in view "
+                      f"on the far plane, where they are not drawn; set near >= "
+                      f"{dist * 1e-6:.3g}", PhongWarning, stacklevel=3)
 
 
 def render(scene: Scene, width: int | None = None, height: int | None = None,
@@ -73,6 +108,7 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     check_memory(scene.triangle_count(), sum(o.mesh.positions.shape[0] for o in scene.objects),
                  width, height)
     _warn_unsupported(scene)
+    _warn_empty(scene)
     view_from_world = scene.camera.view_from_world()
     clip_from_view = scene.camera.clip_from_view(width / height)
     two_side = scene.light_model.two_side
@@ -80,6 +116,7 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
                          two_side=two_side, clamp=clamp)
 
     geo = vertex_stage(scene, view_from_world, clip_from_view)
+    _warn_depth_precision(scene, geo.vertices.clip)
     lighting = FrameLighting(lights=pack_lights(scene.lights, view_from_world),
                              model=pack_model(scene.light_model, specular),
                              mats=pack_materials(geo.materials), two_sided=two_side, clamp=clamp)

@@ -8,6 +8,7 @@ import numpy as np
 
 from phong._arena import scratch
 from phong._kernels.vertex import VertexOutput, VertexTransform, transform_vertices
+from phong.errors import InputError
 from phong.scene.mesh import mesh_with_normals
 from phong.scene.scene import Scene
 
@@ -72,6 +73,16 @@ def transform(positions: np.ndarray, normals: np.ndarray, xf: VertexTransform) -
     return out
 
 
+def _check_finite(obj, out: VertexOutput, base: int, n: int) -> None:
+    """Refuse an object whose transformed positions overflow float32 (|x| > 3.4e38 in view
+    space: a huge mesh, transform or camera distance): it would draw as nothing, silently."""
+    if n and not (np.isfinite(out.view_pos[base:base + n]).all()
+                  and np.isfinite(out.clip[base:base + n]).all()):
+        raise InputError(f"object {obj.name!r}: its positions in view space overflow float32 "
+                         "(beyond 3.4e38): scale the mesh, its transform or the scene down",
+                         where=f"object {obj.name}")
+
+
 def vertex_stage(scene: Scene, view_from_world: np.ndarray,
                  clip_from_view: np.ndarray) -> FrameGeometry:
     """Object -> view -> clip space for every object; normals by the inverse transpose.
@@ -104,6 +115,7 @@ def vertex_stage(scene: Scene, view_from_world: np.ndarray,
         xf = VertexTransform(view_from_object=m, normal_matrix=inverse_upper3(m).T,
                              clip_from_view=clip_from_view, normal_scale=1.0, normalize=False)
         transform_vertices(mesh.positions, mesh.normals, xf, out, base)
+        _check_finite(obj, out, base, n)
         np.add(mesh.faces, base, out=faces[fbase:fbase + nf])
         face_obj[fbase:fbase + nf] = i
         vert_obj[base:base + n] = i

@@ -15,6 +15,8 @@ import numpy as np
 from phong.errors import InputError
 
 RGB = tuple[float, float, float]
+# the kernels compute in float32: a number beyond its range would be inf there
+FLOAT32_MAX = float(np.finfo(np.float32).max)
 
 
 def _show(value: Any, limit: int = 60) -> str:
@@ -24,11 +26,18 @@ def _show(value: Any, limit: int = 60) -> str:
 
 def number(key: str, value: Any, lo: float | None = None, hi: float | None = None,
            lo_open: bool = False) -> float:
-    """A finite real number within [lo, hi] (lo excluded when lo_open)."""
-    if isinstance(value, bool) or not isinstance(value, numbers.Real) or \
-            not math.isfinite(float(value)):
-        raise InputError(f"{key} = {_show(value)}; expected a finite number", where=f"key {key}")
-    v = float(value)
+    """A finite real number within [lo, hi] (lo excluded when lo_open) and within float32's
+    range (|v| <= 3.4e38), where the kernels compute."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise InputError(f"{key} = {_show(value)} is {type(value).__name__}; expected a number",
+                         where=f"key {key}")
+    try:
+        v = float(value)
+    except OverflowError:  # an int of hundreds of digits
+        v = math.inf
+    if not (math.isfinite(v) and abs(v) <= FLOAT32_MAX):
+        raise InputError(f"{key} = {_show(value)}; expected a finite number (|x| <= 3.4e38)",
+                         where=f"key {key}")
     if lo is not None and (v < lo or (lo_open and v == lo)):
         raise InputError(f"{key} = {v} is out of range; expected {'>' if lo_open else '>='} {lo}",
                          where=f"key {key}")
@@ -38,15 +47,19 @@ def number(key: str, value: Any, lo: float | None = None, hi: float | None = Non
 
 
 def vector3(key: str, value: Any, lo: float | None = None) -> RGB:
-    """Three finite numbers (a colour given as one number is grey: r = g = b)."""
+    """Three finite numbers within float32's range (a colour given as one number is grey:
+    r = g = b). Strings, booleans and complex numbers are refused, not converted."""
     try:
-        a = np.asarray(value, dtype=np.float64).reshape(-1)
-    except (TypeError, ValueError):
+        a = np.asarray(value).reshape(-1)
+    except (TypeError, ValueError, OverflowError):
         a = np.zeros(0)
+    if a.dtype.kind not in "iuf":  # str, bytes, bool, complex, object (huge ints, None)
+        a = np.zeros(0)
+    a = a.astype(np.float64)
     if a.size == 1:
         a = np.repeat(a, 3)
-    if a.size != 3 or not np.isfinite(a).all():
-        raise InputError(f"{key} = {_show(value)}; expected 3 finite numbers",
+    if a.size != 3 or not (np.isfinite(a).all() and np.abs(a).max() <= FLOAT32_MAX):
+        raise InputError(f"{key} = {_show(value)}; expected 3 finite numbers (|x| <= 3.4e38)",
                          where=f"key {key}")
     if lo is not None and a.min() < lo:
         raise InputError(f"{key} = {a.tolist()} has a value below {lo}; expected values >= {lo}",

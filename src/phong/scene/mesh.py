@@ -41,8 +41,8 @@ class Mesh:
         positions = _numbers("positions", self.positions, 3, np.float32)
         n = positions.shape[0]
         faces = np.asarray(self.faces)
-        if faces.size == 0 and faces.dtype.kind not in "biu":
-            faces = faces.astype(np.int32)  # an empty list is a mesh without faces
+        if faces.size == 0 and faces.dtype.kind == "f":
+            faces = np.zeros((0, 3), np.int32)  # an empty list is a mesh without faces
         if faces.dtype.kind not in "iu" or faces.ndim != 2 or faces.shape[1] != 3:
             raise InputError(f"faces has shape {faces.shape} and dtype {faces.dtype}; expected "
                              "(F, 3) integers", where="argument Mesh.faces")
@@ -66,7 +66,7 @@ def _numbers(key: str, value, width: int, dtype) -> np.ndarray:
     """`value` as a C-contiguous (N, width) array of `dtype`, finite, or InputError."""
     a = np.asarray(value)
     if a.dtype.kind not in "iuf" or a.ndim != 2 or a.shape[1] != width:
-        if a.size == 0 and a.dtype.kind not in "biuf":
+        if a.size == 0 and a.dtype.kind in "iuf":  # an empty list: no vertices
             return np.zeros((0, width), dtype=dtype)
         raise InputError(f"{key} has shape {a.shape} and dtype {a.dtype}; expected (N, {width}) "
                          "numbers", where=f"argument Mesh.{key}")

@@ -9,6 +9,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from phong.errors import InputError
+from phong.scene._checks import FLOAT32_MAX, vector3
 from phong.scene.camera import Camera
 from phong.scene.lights import Light, LightModel
 from phong.scene.materials import DEFAULT_MATERIAL, Material
@@ -27,8 +28,13 @@ def _check_type(key: str, value, kind: type, expected: str) -> None:
 
 
 def transform_matrix(translate=(0.0, 0.0, 0.0), rotate=(0.0, 0.0, 0.0), scale=1.0) -> np.ndarray:
-    """world_from_object = T · Rz · Ry · Rx · S (rotations in degrees about x, then y, then z)."""
-    s = np.broadcast_to(np.asarray(scale, dtype=np.float64), (3,))
+    """world_from_object = T · Rz · Ry · Rx · S (rotations in degrees about x, then y, then z).
+
+    Each argument is checked as the scene files' keys are: 3 finite numbers (scale: one, or
+    3), else InputError."""
+    translate = vector3("translate", translate)
+    rotate = vector3("rotate", rotate)
+    s = np.asarray(vector3("scale", scale), dtype=np.float64)
     ax, ay, az = (math.radians(a) for a in rotate)
     cx, sx, cy, sy, cz, sz = (math.cos(ax), math.sin(ax), math.cos(ay), math.sin(ay),
                               math.cos(az), math.sin(az))
@@ -63,9 +69,10 @@ class Object:
             _check_type("Object.back_material", self.back_material, Material,
                         "a phong.Material or None")
         m = np.asarray(self.transform)
-        if m.shape != (4, 4) or m.dtype.kind not in "iuf" or not np.isfinite(m).all():
+        if m.shape != (4, 4) or m.dtype.kind not in "iuf" or not np.isfinite(m).all() or \
+                np.abs(m).max() > FLOAT32_MAX:
             raise InputError(f"transform {_show(self.transform)}; expected a (4, 4) matrix of "
-                             "finite numbers (world_from_object)",
+                             "finite numbers, |x| <= 3.4e38 (world_from_object)",
                              where="argument Object.transform")
         object.__setattr__(self, "transform", m.astype(np.float64))
         c = self.crease_angle

@@ -13,6 +13,7 @@ import functools
 import numpy as np
 
 from phong.gl import constants as C
+from phong.gl.api.signatures import checker, positional
 from phong.gl.context import Context, current
 
 MAX_LIST_NESTING = 64
@@ -29,9 +30,13 @@ def command(fn=None, *, listable: bool = True, in_begin: bool = False):
 
     def wrap(f):
         name = f.__name__
+        check = checker(name, positional(f, skip=1))
+        if check is None:
+            raise TypeError(f"{name} has no signature in phong.gl.api.signatures")
 
         @functools.wraps(f)
         def call(*args):
+            check(args)
             ctx = current()
             if listable and ctx.compiling is not None:
                 ctx.lists[ctx.compiling[0]].append((f, args))
@@ -48,6 +53,16 @@ def command(fn=None, *, listable: bool = True, in_begin: bool = False):
     return wrap(fn) if fn is not None else wrap
 
 
+def uint32(v) -> int:
+    """A GLuint/GLenum as the C side receives it from ctypes (which wraps, modulo 2^32)."""
+    return int(v) & 0xFFFFFFFF
+
+
+def int32(v) -> int:
+    """A GLint/GLsizei as the C side receives it from ctypes (wrapped to [-2^31, 2^31))."""
+    return (int(v) + 2**31) % 2**32 - 2**31
+
+
 def _floats(values, n: int | None = None) -> np.ndarray:
     a = np.asarray(values, dtype=np.float64).reshape(-1)
     return a if n is None else a[:n]
@@ -55,7 +70,7 @@ def _floats(values, n: int | None = None) -> np.ndarray:
 
 def _matrix(m) -> np.ndarray:
     """A GL matrix argument (16 values, column-major) as a 4x4 math matrix."""
-    return np.asarray(m, dtype=np.float64).reshape(4, 4).T.copy()
+    return np.asarray(m, dtype=np.float64).reshape(-1)[:16].reshape(4, 4).T.copy()
 
 
 def _bad_enum(ctx: Context, call: str, what: str, value) -> None:

@@ -4,18 +4,26 @@ from __future__ import annotations
 
 import numpy as np
 
+from phong.errors import ResourceError
 from phong.gl import constants as C
-from phong.gl.api.command import _bad_enum, command
+from phong.gl.api.command import _bad_enum, command, int32
+from phong.raster.request import available_bytes
+
+
+def clamp01(values) -> np.ndarray:
+    """Mesa's CLAMP(x, 0, 1), x > 0 ? (x > 1 ? 1 : x) : 0: NaN clamps to 0."""
+    a = np.asarray(values, dtype=np.float64)
+    return np.where(a > 0.0, np.where(a > 1.0, 1.0, a), 0.0)
 
 
 @command
 def glClearColor(ctx, red, green, blue, alpha):
-    ctx.clear_color = np.clip(np.array([red, green, blue, alpha], dtype=np.float64), 0.0, 1.0)
+    ctx.clear_color = clamp01([red, green, blue, alpha])
 
 
 @command
 def glClearDepth(ctx, depth):
-    ctx.clear_depth = min(max(float(depth), 0.0), 1.0)
+    ctx.clear_depth = float(clamp01(depth))
 
 
 glClearDepthf = glClearDepth
@@ -50,6 +58,7 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
     rows in GL's order (reshape to (h, w) to index [y, x]).
     """
     format, type = int(format), int(type)
+    x, y, width, height = int32(x), int32(y), int32(width), int32(height)
     if width < 0 or height < 0:
         return ctx.error(C.GL_INVALID_VALUE, "glReadPixels", f"negative size {width}x{height}")
     channels = {int(C.GL_RGB): [0, 1, 2], int(C.GL_RGBA): [0, 1, 2, 3], int(C.GL_RED): [0],
@@ -59,9 +68,14 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
         return _bad_enum(ctx, "glReadPixels", "format", format)
     if type not in (int(C.GL_UNSIGNED_BYTE), int(C.GL_FLOAT)):
         return _bad_enum(ctx, "glReadPixels", "type", type)
+    need = width * height * (4 if type == int(C.GL_FLOAT) else 1) * (
+        1 if format == int(C.GL_DEPTH_COMPONENT) else len(channels[format]))
+    if need > available_bytes():
+        raise ResourceError(f"glReadPixels: {width}x{height} pixels need {need / 2**30:.1f} "
+                            f"GiB; {available_bytes() / 2**30:.1f} GiB free")
     ctx.flush()
-    x0, y0 = max(int(x), 0), max(int(y), 0)
-    x1, y1 = min(int(x) + int(width), ctx.width), min(int(y) + int(height), ctx.height)
+    x0, y0 = min(max(x, 0), ctx.width), min(max(y, 0), ctx.height)  # the part inside
+    x1, y1 = max(min(x + width, ctx.width), x0), max(min(y + height, ctx.height), y0)
     if format == int(C.GL_DEPTH_COMPONENT):
         out = np.zeros((height, width), dtype=np.float32)
         out[y0 - y:y1 - y, x0 - x:x1 - x] = ctx.depth[y0:y1, x0:x1]

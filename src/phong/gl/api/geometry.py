@@ -8,13 +8,16 @@ glBegin/glEnd block as arrays, so replaying it costs one submission per block.
 from __future__ import annotations
 
 import warnings
+from typing import Any
 
 import numpy as np
 
 from phong.errors import PhongWarning
 from phong.gl import constants as C
 from phong.gl.api.command import _bad_enum, command
+from phong.gl.api.signatures import checker
 from phong.gl.assembly import OTHER_MODES, TRIANGLE_MODES
+from phong.gl.context import GLArgumentError
 from phong.lighting.layout import MAT_SIZE
 
 ALL_MODES = {int(m) for m in TRIANGLE_MODES + OTHER_MODES}
@@ -22,6 +25,8 @@ TYPES = {int(C.GL_BYTE): np.int8, int(C.GL_UNSIGNED_BYTE): np.uint8, int(C.GL_SH
          int(C.GL_UNSIGNED_SHORT): np.uint16, int(C.GL_INT): np.int32,
          int(C.GL_UNSIGNED_INT): np.uint32, int(C.GL_FLOAT): np.float32,
          int(C.GL_DOUBLE): np.float64}
+_REAL = (float,)  # stored as given; anything else is checked and converted first
+_COLOR_MATERIAL = int(C.GL_COLOR_MATERIAL)
 INDEX_TYPES = (int(C.GL_UNSIGNED_BYTE), int(C.GL_UNSIGNED_SHORT), int(C.GL_UNSIGNED_INT))
 
 
@@ -95,25 +100,56 @@ def _vertex(ctx, x, y, z=0.0, w=1.0) -> None:
     data.append((x, y, z, w, *ctx.current_normal, *ctx.current_color))
 
 
+def _plain(values) -> tuple:
+    """Checked scalar arguments as Python floats (a one-element array, a NumPy scalar or a
+    Decimal is accepted as ctypes accepts it, and stored as a float)."""
+    return tuple(float(np.asarray(v).reshape(-1)[0]) if isinstance(v, np.ndarray) else float(v)
+                 for v in values)
+
+
 def _fast_vertex(name: str, size: int):
-    """glVertex{2,3,4}{f,d,i,s}: the hottest call of immediate mode, kept to one append.
+    """glVertex{2,3,4}{f,d,i,s}: the hottest call of immediate mode, one append when its
+    arguments are plain numbers (else checked, as PyOpenGL checks them, then converted).
     Allowed anywhere (outside glBegin/glEnd it draws nothing, as GL leaves undefined)."""
     from phong.gl import context
 
-    def call(*v):
-        ctx = context._current
-        if ctx is None:
-            context.current()  # raises the clear error
-        data = ctx.begin_data
-        if data is None:
-            return
-        if size == 3:
-            x, y, z = v
-            data.append((x, y, z, 1.0, *ctx.current_normal, *ctx.current_color))
-        else:
-            _vertex(ctx, *v[:size])
+    check = checker(name, ["x", "y", "z", "w"][:size])
+    ok = (float,) if name[-1] in "fd" else ()
 
-    call.__name__ = name
+    def slow(args: tuple) -> tuple:
+        check(args)
+        return _plain(args)
+
+    call: Any
+    if size == 3:
+        def call(x, y, z):
+            ctx = context._current
+            if ctx is None:
+                context.current()  # raises the clear error
+            if type(x) not in ok or type(y) not in ok or type(z) not in ok:
+                x, y, z = slow((x, y, z))
+            data = ctx.begin_data
+            if data is not None:
+                data.append((x, y, z, 1.0, *ctx.current_normal, *ctx.current_color))
+    elif size == 2:
+        def call(x, y):
+            ctx = context._current
+            if ctx is None:
+                context.current()
+            if type(x) not in ok or type(y) not in ok:
+                x, y = slow((x, y))
+            _vertex(ctx, x, y)
+    else:
+        def call(x, y, z, w):
+            ctx = context._current
+            if ctx is None:
+                context.current()
+            if type(x) not in ok or type(y) not in ok or type(z) not in ok or \
+                    type(w) not in ok:
+                x, y, z, w = slow((x, y, z, w))
+            _vertex(ctx, x, y, z, w)
+
+    call.__name__ = call.__qualname__ = name
     return call
 
 
@@ -133,11 +169,26 @@ for _size in (2, 3, 4):
         globals()[f"glVertex{_size}{_t}v"] = _vertex_command(f"glVertex{_size}{_t}v", _size, True)
 
 
-@command(in_begin=True)
-def glNormal3f(ctx, nx, ny, nz):
-    ctx.current_normal = (float(nx), float(ny), float(nz))
+def _normal(ctx, nx, ny, nz):
+    ctx.current_normal = _plain((nx, ny, nz))
 
 
+_normal.__name__ = "glNormal3f"
+_normal_command = command(_normal, in_begin=True)
+
+
+def glNormal3f(nx, ny, nz):
+    """The current normal; plain floats outside a display list take the short way."""
+    from phong.gl import context
+
+    ctx = context._current
+    if ctx is None or ctx.compiling is not None or type(nx) not in _REAL or \
+            type(ny) not in _REAL or type(nz) not in _REAL:
+        return _normal_command(nx, ny, nz)
+    ctx.current_normal = (nx, ny, nz)
+
+
+glNormal3f.gl_impl = _normal  # type: ignore[attr-defined]
 glNormal3d = glNormal3f
 
 
@@ -160,12 +211,41 @@ def _color_command(name: str, size: int, scale: float, vector: bool):
         _set_color(ctx, (*c, 1.0) if size == 3 else c)
 
     def from_values(ctx, *v):
-        c = [float(x) * scale for x in v[:size]]
+        c = [x * scale for x in _plain(v[:size])]
         _set_color(ctx, (*c, 1.0) if size == 3 else c)
 
     f = from_array if vector else from_values
     f.__name__ = name
-    return command(f, in_begin=True)
+    general = command(f, in_begin=True)
+    if vector or scale != 1.0:
+        return general
+    from phong.gl import context
+
+    if size == 3:
+        def call(*v):
+            """The current colour; plain floats outside a display list take the short way."""
+            ctx = context._current
+            if ctx is None or ctx.compiling is not None or len(v) != 3 or \
+                    type(v[0]) not in _REAL or type(v[1]) not in _REAL or \
+                    type(v[2]) not in _REAL:
+                return general(*v)
+            ctx.current_color = (v[0], v[1], v[2], 1.0)
+            if _COLOR_MATERIAL in ctx.enabled:
+                ctx.track_color(ctx.current_color)
+    else:
+        def call(*v):
+            """The current colour; plain floats outside a display list take the short way."""
+            ctx = context._current
+            if ctx is None or ctx.compiling is not None or len(v) != 4 or \
+                    type(v[0]) not in _REAL or type(v[1]) not in _REAL or \
+                    type(v[2]) not in _REAL or type(v[3]) not in _REAL:
+                return general(*v)
+            ctx.current_color = v
+            if _COLOR_MATERIAL in ctx.enabled:
+                ctx.track_color(v)
+    call.__name__ = call.__qualname__ = name
+    call.gl_impl = f  # type: ignore[attr-defined]
+    return call
 
 
 for _size in (3, 4):
@@ -199,6 +279,7 @@ def _pointer(ctx, which, size, type_, stride, pointer, call, sizes) -> None:
         return _bad_enum(ctx, call, "type", type_)
     if size not in sizes or stride < 0:
         return ctx.error(C.GL_INVALID_VALUE, call, f"size {size} or stride {stride}")
+    client_memory(pointer, TYPES[int(type_)], call, "pointer")  # numbers, or GLArgumentError
     a = ctx.arrays[int(which)]
     a.size, a.type, a.stride, a.data = int(size), int(type_), int(stride), pointer
 
@@ -218,14 +299,32 @@ def glColorPointer(ctx, size, type, stride, pointer):
     _pointer(ctx, C.GL_COLOR_ARRAY, size, type, stride, pointer, "glColorPointer", (3, 4))
 
 
-def _resolve(a, count: int) -> np.ndarray:
+def client_memory(data, dtype, call: str, what: str) -> np.ndarray:
+    """Client memory as a flat array, as the C side reads it: a bytes-like object is
+    reinterpreted as `dtype`; an array, a typed buffer (array.array, ctypes) or a sequence
+    keeps its numbers (PyOpenGL converts them to the declared type at the call)."""
+    if isinstance(data, (bytes, bytearray)):
+        size = np.dtype(dtype).itemsize
+        return np.frombuffer(data, dtype=dtype, count=len(data) // size)
+    try:
+        a = np.asarray(data)
+    except (TypeError, ValueError):
+        a = np.asarray([], dtype=object)
+    if a.dtype.kind not in "biuf":
+        raise GLArgumentError(f"{call}: {what} is {type(data).__name__} data of "
+                              f"{a.dtype}; expected numbers")
+    return a.reshape(-1)
+
+
+def _resolve(a, count: int, call: str = "draw") -> np.ndarray:
     """The bound array as (count, size), read through its type and stride now (GL reads
     client memory at draw time, so later edits to the array are seen). Float arrays come
     back without a copy where their layout allows."""
     dtype = np.dtype(TYPES[a.type])
-    raw = np.asarray(a.data)
+    raw = client_memory(a.data, dtype, call, "a bound array")
     if raw.dtype != dtype:
-        raw = raw.astype(dtype)
+        with np.errstate(all="ignore"):  # as C converts: out of range gives inf or wraps
+            raw = raw.astype(dtype)
     raw = np.ascontiguousarray(raw)
     if a.stride in (0, a.size * dtype.itemsize):
         out = raw.reshape(-1)[:count * a.size].reshape(-1, a.size)
@@ -301,9 +400,20 @@ def glDrawArrays(ctx, mode, first, count):
 
 @command(listable=False)
 def glDrawElements(ctx, mode, count, type, indices):
+    """Draw `count` vertices in the order of `indices`, read as the C side reads them: as
+    `type` (an int32 array passed as GL_UNSIGNED_INT holds 4294967295 where it holds -1). An
+    index past the enabled arrays draws nothing and sets GL_INVALID_OPERATION (GL leaves it
+    undefined; C would read past the array)."""
     if int(type) not in INDEX_TYPES:
         return _bad_enum(ctx, "glDrawElements", "type", type)
-    idx = np.asarray(indices).reshape(-1)[:int(count)].astype(np.int64)
+    if count < 0:
+        return ctx.error(C.GL_INVALID_VALUE, "glDrawElements", f"count {count} < 0")
+    raw = client_memory(indices, TYPES[int(type)], "glDrawElements", "indices")
+    if raw.dtype.kind not in "iub":
+        raise GLArgumentError(f"glDrawElements: indices are {raw.dtype} numbers; expected "
+                              "integers")
+    with np.errstate(all="ignore"):
+        idx = raw[:int(count)].astype(TYPES[int(type)]).astype(np.int64)
     if idx.size < count:
         return ctx.error(C.GL_INVALID_OPERATION, "glDrawElements",
                          f"{idx.size} indices given, count is {count}")

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from phong.gl import constants as C
@@ -29,9 +31,11 @@ def _light(ctx, light, pname, values: np.ndarray, call: str, vector: bool) -> No
         setattr(li, {int(C.GL_AMBIENT): "ambient", int(C.GL_DIFFUSE): "diffuse",
                      int(C.GL_SPECULAR): "specular"}[pname], _vec4(values))
     elif pname == int(C.GL_POSITION):
-        li.position = ctx.modelview @ _vec4(values)  # eye coordinates, at the call
+        with np.errstate(all="ignore"):  # IEEE arithmetic: inf or nan lights nothing
+            li.position = ctx.modelview @ _vec4(values)  # eye coordinates, at the call
     elif pname == int(C.GL_SPOT_DIRECTION):
-        li.spot_direction = ctx.modelview[:3, :3] @ _vec4(values, 0.0)[:3]
+        with np.errstate(all="ignore"):
+            li.spot_direction = ctx.modelview[:3, :3] @ _vec4(values, 0.0)[:3]
     else:
         v = float(values[0])
         if pname == int(C.GL_SPOT_EXPONENT):
@@ -57,6 +61,13 @@ def _vec4(values, fill: float = 1.0) -> np.ndarray:
     if v.size < 4:
         v = np.concatenate([v, np.zeros(3 - min(v.size, 3)), [fill]])[:4]
     return v.copy()
+
+
+def _enum_value(x) -> int:
+    """An enum passed as a float, (GLenum)(GLint) x as C converts it; NaN, inf and values out
+    of GLint's range become -1, which names no enum."""
+    x = float(x)
+    return int(x) if math.isfinite(x) and abs(x) < 2.0**31 else -1
 
 
 def _ints(params, pname) -> np.ndarray:
@@ -191,7 +202,7 @@ def _light_model(ctx, pname, values: np.ndarray, call: str, vector: bool) -> Non
     elif pname == int(C.GL_LIGHT_MODEL_TWO_SIDE):
         lm.two_side = bool(values[0])
     elif pname == int(C.GL_LIGHT_MODEL_COLOR_CONTROL):
-        v = int(values[0])
+        v = _enum_value(values[0])
         if v not in (int(C.GL_SINGLE_COLOR), int(C.GL_SEPARATE_SPECULAR_COLOR)):
             return _bad_enum(ctx, call, "colour control", v)
         lm.separate_specular = v == int(C.GL_SEPARATE_SPECULAR_COLOR)

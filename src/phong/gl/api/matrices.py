@@ -38,10 +38,17 @@ glLoadMatrixd = glLoadMatrixf
 
 @command
 def glMultMatrixf(ctx, m):
-    ctx.matrix = ctx.matrix @ _matrix(m)
+    multiply(ctx, _matrix(m))
 
 
 glMultMatrixd = glMultMatrixf
+
+
+def multiply(ctx, m: np.ndarray) -> None:
+    """current = current · m (GL 2.1 §2.11.2), in IEEE arithmetic without NumPy's warnings
+    (a matrix of inf or nan draws nothing, as in GL, and says nothing)."""
+    with np.errstate(all="ignore"):
+        ctx.matrix = ctx.matrix @ m
 
 
 def translation(x: float, y: float, z: float) -> np.ndarray:
@@ -50,24 +57,33 @@ def translation(x: float, y: float, z: float) -> np.ndarray:
     return m
 
 
+def _cos_sin(degrees: float) -> tuple[float, float]:
+    """cos and sin of an angle in degrees; nan for an infinite one, as C's libm gives."""
+    if not math.isfinite(degrees):
+        return math.nan, math.nan
+    r = math.radians(degrees)
+    return math.cos(r), math.sin(r)
+
+
 def rotation(angle: float, x: float, y: float, z: float) -> np.ndarray:
     """glRotate: angle degrees about (x, y, z), counter-clockwise looking down the axis."""
     v = np.array([x, y, z], dtype=np.float64)
-    n = np.linalg.norm(v)
     m = np.eye(4)
-    if n == 0.0:
-        return m
-    x, y, z = v / n
-    c, s = math.cos(math.radians(angle)), math.sin(math.radians(angle))
-    m[:3, :3] = [[x * x * (1 - c) + c, x * y * (1 - c) - z * s, x * z * (1 - c) + y * s],
-                 [y * x * (1 - c) + z * s, y * y * (1 - c) + c, y * z * (1 - c) - x * s],
-                 [x * z * (1 - c) - y * s, y * z * (1 - c) + x * s, z * z * (1 - c) + c]]
+    with np.errstate(all="ignore"):
+        n = np.linalg.norm(v)
+        if n == 0.0:
+            return m
+        x, y, z = v / n
+        c, s = _cos_sin(angle)
+        m[:3, :3] = [[x * x * (1 - c) + c, x * y * (1 - c) - z * s, x * z * (1 - c) + y * s],
+                     [y * x * (1 - c) + z * s, y * y * (1 - c) + c, y * z * (1 - c) - x * s],
+                     [x * z * (1 - c) - y * s, y * z * (1 - c) + x * s, z * z * (1 - c) + c]]
     return m
 
 
 @command
 def glTranslatef(ctx, x, y, z):
-    ctx.matrix = ctx.matrix @ translation(float(x), float(y), float(z))
+    multiply(ctx, translation(float(x), float(y), float(z)))
 
 
 glTranslated = glTranslatef
@@ -75,7 +91,7 @@ glTranslated = glTranslatef
 
 @command
 def glRotatef(ctx, angle, x, y, z):
-    ctx.matrix = ctx.matrix @ rotation(float(angle), float(x), float(y), float(z))
+    multiply(ctx, rotation(float(angle), float(x), float(y), float(z)))
 
 
 glRotated = glRotatef
@@ -83,7 +99,7 @@ glRotated = glRotatef
 
 @command
 def glScalef(ctx, x, y, z):
-    ctx.matrix = ctx.matrix @ np.diag([float(x), float(y), float(z), 1.0])
+    multiply(ctx, np.diag([float(x), float(y), float(z), 1.0]))
 
 
 glScaled = glScalef
@@ -119,7 +135,7 @@ def glFrustum(ctx, left, right, bottom, top, near, far):
     m[1, 1], m[1, 2] = 2 * n / (t - b), (t + b) / (t - b)
     m[2, 2], m[2, 3] = -(f + n) / (f - n), -2 * f * n / (f - n)
     m[3, 2] = -1.0
-    ctx.matrix = ctx.matrix @ m
+    multiply(ctx, m)
 
 
 @command
@@ -132,4 +148,4 @@ def glOrtho(ctx, left, right, bottom, top, near, far):
     m[0, 0], m[0, 3] = 2 / (r - l), -(r + l) / (r - l)
     m[1, 1], m[1, 3] = 2 / (t - b), -(t + b) / (t - b)
     m[2, 2], m[2, 3] = -2 / (f - n), -(f + n) / (f - n)
-    ctx.matrix = ctx.matrix @ m
+    multiply(ctx, m)

@@ -9,6 +9,7 @@ from phong.errors import PhongWarning
 from phong.gl import constants as C
 from phong.gl.api.command import FACES, LIGHTS, _bad_enum, command
 from phong.gl.context import Context
+from phong.gl.state import MAX_VIEWPORT_DIMS
 
 CAPS = {int(c) for c in (C.GL_LIGHTING, C.GL_DEPTH_TEST, C.GL_CULL_FACE, C.GL_NORMALIZE,
                          C.GL_RESCALE_NORMAL, C.GL_COLOR_MATERIAL, C.GL_BLEND, C.GL_TEXTURE_2D,
@@ -89,7 +90,11 @@ def glViewport(ctx, x, y, width, height):
     if width < 0 or height < 0:
         ctx.error(C.GL_INVALID_VALUE, "glViewport", f"negative size {width}x{height}")
         return
-    ctx.viewport = (int(x), int(y), int(width), int(height))
+    # GL 2.1 §2.11.1: width and height are clamped to GL_MAX_VIEWPORT_DIMS; Mesa clamps x
+    # and y to its viewport bounds range as well (llvmpipe: [-32768, 32767])
+    m = MAX_VIEWPORT_DIMS
+    ctx.viewport = (min(max(int(x), -32768), 32767), min(max(int(y), -32768), 32767),
+                    min(int(width), m), min(int(height), m))
 
 
 @command

@@ -8,6 +8,7 @@ from phong.gl import constants as C
 from phong.gl.api.command import INT_SCALE, MAX_LIST_NESTING, _bad_enum, command
 from phong.gl.api.modes import CAPS
 from phong.gl.context import Context
+from phong.gl.state import MAX_VIEWPORT_DIMS
 
 
 @command(listable=False)
@@ -59,7 +60,7 @@ def _get(ctx: Context, pname: int, call: str):
         int(C.GL_VIEWPORT): ctx.viewport,
         int(C.GL_MAX_LIGHTS): (len(ctx.lights),),
         int(C.GL_MAX_LIST_NESTING): (MAX_LIST_NESTING,),
-        int(C.GL_MAX_VIEWPORT_DIMS): (16384, 16384),
+        int(C.GL_MAX_VIEWPORT_DIMS): (MAX_VIEWPORT_DIMS, MAX_VIEWPORT_DIMS),
         int(C.GL_MATRIX_MODE): (ctx.matrix_mode,),
         int(C.GL_SHADE_MODEL): (ctx.shade_model,),
         int(C.GL_CULL_FACE_MODE): (ctx.cull_face_mode,),
@@ -80,6 +81,7 @@ def _get(ctx: Context, pname: int, call: str):
         int(C.GL_COLOR_MATERIAL_PARAMETER): (ctx.color_material_mode,),
         int(C.GL_LIST_INDEX): (ctx.compiling[0] if ctx.compiling else 0,),
         int(C.GL_LIST_MODE): (ctx.compiling[1] if ctx.compiling else 0,),
+        int(C.GL_LIST_BASE): (ctx.list_base,),
     }
     if p in table:
         return np.array(table[p], dtype=np.float64)

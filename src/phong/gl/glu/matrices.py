@@ -2,28 +2,26 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
 from phong.gl.api.command import _floats, command
-from phong.gl.api.matrices import glOrtho, translation
+from phong.gl.api.matrices import _cos_sin, glOrtho, multiply, translation
 
 
 @command
 def gluPerspective(ctx, fovy, aspect, zNear, zFar):
     """GLU 1.3 gluPerspective (does nothing for a degenerate frustum, as libGLU)."""
-    fovy, aspect, n, f = float(fovy), float(aspect), float(zNear), float(zFar)
-    radians = math.radians(fovy / 2)
-    s = math.sin(radians)
-    if f == n or s == 0 or aspect == 0:
-        return
-    cot = math.cos(radians) / s
-    m = np.zeros((4, 4))
-    m[0, 0], m[1, 1] = cot / aspect, cot
-    m[2, 2], m[2, 3] = -(f + n) / (f - n), -2 * n * f / (f - n)
-    m[3, 2] = -1.0
-    ctx.matrix = ctx.matrix @ m
+    fovy, aspect, n, f = (np.float64(v) for v in (fovy, aspect, zNear, zFar))
+    with np.errstate(all="ignore"):  # C's IEEE arithmetic: inf and nan go through quietly
+        c, s = _cos_sin(float(fovy) / 2)
+        if f == n or s == 0 or aspect == 0:
+            return
+        cot = np.float64(c) / s
+        m = np.zeros((4, 4))
+        m[0, 0], m[1, 1] = cot / aspect, cot
+        m[2, 2], m[2, 3] = -(f + n) / (f - n), -2 * n * f / (f - n)
+        m[3, 2] = -1.0
+    multiply(ctx, m)
 
 
 @command
@@ -34,15 +32,17 @@ def gluOrtho2D(ctx, left, right, bottom, top):
 @command
 def gluLookAt(ctx, eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ):
     """GLU 1.3 gluLookAt: forward = centre - eye, side = forward x up, up' = side x forward."""
-    eye = _floats([eyeX, eyeY, eyeZ])
-    forward = _floats([centerX, centerY, centerZ]) - eye
-    up = _floats([upX, upY, upZ])
-    fn = np.linalg.norm(forward)
-    forward = forward / fn if fn > 0 else forward
-    side = np.cross(forward, up)
-    sn = np.linalg.norm(side)
-    side = side / sn if sn > 0 else side
-    up = np.cross(side, forward)
-    m = np.eye(4)
-    m[0, :3], m[1, :3], m[2, :3] = side, up, -forward
-    ctx.matrix = ctx.matrix @ m @ translation(-eye[0], -eye[1], -eye[2])
+    with np.errstate(all="ignore"):
+        eye = _floats([eyeX, eyeY, eyeZ])
+        forward = _floats([centerX, centerY, centerZ]) - eye
+        up = _floats([upX, upY, upZ])
+        fn = np.linalg.norm(forward)
+        forward = forward / fn if fn > 0 else forward
+        side = np.cross(forward, up)
+        sn = np.linalg.norm(side)
+        side = side / sn if sn > 0 else side
+        up = np.cross(side, forward)
+        m = np.eye(4)
+        m[0, :3], m[1, :3], m[2, :3] = side, up, -forward
+        m = m @ translation(-eye[0], -eye[1], -eye[2])
+    multiply(ctx, m)
