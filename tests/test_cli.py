@@ -420,12 +420,58 @@ def test_render_help(capsys):
                                   ["render", "s.toml", "-o", "o.png", "--samples", "2"],
                                   ["render", "s.toml", "-o", "o.png", "--width", "wide"],
                                   ["paint", "s.toml"]])
-def test_usage_errors_exit_2(capsys, argv):
+def test_usage_errors_are_one_line_exit_2(capsys, argv):
     with pytest.raises(SystemExit) as info:
         main(argv)
     assert info.value.code == 2
     err = capsys.readouterr().err
-    assert "usage: phong" in err and "error:" in err and "Traceback" not in err
+    assert len(err.splitlines()) == 1 and "Traceback" not in err, err
+    assert err.startswith("phong") and "error: " in err and "--help'" in err
+
+
+def test_scene_files_are_read_by_their_extension(tmp_path, capsys):
+    for name in ("scene.yaml", "scene", "scene.txt"):
+        scene = write(tmp_path, SCENE, name)
+        for command in (["info", scene], ["render", scene, "-o", tmp_path / "o.png"]):
+            rc, _, err = run(capsys, *command)
+            assert rc == 2
+            assert_one_error(err, name, "unknown scene format", ".toml or .json")
+    assert not (tmp_path / "o.png").exists()
+
+
+def test_paths_the_system_refuses_are_one_line(tmp_path, capsys):
+    scene = write(tmp_path)
+    long = tmp_path / ("a" * 300 + ".png")
+    (tmp_path / "loop1.png").symlink_to(tmp_path / "loop2.png")
+    (tmp_path / "loop2.png").symlink_to(tmp_path / "loop1.png")
+    (tmp_path / "loop.toml").symlink_to(tmp_path / "loop.toml")
+    for args, fragment in [(["render", scene, "-o", long], "File name too long"),
+                           (["render", scene, "-o", tmp_path / "loop1.png"], "loop of links"),
+                           (["render", tmp_path / "loop.toml", "-o", tmp_path / "o.png"],
+                            "symbolic links"),
+                           (["info", tmp_path / ("b" * 300 + ".toml")], "File name too long")]:
+        rc, _, err = run(capsys, *args)
+        assert rc == 2
+        assert_one_error(err, fragment)
+    assert (tmp_path / "loop1.png").is_symlink()  # left as it was
+
+
+def test_an_output_link_is_written_through(tmp_path, capsys):
+    scene, real = write(tmp_path), tmp_path / "real.png"
+    real.write_bytes(b"old")
+    (tmp_path / "link.png").symlink_to(real)
+    assert run(capsys, "render", scene, "-o", tmp_path / "link.png", "-q")[0] == 0
+    assert (tmp_path / "link.png").is_symlink() and real.read_bytes()[:4] == b"\x89PNG"
+
+
+@pytest.mark.parametrize("name,text", [
+    ("scene.json", '{"render": {"width": ' + "1" * 5000 + "}}"),
+    ("scene.toml", "[render]\nwidth = " + "1" * 5000 + "\n"),
+])
+def test_numbers_of_thousands_of_digits_are_one_line(tmp_path, capsys, name, text):
+    rc, _, err = run(capsys, "info", write(tmp_path, text, name))
+    assert rc == 2
+    assert_one_error(err, name, "4300 digits")
 
 
 def test_info(tmp_path, capsys):

@@ -4,8 +4,6 @@ from __future__ import annotations
 
 import io
 import os
-import stat
-import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -14,6 +12,7 @@ from typing import BinaryIO
 import numpy as np
 
 from phong.errors import InputError
+from phong.io.atomic import target, write_atomic
 
 FORMATS = (".png", ".npy")
 
@@ -29,19 +28,6 @@ def _unknown_format(ext: str) -> str:
             f"{', '.join(FORMATS)}")
 
 
-def _umask() -> int:
-    try:
-        with open("/proc/self/status") as f:
-            for line in f:
-                if line.startswith("Umask:"):
-                    return int(line.split()[1], 8)
-    except (OSError, ValueError):
-        pass
-    mask = os.umask(0o022)  # no portable way to read it without setting it
-    os.umask(mask)
-    return mask
-
-
 def check_output_path(path: str | os.PathLike) -> Path:
     """Raise InputError unless `path` names a .png/.npy file that can be written.
 
@@ -52,58 +38,11 @@ def check_output_path(path: str | os.PathLike) -> Path:
     ext = path.suffix.lower()
     if ext not in FORMATS:
         raise InputError(_unknown_format(ext), source=str(path))
-    if path.is_dir():
-        raise InputError("is a folder; expected an output file name", source=str(path))
-    directory = path.parent
-    if not directory.is_dir():
-        raise InputError(f"folder {str(directory)!r} does not exist; expected an existing folder",
-                         source=str(path))
+    directory = target(path).parent
     if not os.access(directory, os.W_OK | os.X_OK):
         raise InputError(f"folder {str(directory)!r} is not writable; expected a folder you can "
                          "write to", source=str(path))
     return path
-
-
-def write_atomic(path: str | os.PathLike, data: bytes | Callable[[BinaryIO], None]) -> None:
-    """Write `data` to a temporary file beside `path`, then rename it into place.
-
-    `data` is the bytes, or a function that writes them to the open file (so large images
-    need not be held in memory twice). A failure leaves any existing file at `path`
-    untouched and no temporary file behind; an OSError becomes an InputError naming `path`.
-    The file gets the permissions of the file it replaces, else those of a new file.
-    """
-    path = Path(path)
-    directory = path.parent
-    if path.is_dir():
-        raise InputError("is a folder; expected an output file name", source=str(path))
-    if not directory.is_dir():
-        raise InputError(f"folder {str(directory)!r} does not exist; expected an existing folder",
-                         source=str(path))
-    try:
-        mode = stat.S_IMODE(os.stat(path).st_mode) if path.is_file() else 0o666 & ~_umask()
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
-    except OSError as e:
-        raise InputError(f"cannot create a file in {str(directory)!r}: {e.strerror or e}",
-                         source=str(path)) from None
-    try:
-        with os.fdopen(fd, "wb") as f:
-            if callable(data):
-                data(f)
-            else:
-                f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.chmod(tmp, mode)  # mkstemp makes files private (0600)
-        os.replace(tmp, path)
-    except BaseException as e:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        if isinstance(e, OSError):
-            raise InputError(f"cannot write the file: {e.strerror or e}",
-                             source=str(path)) from None
-        raise
 
 
 def _encode(rgb: np.ndarray, scale: float, dtype, srgb: bool, rows: int = 256) -> np.ndarray:

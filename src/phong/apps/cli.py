@@ -11,7 +11,10 @@ the output file is written only when the render succeeded (atomically).
 from __future__ import annotations
 
 import argparse
+import os
+import signal
 import sys
+import threading
 import time
 import warnings
 from pathlib import Path
@@ -19,12 +22,36 @@ from pathlib import Path
 from phong.errors import InputError, PhongError
 
 EXIT_BAD_INPUT = 2
+# what `timeout`, Docker, systemd and a closed terminal send: handled as SIGINT is, so the
+# output is left as it was and no temporary file stays behind
+STOP_SIGNALS = tuple(getattr(signal, n) for n in ("SIGTERM", "SIGHUP") if hasattr(signal, n))
+
+
+class _Stopped(BaseException):
+    """Raised by the handler of a STOP_SIGNALS signal, unwinding as KeyboardInterrupt does."""
+
+    def __init__(self, signum: int):
+        super().__init__(signum)
+        self.signum = signum
+
+
+def _stop(signum, frame) -> None:
+    raise _Stopped(signum)
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse with its usage errors in one line, as every other error (exit 2)."""
+
+    def error(self, message: str):
+        print(f"{self.prog}: error: {_one_line(message)} (see '{self.prog} --help')",
+              file=sys.stderr)
+        sys.exit(EXIT_BAD_INPUT)
 
 
 def _parser() -> argparse.ArgumentParser:
     from phong.shading.models import SHADING_MODELS
 
-    p = argparse.ArgumentParser(
+    p = _Parser(
         prog="phong",
         description="Render scenes with the classic local illumination model "
                     "(Phong / OpenGL fixed-function), headless, on the CPU.",
@@ -90,7 +117,7 @@ def _check_arguments(args) -> Path:
     from phong.image import check_output_path
 
     out = Path(args.output)
-    if out.resolve() == Path(args.scene).resolve():
+    if os.path.realpath(out) == os.path.realpath(args.scene):  # never raises, loops included
         raise InputError("the output would overwrite the scene file; expected another "
                          "output path", source=str(out))
     check_output_path(out)
@@ -218,6 +245,16 @@ def _show_warning(message, category, filename, lineno, file=None, line=None) -> 
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     warnings.showwarning = _show_warning
+    previous = ({s: signal.signal(s, _stop) for s in STOP_SIGNALS}
+                if threading.current_thread() is threading.main_thread() else {})
+    try:
+        return _run(args)
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+
+
+def _run(args) -> int:
     try:
         return _render(args) if args.command == "render" else _info(args)
     except PhongError as e:
@@ -230,6 +267,9 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("phong: interrupted", file=sys.stderr)
         return 130
+    except _Stopped as e:
+        print(f"phong: stopped by {signal.Signals(e.signum).name}", file=sys.stderr)
+        return 128 + e.signum
     except BrokenPipeError:  # `phong info SCENE | head -1`
         sys.stdout = None  # nothing more to flush at exit
         return 141

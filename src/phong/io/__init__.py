@@ -1,4 +1,5 @@
-"""Reading mesh files: OBJ with MTL materials, PLY, STL, OFF, glTF/GLB."""
+"""Files: reading meshes (OBJ with MTL materials, PLY, STL, OFF, glTF/GLB) and scene files;
+writing outputs atomically (`phong.io.atomic`)."""
 
 from phong.io.meshfiles import SUPPORTED_EXTENSIONS, MeshPart, load_mesh_file
 

@@ -179,8 +179,19 @@ _MUST_BE = re.compile(r"(.+?) must be (.+), got (.+)")
 _TOML_POSITION = re.compile(r"\s*\(at line (\d+), column (\d+)\)\s*$")
 
 
+SCENE_FORMATS = (".toml", ".json")
+
+
+def _one_line_error(e: Exception) -> str:
+    return str(e).split(";")[0].splitlines()[0][:120]
+
+
 def _read(path: Path) -> dict:
     src = str(path)
+    ext = path.suffix.lower()
+    if ext not in SCENE_FORMATS:
+        raise InputError(f"unknown scene format {ext or '(no extension)'!r}; expected a .toml "
+                         "or .json file (the extension says which)", source=src)
     try:
         text = path.read_text(encoding="utf-8-sig")
     except FileNotFoundError:
@@ -201,6 +212,9 @@ def _read(path: Path) -> dict:
                              source=src, where=f"line {e.lineno}") from None
         except RecursionError:
             raise InputError("invalid JSON: nested too deeply", source=src) from None
+        except ValueError as e:  # an integer of more than 4300 digits (sys.int_info)
+            raise InputError(f"invalid JSON: {_one_line_error(e)}; expected numbers of at most "
+                             "4300 digits", source=src) from None
     else:
         try:
             data = tomllib.loads(text)
@@ -217,6 +231,9 @@ def _read(path: Path) -> dict:
                              source=src, where=where) from None
         except RecursionError:
             raise InputError("invalid TOML: nested too deeply", source=src) from None
+        except ValueError as e:  # an integer of more than 4300 digits (sys.int_info)
+            raise InputError(f"invalid TOML: {_one_line_error(e)}; expected numbers of at most "
+                             "4300 digits", source=src) from None
     if not isinstance(data, dict):
         raise InputError(f"expected an object of sections at the top level, got "
                          f"{type(data).__name__}", source=src)
