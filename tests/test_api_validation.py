@@ -127,3 +127,17 @@ def test_bad_meshes_never_reach_a_kernel_in_a_fresh_process():
     """)
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300)
     assert r.returncode == 0 and r.stdout.strip() == "ok", (r.returncode, r.stderr[-500:])
+
+
+@pytest.mark.parametrize("name,kw,match", [
+    ("x.npy", {"srgb": True}, "srgb=True applies to PNG"),
+    ("x.npy", {"bits": 16}, "bits=16 applies to PNG"),
+    ("x.png", {"bits": 12}, "expected 8 or 16"),
+    ("x.png", {"bits": 8.0}, "expected 8 or 16"),
+    ("x.png", {"srgb": "yes"}, "expected True or False"),
+])
+def test_image_save_refuses_options_that_do_not_apply(tmp_path, name, kw, match):
+    img = phong.render(Scene(objects=[Object(sphere(slices=8, stacks=4))]), 8, 6)
+    with pytest.raises(InputError, match=match):
+        img.save(tmp_path / name, **kw)
+    assert list(tmp_path.iterdir()) == []  # refused before anything is written

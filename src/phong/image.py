@@ -85,7 +85,15 @@ class Image:
 
     def _writer(self, ext: str, bits: int, srgb: bool) -> Callable[[BinaryIO], None]:
         """A function writing this image as `ext` to an open binary file."""
+        if type(bits) is not int or bits not in (8, 16):
+            raise InputError(f"bits = {bits!r}; expected 8 or 16", where="argument bits")
+        if not isinstance(srgb, (bool, np.bool_)):
+            raise InputError(f"srgb = {srgb!r}; expected True or False", where="argument srgb")
         if ext == ".npy":
+            if srgb or bits != 8:
+                raise InputError(f"{'srgb=True' if srgb else f'bits={bits}'} applies to PNG "
+                                 "output; a .npy file holds the linear float32 values",
+                                 where="argument srgb" if srgb else "argument bits")
             return self._write_npy
         if ext != ".png":
             raise InputError(_unknown_format(ext))
@@ -95,9 +103,7 @@ class Image:
 
                 PILImage.fromarray(self.to_uint8(srgb), "RGB").save(f, format="PNG")
             return write
-        if bits == 16:
-            return lambda f: _save_png16(self.to_uint16(srgb), f)
-        raise InputError(f"bits = {bits!r}; expected 8 or 16", where="argument bits")
+        return lambda f: _save_png16(self.to_uint16(srgb), f)
 
     def _write_npy(self, f: BinaryIO, rows: int = 256) -> None:
         """float32 (H, W, 4): linear rgb + depth, in .npy format, a block of rows at a time."""
