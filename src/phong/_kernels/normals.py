@@ -32,8 +32,11 @@ def face_normals_angles(pos, faces):
             p = pos[faces[f, k]]
             q = pos[faces[f, (k + 1) % 3]]
             r = pos[faces[f, (k + 2) % 3]]
-            ux, uy, uz = q[0] - p[0], q[1] - p[1], q[2] - p[2]
-            vx, vy, vz = r[0] - p[0], r[1] - p[1], r[2] - p[2]
+            # in float64, as the face normal: float32 squares overflow from |x| ~ 1e19
+            ux, uy, uz = (np.float64(q[0]) - p[0], np.float64(q[1]) - p[1],
+                          np.float64(q[2]) - p[2])
+            vx, vy, vz = (np.float64(r[0]) - p[0], np.float64(r[1]) - p[1],
+                          np.float64(r[2]) - p[2])
             lu = math.sqrt(ux * ux + uy * uy + uz * uz)
             lv = math.sqrt(vx * vx + vy * vy + vz * vz)
             if lu > 0.0 and lv > 0.0:

@@ -69,7 +69,8 @@ def transform(positions: np.ndarray, normals: np.ndarray, xf: VertexTransform) -
     out = VertexOutput(view_pos=np.empty((n, 3), dtype=np.float32),
                        view_nrm=np.empty((n, 3), dtype=np.float32),
                        clip=np.empty((n, 4), dtype=np.float64))
-    transform_vertices(positions, normals, xf, out, 0)
+    with np.errstate(all="ignore"):  # as compiled: IEEE results, overflow to inf, no warning
+        transform_vertices(positions, normals, xf, out, 0)
     return out
 
 
@@ -114,7 +115,8 @@ def vertex_stage(scene: Scene, view_from_world: np.ndarray,
         n, nf = mesh.positions.shape[0], mesh.faces.shape[0]
         xf = VertexTransform(view_from_object=m, normal_matrix=inverse_upper3(m).T,
                              clip_from_view=clip_from_view, normal_scale=1.0, normalize=False)
-        transform_vertices(mesh.positions, mesh.normals, xf, out, base)
+        with np.errstate(all="ignore"):  # as compiled (NUMBA_DISABLE_JIT runs numpy)
+            transform_vertices(mesh.positions, mesh.normals, xf, out, base)
         _check_finite(obj, out, base, n)
         np.add(mesh.faces, base, out=faces[fbase:fbase + nf])
         face_obj[fbase:fbase + nf] = i
