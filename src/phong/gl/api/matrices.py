@@ -10,6 +10,7 @@ import math
 
 import numpy as np
 
+from phong._kernels.matrix import mul4, mul_rotate, mul_scale, mul_translate
 from phong.gl import constants as C
 from phong.gl.api.command import _bad_enum, _matrix, command
 
@@ -47,8 +48,7 @@ glMultMatrixd = glMultMatrixf
 def multiply(ctx, m: np.ndarray) -> None:
     """current = current · m (GL 2.1 §2.11.2), in IEEE arithmetic without NumPy's warnings
     (a matrix of inf or nan draws nothing, as in GL, and says nothing)."""
-    with np.errstate(all="ignore"):
-        ctx.matrix = ctx.matrix @ m
+    ctx.matrix = mul4(ctx.matrix, np.ascontiguousarray(m, dtype=np.float64))
 
 
 def translation(x: float, y: float, z: float) -> np.ndarray:
@@ -65,25 +65,9 @@ def _cos_sin(degrees: float) -> tuple[float, float]:
     return math.cos(r), math.sin(r)
 
 
-def rotation(angle: float, x: float, y: float, z: float) -> np.ndarray:
-    """glRotate: angle degrees about (x, y, z), counter-clockwise looking down the axis."""
-    v = np.array([x, y, z], dtype=np.float64)
-    m = np.eye(4)
-    with np.errstate(all="ignore"):
-        n = np.linalg.norm(v)
-        if n == 0.0:
-            return m
-        x, y, z = v / n
-        c, s = _cos_sin(angle)
-        m[:3, :3] = [[x * x * (1 - c) + c, x * y * (1 - c) - z * s, x * z * (1 - c) + y * s],
-                     [y * x * (1 - c) + z * s, y * y * (1 - c) + c, y * z * (1 - c) - x * s],
-                     [x * z * (1 - c) - y * s, y * z * (1 - c) + x * s, z * z * (1 - c) + c]]
-    return m
-
-
 @command
 def glTranslatef(ctx, x, y, z):
-    multiply(ctx, translation(float(x), float(y), float(z)))
+    ctx.matrix = mul_translate(ctx.matrix, float(x), float(y), float(z))
 
 
 glTranslated = glTranslatef
@@ -91,7 +75,9 @@ glTranslated = glTranslatef
 
 @command
 def glRotatef(ctx, angle, x, y, z):
-    multiply(ctx, rotation(float(angle), float(x), float(y), float(z)))
+    """angle degrees counter-clockwise about (x, y, z), looking down the axis."""
+    c, s = _cos_sin(float(angle))
+    ctx.matrix = mul_rotate(ctx.matrix, c, s, float(x), float(y), float(z))
 
 
 glRotated = glRotatef
@@ -99,7 +85,7 @@ glRotated = glRotatef
 
 @command
 def glScalef(ctx, x, y, z):
-    multiply(ctx, np.diag([float(x), float(y), float(z), 1.0]))
+    ctx.matrix = mul_scale(ctx.matrix, float(x), float(y), float(z))
 
 
 glScaled = glScalef
