@@ -141,3 +141,18 @@ def test_image_save_refuses_options_that_do_not_apply(tmp_path, name, kw, match)
     with pytest.raises(InputError, match=match):
         img.save(tmp_path / name, **kw)
     assert list(tmp_path.iterdir()) == []  # refused before anything is written
+
+
+def test_a_mesh_keeps_read_only_copies_so_later_edits_cannot_reach_the_kernels():
+    """The kernels trust a Mesh's indices: editing the caller's arrays afterwards (a numpy
+    habit) must not make them read out of bounds, and the Mesh's own cannot be edited."""
+    positions = TRI.copy()
+    faces = np.array([[0, 1, 2]], dtype=np.int32)
+    mesh = Mesh(positions, faces)
+    faces[0, 0] = 10**6
+    positions[0, 0] = np.nan
+    assert mesh.faces.tolist() == [[0, 1, 2]] and np.isfinite(mesh.positions).all()
+    with pytest.raises(ValueError, match="read-only"):
+        mesh.faces[0, 0] = 10**6
+    img = phong.render(Scene(lights=[Light()], objects=[Object(mesh)]), 8, 6)
+    assert np.isfinite(img.rgb).all()

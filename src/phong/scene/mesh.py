@@ -24,10 +24,11 @@ class Mesh:
         (computed on use)
     uvs : (V, 2) float32 texture coordinates, or None
 
-    Checked once, on construction: any array of numbers of those shapes is taken (copied to
-    the dtypes above only where it differs), finite values and face indices within
-    0 .. V - 1, else `phong.errors.InputError` names the argument. The kernels read a
-    Mesh's arrays without checking them again.
+    Checked once, on construction: any array of numbers of those shapes is taken, finite
+    values and face indices within 0 .. V - 1, else `phong.errors.InputError` names the
+    argument. The kernels read a Mesh's arrays without checking them again, so the Mesh
+    keeps its own read-only copies: editing the arrays it was given changes nothing, and
+    its own cannot be edited (build a new Mesh instead).
 
     Meshes compare and hash by identity, so derived data (normals) can be cached per mesh.
     """
@@ -50,8 +51,9 @@ class Mesh:
             raise InputError(f"faces hold indices {faces.min()}..{faces.max()}, but there are "
                              f"{n} vertices; expected indices 0..{n - 1}",
                              where="argument Mesh.faces")
-        object.__setattr__(self, "positions", positions)
-        object.__setattr__(self, "faces", np.ascontiguousarray(faces, dtype=np.int32))
+        object.__setattr__(self, "positions", _frozen(positions, self.positions))
+        object.__setattr__(self, "faces",
+                           _frozen(np.ascontiguousarray(faces, dtype=np.int32), self.faces))
         for key, width in (("normals", 3), ("uvs", 2)):
             value = getattr(self, key)
             if value is not None:
@@ -59,7 +61,16 @@ class Mesh:
                 if a.shape[0] != n:
                     raise InputError(f"{key} has {a.shape[0]} rows for {n} vertices; expected "
                                      f"one per vertex", where=f"argument Mesh.{key}")
-                object.__setattr__(self, key, a)
+                object.__setattr__(self, key, _frozen(a, value))
+
+
+def _frozen(a: np.ndarray, given) -> np.ndarray:
+    """`a` read-only, copied first where it may share memory with what the caller gave."""
+    if a.flags.writeable and (a is given or not a.flags.owndata or
+                              (isinstance(given, np.ndarray) and np.may_share_memory(a, given))):
+        a = a.copy()
+    a.flags.writeable = False
+    return a
 
 
 def _numbers(key: str, value, width: int, dtype) -> np.ndarray:
