@@ -25,7 +25,8 @@ def test_camera_inside_a_sphere_sees_its_inside_everywhere():
     assert (img.depth < 1.0).all()  # every pixel sees the inner wall
     # two-sided: the inner (back) faces are lit by the light at the eye, N·L = 1 at 1/(d=2)^0
     assert np.allclose(img.rgb, 1.0, atol=0.01)
-    culled = phong.render(scene, 64, 48, shading="phong", cull=True)
+    with pytest.warns(phong.errors.PhongWarning, match="culled back faces"):
+        culled = phong.render(scene, 64, 48, shading="phong", cull=True)
     assert (culled.depth == 1.0).all()  # from inside, every face is a back face
 
 
@@ -100,6 +101,20 @@ def test_non_square_and_odd_sizes_cross_tile_borders():
                   objects=[Object(sphere(), LIT)])
     for w, h in ((1, 1), (63, 65), (130, 7), (257, 129)):
         for samples in (1, 4, 16):
-            img = phong.render(scene, w, h, samples=samples)
+            with warnings.catch_warnings():  # at 1x1 with 4 samples, the sphere (0.3 pixel
+                warnings.simplefilter("ignore")  # across) covers no sample: a warning says so
+                img = phong.render(scene, w, h, samples=samples)
             assert img.rgb.shape == (h, w, 3) and img.depth.shape == (h, w)
             assert np.isfinite(img.rgb).all()
+
+
+def test_a_scene_with_nothing_in_view_says_so():
+    behind = Scene(camera=Camera(eye=(0.0, 0.0, -5.0), target=(0.0, 0.0, -10.0)),
+                   lights=[Light()], objects=[Object(sphere(), LIT)])
+    with pytest.warns(phong.errors.PhongWarning, match="triangles covers a pixel"):
+        img = phong.render(behind, 16, 16)
+    assert (img.depth == 1.0).all()
+    front = Scene(lights=[Light()], objects=[Object(sphere(), LIT)])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        phong.render(front, 16, 16)  # something in view: no warning

@@ -74,6 +74,16 @@ def _warn_depth_precision(scene: Scene, clip: np.ndarray) -> None:
                       f"{dist * 1e-6:.3g}", PhongWarning, stacklevel=3)
 
 
+def _warn_nothing_in_view(scene: Scene, face) -> None:
+    """Say so when the scene has triangles and none covers a pixel sample."""
+    n = scene.triangle_count()
+    if n and not (face >= 0).any():
+        warnings.warn(f"none of the scene's {n} triangles covers a pixel: they lie outside "
+                      "the camera's view volume (eye, target, fov, near and far), are culled "
+                      "back faces, or are smaller than a pixel; the image is the background "
+                      "only", PhongWarning, stacklevel=3)
+
+
 def render(scene: Scene, width: int | None = None, height: int | None = None,
            shading: str | None = None, specular: str | None = None, samples: int | None = None,
            background=None, cull: bool | None = None, clamp: bool = False,
@@ -122,6 +132,7 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
                              mats=pack_materials(geo.materials), two_sided=two_side, clamp=clamp)
     inputs = SHADING_MODELS[shading].prepare(geo, lighting)
     setup = clip_stage(geo.vertices.clip, geo.faces, state)
+    _warn_nothing_in_view(scene, setup.face)
     bins = bin_stage(setup, width * s, height * s)
     target = resolve_target(width, height, s, background)
     draw_stage(setup, bins, state, inputs, target, progress)
