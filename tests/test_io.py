@@ -208,7 +208,7 @@ OBJ_HEAD = "# test\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"  # v lines are lines 2..4
     [
         (
             "vt 0 0\nv 1 1 1\nv 1.0 abc 2.0\nf 1 2 3\n",
-            ['line 7: expected 3 numbers after "v", got "1.0 abc 2.0"'],
+            ['line 7: expected 3 numbers after "v", got "abc"'],  # the token, not the line
         ),
         ("v 1 2\nf 1 2 3\n", ['line 5: expected 3 numbers after "v"']),
         ("vn 0 0\nf 1 2 3\n", ['line 5: expected 3 numbers after "vn"']),
@@ -246,7 +246,7 @@ def test_obj_error_line_after_continuation(tmp_path):
     [
         (
             "newmtl a\nKd 1 x 2\n",
-            ["line 2", 'expected 1 or 3 numbers (r [g b]) after "Kd"', "1 x 2"],
+            ["line 2", 'expected 1 or 3 numbers (r [g b]) after "Kd"', 'got "x"'],
         ),
         ("Kd 1 1 1\n", ["line 1", 'expected "newmtl" before "Kd"']),
         ("newmtl a\n\nNs -1\n", ["line 3", ">= 0"]),
@@ -370,7 +370,7 @@ def test_glb(tmp_path):
 
 
 def test_trimesh_format_errors(tmp_path):
-    assert_error(write(tmp_path, "g.ply", "garbage\n"), "could not read as PLY")
+    assert_error(write(tmp_path, "g.ply", "garbage\n"), "not a PLY file")
     assert_error(write(tmp_path, "e.stl", "solid x\nendsolid x\n"), "no faces")
     quad = (DATA / "quad_normals.ply").read_text()
     assert_error(write(tmp_path, "i.ply", quad.replace("3 0 2 3", "3 0 2 9")), "face 1", "vertex 9")

@@ -5,6 +5,9 @@ files an OBJ names with mtllib.
 Written here rather than taken from trimesh because trimesh's OBJ loader drops MTL fields
 (Ni, illum, Tf, map options) and cannot say on which line a file is wrong.
 
+An OBJ may name any file as its material library, so a file is read as MTL only if it is
+text and its first statement is an MTL one; else the error says so and quotes nothing of it.
+
 Notes
 -----
 Format: "Material Library File (.mtl)", Wavefront Advanced Visualizer manual, appendix B2 (as
@@ -19,10 +22,10 @@ from pathlib import Path
 from typing import Any
 
 from phong.errors import InputError
-from phong.io._text import _strip_comment, line_numbers, logical_lines, read_text
+from phong.io._text import _strip_comment, line_numbers, logical_lines, quote, read_text
 from phong.scene.materials import Material
 
-__all__ = ["read_mtl"]
+__all__ = ["read_library_names", "read_mtl"]
 
 
 # The MTL keywords read, in their usual spelling (matched without regard to case).
@@ -62,7 +65,8 @@ def _parse_map(keyword: str, rest: str, mtl_dir: Path, src: str, line: int) -> d
         if name not in _MAP_OPTIONS:
             known = ", ".join(_MAP_OPTIONS)
             raise InputError(
-                f'unknown option "{tokens[i].group()}" after "{keyword}"; expected one of {known}',
+                f"unknown option {quote(tokens[i].group())} after \"{keyword}\"; expected one of "
+                f"{known}",
                 src,
                 where,
             )
@@ -76,10 +80,9 @@ def _parse_map(keyword: str, rest: str, mtl_dir: Path, src: str, line: int) -> d
         else:
             values = values[:least]
         if len(values) < least:
+            got = f"{len(values)}" if len(values) else "none"
             raise InputError(
-                f'expected {least} value(s) after "{name}" in "{keyword}", got "{rest.strip()}"',
-                src,
-                where,
+                f'expected {least} value(s) after "{name}" in "{keyword}", got {got}', src, where
             )
         parsed: list[Any] = []
         for v in values:
@@ -91,16 +94,14 @@ def _parse_map(keyword: str, rest: str, mtl_dir: Path, src: str, line: int) -> d
                 parsed.append(float(v))
             else:
                 raise InputError(
-                    f'expected a number or on/off after "{name}" in "{keyword}", got "{v}"',
+                    f'expected a number or on/off after "{name}" in "{keyword}", got {quote(v)}',
                     src,
                     where,
                 )
         options[name[1:]] = tuple(parsed) if name in ("-o", "-s", "-t", "-mm") else parsed[0]
         i += 1 + len(values)
     if i >= len(tokens):
-        raise InputError(
-            f'expected a file name after "{keyword}", got "{rest.strip()}"', src, where
-        )
+        raise InputError(f'expected a file name after "{keyword}" and its options', src, where)
     name = rest[tokens[i].start() :].strip()
     path = Path(name) if os.path.isabs(name) else mtl_dir / name
     if not path.exists() and "\\" in name:  # a path written on Windows
@@ -111,12 +112,88 @@ def _parse_map(keyword: str, rest: str, mtl_dir: Path, src: str, line: int) -> d
     return {"file": name, "path": os.path.abspath(path), "options": options}
 
 
-def read_mtl(path: Path) -> dict[str, Material]:
+def read_library_names(rest: str, obj_path: Path, line: int) -> dict[str, Material]:
+    """The materials of the libraries named by an OBJ's "mtllib `rest`" on line `line`.
+
+    A name is relative to the OBJ's folder unless absolute. Names leading out of that
+    folder (../shared/materials.mtl) are read: material libraries shared between models
+    are common. What keeps another file's content out of the messages is `read_mtl`'s check
+    that the file is an MTL; the messages name the path only.
+    """
+    src = str(obj_path)
+    where = f"line {line}"
+    rest = rest.strip()
+    if not rest:
+        raise InputError('expected a file name after "mtllib"', src, where)
+    obj_dir = obj_path.parent
+    # One name with spaces, if such a file exists; else white-space separated names.
+    names = [rest] if (obj_dir / rest).exists() else rest.split()
+    out: dict[str, Material] = {}
+    for name in names:
+        path = obj_dir / name
+        shown = f"{os.path.abspath(path)} (mtllib {quote(name, 200)})"
+        if not path.exists():
+            raise InputError(f"material library not found: {shown}", src, where)
+        if path.is_dir():
+            raise InputError(f"material library is a directory, expected a file: {shown}", src,
+                             where)
+        if not path.is_file():
+            raise InputError(
+                f"material library is not a regular file (a device, pipe or socket): {shown}",
+                src,
+                where,
+            )
+        out.update(read_mtl(path, named_by=f"mtllib on line {line} of {obj_path.name}"))
+    return out
+
+
+# Enough of a file's start to find its first statement.
+_SNIFF_BYTES = 1 << 16
+
+
+def _check_is_mtl(path: Path, src: str, named_by: str) -> None:
+    """InputError unless `path` looks like an MTL file: text whose first statement (after
+    comments and blank lines) is newmtl or another MTL keyword. Quotes nothing of it."""
+    try:
+        with path.open("rb") as f:
+            head = f.read(_SNIFF_BYTES)
+    except OSError:
+        return  # read_text says why
+    if b"\x00" in head:
+        raise InputError("binary data (a NUL byte); expected an MTL material library (text)"
+                         + named_by, src)
+    text = head.decode("latin-1")
+    complete = len(head) < _SNIFF_BYTES
+    lines = text.splitlines()
+    for number, line in enumerate(lines if complete else lines[:-1], 1):
+        if "#" in line:
+            line = _strip_comment(line)
+        parts = line.split(None, 1)
+        if not parts:
+            continue
+        if parts[0] != "newmtl" and parts[0].lower() not in _MTL_CANONICAL:
+            raise InputError(
+                "not an MTL material library: its first statement is not newmtl or another "
+                f"MTL keyword{named_by}",
+                src,
+                f"line {number}",
+            )
+        return
+    if not complete:
+        raise InputError(
+            f"not an MTL material library: no statement in its first {_SNIFF_BYTES} bytes"
+            + named_by,
+            src,
+        )
+
+
+def read_mtl(path: Path, named_by: str | None = None) -> dict[str, Material]:
     """Read an MTL material library.
 
     Parameters
     ----------
     path : the .mtl file.
+    named_by : what named it ("mtllib on line 3 of cube.obj"), for messages.
 
     Returns
     -------
@@ -129,6 +206,7 @@ def read_mtl(path: Path) -> dict[str, Material]:
     InputError : unreadable file, malformed or unknown statement, missing map_Kd texture.
     """
     src = str(path)
+    _check_is_mtl(path, src, f" (named by {named_by})" if named_by else "")
     lines, numbers = logical_lines(read_text(path))
     mtl_dir = path.parent
     materials: dict[str, Material] = {}
@@ -158,13 +236,13 @@ def read_mtl(path: Path) -> dict[str, Material]:
         kw = _MTL_CANONICAL.get(raw_kw.lower())
         if kw is None:
             raise InputError(
-                f'unknown MTL statement "{raw_kw}"; expected newmtl, Ka, Kd, Ks, Ke, Ns, Ni, d, '
-                "Tr, Tf, illum or a map (map_Kd, map_Ks, bump, ...)",
+                f"unknown MTL statement {quote(raw_kw)}; expected newmtl, Ka, Kd, Ks, Ke, Ns, Ni, "
+                "d, Tr, Tf, illum or a map (map_Kd, map_Ks, bump, ...)",
                 src,
                 where,
             )
         if current is None:
-            raise InputError(f'expected "newmtl" before "{raw_kw}"', src, where)
+            raise InputError(f'expected "newmtl" before {quote(raw_kw)}', src, where)
         if kw in _MTL_COLOURS:
             if rest.split()[:1] and rest.split()[0].lower() in ("xyz", "spectral"):
                 raise InputError(
@@ -182,20 +260,21 @@ def read_mtl(path: Path) -> dict[str, Material]:
             current[kw] = line_numbers(rest, raw_kw, (1,), "1 number", src, line_no)[0]
             if kw == "Ns" and current[kw] < 0:
                 raise InputError(
-                    f'expected a number >= 0 after "Ns", got "{rest.strip()}"', src, where
+                    f'expected a number >= 0 after "Ns", got {quote(rest.strip())}', src, where
                 )
         elif kw == "illum":
             token = rest.strip()
             if not re.fullmatch(r"\d+", token) or int(token) > 10:
                 raise InputError(
-                    f'expected an integer 0..10 after "illum", got "{token}"', src, where
+                    f"expected an integer 0..10 after \"illum\", got {quote(token)}", src, where
                 )
             current[kw] = int(token)
         else:
             entry = _parse_map(raw_kw, rest, mtl_dir, src, line_no)
             if kw == "map_Kd" and not os.path.isfile(entry["path"]):
+                shown = quote(entry["file"], 200)
                 raise InputError(
-                    f'texture file not found: {entry["path"]} (from map_Kd "{entry["file"]}")',
+                    f'texture file not found: {entry["path"]} (from map_Kd {shown})',
                     src,
                     where,
                 )
