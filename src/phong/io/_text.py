@@ -1,7 +1,7 @@
-"""Text-file helpers shared by the mesh readers (`phong.io.obj`, `phong.io.mtl`,
-`phong.io.meshfiles`): reading a file as UTF-8 or Latin-1, joining backslash-continued lines,
-stripping comments, quoting a file's token in a message, and the byte-level line and token
-counts the NumPy parsers use.
+"""Text-file helpers shared by the mesh readers (`phong.io.obj` and its modules,
+`phong.io.mtl`, `phong.io.meshchecks`): reading a file as UTF-8 or Latin-1, joining
+backslash-continued lines, stripping comments, quoting a file's token in a message, and the
+byte-level line and token counts the NumPy parsers use.
 
 Messages quote at most the offending token of a file, cut to `QUOTE_LIMIT` characters, never
 a whole line: a file named by another (an OBJ's mtllib) may be any file on the machine.
