@@ -156,3 +156,19 @@ def test_a_mesh_keeps_read_only_copies_so_later_edits_cannot_reach_the_kernels()
         mesh.faces[0, 0] = 10**6
     img = phong.render(Scene(lights=[Light()], objects=[Object(mesh)]), 8, 6)
     assert np.isfinite(img.rgb).all()
+
+
+@pytest.mark.parametrize("shading", ["flat", "constant", "gouraud", "phong"])
+def test_coordinates_near_float32s_limit_render_without_numpy_warnings(shading):
+    """A sphere of radius 1e37 seen from 1e38 away: every intermediate that float32 cannot
+    hold (centroid sums, cross products) is computed in float64."""
+    m = sphere(slices=12, stacks=6)
+    big = Mesh(m.positions.astype(np.float64) * 1e37, m.faces)
+    scene = Scene(camera=Camera(eye=(0.0, 0.0, 1e38), near=1e36, far=3e38), lights=[Light()],
+                  objects=[Object(big)])
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)
+        img = phong.render(scene, 16, 16, shading=shading)
+    assert np.isfinite(img.rgb).all() and (img.depth < 1.0).any()

@@ -281,3 +281,19 @@ def test_random_hostile_programs_never_crash(target, examples, seed):
     tail = run.stderr[-4000:]
     assert run.returncode == 0, f"exit {run.returncode}:\n{tail}"
     assert "examples passed" in run.stdout
+
+
+def test_infinite_and_huge_matrices_draw_nothing_and_warn_nothing():
+    gl.Context(8, 8)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for setup in (lambda: gl.glScalef(1e300, 1e300, 1e300),
+                      lambda: gl.glTranslatef(float("inf"), 0.0, 0.0),
+                      lambda: gl.glRotatef(float("nan"), 0.0, 0.0, 1.0),
+                      lambda: gl.glMultMatrixf([float("inf")] * 16)):
+            gl.glPushMatrix()
+            setup()
+            gl.glRectf(129.0, float("inf"), 2.7, 2.9)
+            gl.glutSolidTeapot(1.0)
+            gl.glPopMatrix()
+        gl.glFinish()

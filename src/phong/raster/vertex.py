@@ -45,7 +45,11 @@ def inverse_upper3(m: np.ndarray) -> np.ndarray:
     (a rotation times one scale) is singular only at scale 0; another affine one when its
     determinant squared is below 1e-25; a projective one when elimination meets a zero pivot.
     """
-    m = np.asarray(m, dtype=np.float64)
+    with np.errstate(all="ignore"):  # a matrix of inf or nan (GL draws nothing) warns nothing
+        return _inverse_upper3(np.asarray(m, dtype=np.float64))
+
+
+def _inverse_upper3(m: np.ndarray) -> np.ndarray:
     a = m[:3, :3]
     if np.array_equal(m[3], [0.0, 0.0, 0.0, 1.0]):
         gram = a.T @ a

@@ -61,10 +61,14 @@ def register_shading(name: str, description: str, inputs: type):
 
 
 def face_normals(pos: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    """(F, 3) float32 geometric normals from the counter-clockwise winding (not normalised)."""
+    """(F, 3) float32 unit geometric normals from the counter-clockwise winding, (b - a) x
+    (c - a) normalised in float64 (its length overflows float32 for coordinates from
+    ~1e19); zero for a degenerate face."""
     p = pos.astype(np.float64)
     a, b, c = p[faces[:, 0]], p[faces[:, 1]], p[faces[:, 2]]
-    return np.cross(b - a, c - a).astype(np.float32)
+    n = np.cross(b - a, c - a)
+    length = np.sqrt(np.einsum("ij,ij->i", n, n))[:, None]
+    return np.divide(n, length, out=np.zeros_like(n), where=length > 0).astype(np.float32)
 
 
 def _light(points, normals, objects, geo: FrameGeometry, lit: FrameLighting) -> np.ndarray:
@@ -89,7 +93,8 @@ def _constant(geo: FrameGeometry, lit: FrameLighting) -> FaceColors:
 @register_shading("flat", "one colour per triangle, from its face normal", FaceColors)
 def _flat(geo: FrameGeometry, lit: FrameLighting) -> FaceColors:
     f, pos = geo.faces, geo.vertices.view_pos
-    points = ((pos[f[:, 0]] + pos[f[:, 1]] + pos[f[:, 2]]) / 3.0).astype(np.float32)
+    p = pos.astype(np.float64)  # the centroid's sum overflows float32 from ~1e38
+    points = ((p[f[:, 0]] + p[f[:, 1]] + p[f[:, 2]]) / 3.0).astype(np.float32)
     colors = _light(points, face_normals(pos, f), geo.face_obj, geo, lit)
     return FaceColors(key=np.arange(f.shape[0], dtype=np.int32), colors=colors)
 
