@@ -94,6 +94,7 @@ def _xyz(x, y, z) -> np.ndarray:
 # for glutSolidSphere and glutSolidTorus, whose strips repeat each ring vertex): positions,
 # normals, lit colours, clip coordinates and their share of the triangles
 SHAPE_BYTES_PER_VERTEX = 1024
+SMALL_BYTES = 64 << 20  # below this, a shape is drawn without asking how much memory is free
 
 
 def check_size(call: str, *counts: int) -> None:
@@ -103,7 +104,7 @@ def check_size(call: str, *counts: int) -> None:
     for c in counts:
         n *= abs(int(c)) + 1
     need = n * SHAPE_BYTES_PER_VERTEX
-    if need > available_bytes():
+    if need > SMALL_BYTES and need > available_bytes():  # reading free memory costs 10 us
         raise ResourceError(f"{call}{tuple(int(c) for c in counts)}: about {n} vertices, "
                             f"{need / 2**30:.1f} GiB; {available_bytes() / 2**30:.1f} GiB free")
 

@@ -45,21 +45,36 @@ def inverse_upper3(m: np.ndarray) -> np.ndarray:
     (a rotation times one scale) is singular only at scale 0; another affine one when its
     determinant squared is below 1e-25; a projective one when elimination meets a zero pivot.
     """
-    with np.errstate(all="ignore"):  # a matrix of inf or nan (GL draws nothing) warns nothing
-        return _inverse_upper3(np.asarray(m, dtype=np.float64))
-
-
-def _inverse_upper3(m: np.ndarray) -> np.ndarray:
-    a = m[:3, :3]
-    if np.array_equal(m[3], [0.0, 0.0, 0.0, 1.0]):
-        gram = a.T @ a
-        scale = gram[0, 0]
-        if np.allclose(gram, scale * np.eye(3), rtol=1e-6, atol=0.0):  # angle-preserving
-            return a.T / scale if scale > 0.0 else np.eye(3)
-        det = float(np.linalg.det(a))
-        return np.linalg.inv(a) if det * det >= 1e-25 else np.eye(3)
+    (a00, a01, a02, _), (a10, a11, a12, _), (a20, a21, a22, _), last = \
+        np.asarray(m, dtype=np.float64).tolist()
+    # in Python floats: a few microseconds a draw, and IEEE results (inf, nan) without warnings
+    if last == [0.0, 0.0, 0.0, 1.0]:
+        g00 = a00 * a00 + a10 * a10 + a20 * a20  # the Gram matrix a^T a
+        g11 = a01 * a01 + a11 * a11 + a21 * a21
+        g22 = a02 * a02 + a12 * a12 + a22 * a22
+        g01 = a00 * a01 + a10 * a11 + a20 * a21
+        g02 = a00 * a02 + a10 * a12 + a20 * a22
+        g12 = a01 * a02 + a11 * a12 + a21 * a22
+        tol = 1e-6 * abs(g00)
+        if g01 == 0.0 and g02 == 0.0 and g12 == 0.0 and abs(g11 - g00) <= tol and \
+                abs(g22 - g00) <= tol:  # angle-preserving: the inverse is a^T / scale
+            if not g00 > 0.0:
+                return np.eye(3)
+            k = 1.0 / g00
+            return np.array([[a00 * k, a10 * k, a20 * k], [a01 * k, a11 * k, a21 * k],
+                             [a02 * k, a12 * k, a22 * k]])
+        c00, c01, c02 = a11 * a22 - a12 * a21, a02 * a21 - a01 * a22, a01 * a12 - a02 * a11
+        c10, c11, c12 = a12 * a20 - a10 * a22, a00 * a22 - a02 * a20, a02 * a10 - a00 * a12
+        c20, c21, c22 = a10 * a21 - a11 * a20, a01 * a20 - a00 * a21, a00 * a11 - a01 * a10
+        det = a00 * c00 + a01 * c10 + a02 * c20
+        if not det * det >= 1e-25:  # nan included
+            return np.eye(3)
+        k = 1.0 / det
+        return np.array([[c00 * k, c01 * k, c02 * k], [c10 * k, c11 * k, c12 * k],
+                         [c20 * k, c21 * k, c22 * k]])
     try:
-        return np.linalg.inv(m)[:3, :3]
+        with np.errstate(all="ignore"):
+            return np.linalg.inv(np.asarray(m, dtype=np.float64))[:3, :3]
     except np.linalg.LinAlgError:
         return np.eye(3)
 

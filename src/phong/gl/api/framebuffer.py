@@ -70,7 +70,7 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
         return _bad_enum(ctx, "glReadPixels", "type", type)
     need = width * height * (4 if type == int(C.GL_FLOAT) else 1) * (
         1 if format == int(C.GL_DEPTH_COMPONENT) else len(channels[format]))
-    if need > available_bytes():
+    if need > 64 << 20 and need > available_bytes():  # reading free memory costs 10 us
         raise ResourceError(f"glReadPixels: {width}x{height} pixels need {need / 2**30:.1f} "
                             f"GiB; {available_bytes() / 2**30:.1f} GiB free")
     ctx.flush()
