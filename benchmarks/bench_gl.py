@@ -6,8 +6,9 @@ Each row of the first table draws a mesh from client arrays (glDrawElements, GL_
 with fixed-function lighting, then glFinish; the second table runs classic programs made
 of many small draws (a height field of strips with GLU quadrics, immediate mode under
 GL_COLOR_MATERIAL, quadrics with material changes). ms per frame is the median over
-repeats, after a warm-up frame. Ratio = phong.gl / Mesa (below 1.0: phong.gl faster). A last
-line times immediate mode: the cost of one glVertex3f/glNormal3f pair in each.
+repeats, after a warm-up frame. Ratio = phong.gl / Mesa (below 1.0: phong.gl faster). Two
+last lines time single calls: a glNormal3f/glVertex3f pair, and the push/translate/rotate/pop
+that frames each object (fastest of 3 x 20000).
 """
 
 from __future__ import annotations
@@ -220,6 +221,18 @@ def immediate_us(g, n=20000):
     return 1e6 * (time.perf_counter() - t) / n
 
 
+def matrix_us(g, n=20000):
+    """Microseconds per glPushMatrix + glTranslatef + glRotatef + glPopMatrix, the frame of
+    every object in a classic program."""
+    t = time.perf_counter()
+    for _ in range(n):
+        g.glPushMatrix()
+        g.glTranslatef(1.0, 2.0, 3.0)
+        g.glRotatef(30.0, 0.0, 1.0, 0.0)
+        g.glPopMatrix()
+    return 1e6 * (time.perf_counter() - t) / n
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true")
@@ -257,20 +270,25 @@ def main() -> None:
     for (name, _), a, b in zip(classics, ours, theirs, strict=True):
         ratio = f"{a / b:.2f}" if b else "-"
         print(f"| {name} | {a:.1f} | {b and f'{b:.1f}' or '-'} | {ratio} |")
-    gl.Context(64, 64)
-    ours_us = immediate_us(gl)
-    print(f"\nimmediate mode, per glNormal3f + glVertex3f: phong.gl {ours_us:.2f} us", end="")
-    if ns is not None:
-        GL, osmesa = ns._GL, ns._osmesa
-        ctx = osmesa.OSMesaCreateContextAttribs(
-            [osmesa.OSMESA_FORMAT, GL.GL_RGBA, osmesa.OSMESA_DEPTH_BITS, 24,
-             osmesa.OSMESA_PROFILE, osmesa.OSMESA_COMPAT_PROFILE, 0], None)
-        buf = (GL.GLubyte * (64 * 64 * 4))()
-        osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, 64, 64)
-        print(f", PyOpenGL on Mesa {immediate_us(ns):.2f} us")
-        osmesa.OSMesaDestroyContext(ctx)
-    else:
-        print()
+    print()
+    for what, per_call in (("glNormal3f + glVertex3f", immediate_us),
+                           ("glPushMatrix + glTranslatef + glRotatef + glPopMatrix",
+                            matrix_us)):
+        gl.Context(64, 64)
+        ours_us = min(per_call(gl) for _ in range(3))
+        print(f"per {what}: phong.gl {ours_us:.2f} us", end="")
+        if ns is not None:
+            GL, osmesa = ns._GL, ns._osmesa
+            ctx = osmesa.OSMesaCreateContextAttribs(
+                [osmesa.OSMESA_FORMAT, GL.GL_RGBA, osmesa.OSMESA_DEPTH_BITS, 24,
+                 osmesa.OSMESA_PROFILE, osmesa.OSMESA_COMPAT_PROFILE, 0], None)
+            buf = (GL.GLubyte * (64 * 64 * 4))()
+            osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, 64, 64)
+            theirs_us = min(per_call(ns) for _ in range(3))
+            print(f", PyOpenGL on Mesa {theirs_us:.2f} us, ratio {ours_us / theirs_us:.2f}")
+            osmesa.OSMesaDestroyContext(ctx)
+        else:
+            print()
 
 
 if __name__ == "__main__":
