@@ -4,6 +4,11 @@ All kernels are cached on disk (``cache=True``) so a second process starts warm,
 one fastmath setting. `by_type` picks a helper's implementation by its argument's class at
 compile time. Set ``NUMBA_DISABLE_JIT=1`` to run every kernel as plain Python (readable
 tracebacks, coverage).
+
+Parallel kernels run on numba's TBB threading layer (the `tbb` wheel, a dependency on x86-64):
+it is fork-safe and thread-safe, and measured as fast as OpenMP or faster (teapot 1080p:
+213 ms against 275 ms; workqueue 280 ms). Where TBB cannot load numba falls back to GNU
+OpenMP, whose fork()ed children hang: a warning then says so before the fork.
 """
 
 from __future__ import annotations
@@ -11,6 +16,7 @@ from __future__ import annotations
 import functools
 import hashlib
 import inspect
+import os
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -105,6 +111,33 @@ FASTMATH = {"contract", "arcp", "reassoc", "afn", "nsz"}
 #    name across a branch is reference-counted per sample, atomics that the threads contend
 #    on (a third slower, measured). Straight-line bindings are pruned by numba.
 # tests/test_jit_policy.py checks rule 1's numba behaviour and that phong keeps to it.
+THREADING_LAYERS = ["tbb", "omp", "workqueue"]  # tried in this order
+numba.config.THREADING_LAYER_PRIORITY = THREADING_LAYERS  # type: ignore[attr-defined]
+
+
+def threading_layer() -> str | None:
+    """The threading layer numba loaded for the parallel kernels, None before the first."""
+    try:
+        return str(numba.threading_layer())
+    except ValueError:  # no parallel kernel has run yet
+        return None
+
+
+def _before_fork() -> None:
+    if threading_layer() == "omp":
+        import warnings
+
+        from phong.errors import PhongWarning
+
+        warnings.warn("fork() after a render on numba's OpenMP threading layer: the child "
+                      "hangs at its first render; install the tbb package (pip install tbb), "
+                      "or use multiprocessing's 'spawn' or 'forkserver' start method",
+                      PhongWarning, stacklevel=2)
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(before=_before_fork)
+
 KERNELS: list = []
 """Every kernel compiled under this policy (a test checks that phong has no other)."""
 
