@@ -72,7 +72,7 @@ def test_mesh_converts_good_input_once():
     (lambda: Camera(eye=(np.nan, 0, 5)), "key camera.eye"),
     (lambda: Camera(near=float("nan")), "key camera.near"),
     (lambda: Object(np.zeros((3, 3))), "argument Object.mesh"),
-    (lambda: Object(sphere(8, 4), None), "argument Object.material"),
+    (lambda: Object(sphere(8, 4), "plastic"), "argument Object.material"),
     (lambda: Object(sphere(8, 4), transform=np.eye(3)), "argument Object.transform"),
     (lambda: Object(sphere(8, 4), transform=np.full((4, 4), np.nan)),
      "argument Object.transform"),
@@ -171,4 +171,23 @@ def test_coordinates_near_float32s_limit_render_without_numpy_warnings(shading):
     with warnings.catch_warnings():
         warnings.simplefilter("error", RuntimeWarning)
         img = phong.render(scene, 16, 16, shading=shading)
+    assert np.isfinite(img.rgb).all() and (img.depth < 1.0).any()
+
+
+def test_an_image_repr_is_one_line_with_its_size_range_and_coverage():
+    img = phong.render(Scene(lights=[Light()], objects=[Object(sphere(slices=16, stacks=8))]),
+                       40, 30)
+    text = repr(img)
+    assert "\n" not in text and len(text) < 120, text
+    assert text.startswith("Image(40x30, rgb float32 in [0, ")
+    assert f"{int((img.depth < 1.0).sum())} of 1200 pixels drawn" in text
+
+
+def test_an_object_without_a_material_takes_the_default():
+    """A PLY or STL part comes without a material: Object(mesh, None) renders with GL's."""
+    from phong.scene.materials import DEFAULT_MATERIAL
+
+    obj = Object(sphere(8, 4), None)
+    assert obj.material is DEFAULT_MATERIAL
+    img = phong.render(Scene(lights=[Light()], objects=[obj]), 16, 12)
     assert np.isfinite(img.rgb).all() and (img.depth < 1.0).any()

@@ -67,6 +67,13 @@ class Image:
     rgb: np.ndarray
     depth: np.ndarray
 
+    def __repr__(self) -> str:
+        """One line: size, the planes held, the range of the colours and what was drawn."""
+        drawn = self.depth < 1.0
+        lo, hi = (float(self.rgb.min()), float(self.rgb.max())) if self.rgb.size else (0, 0)
+        return (f"Image({self.width}x{self.height}, rgb float32 in [{lo:.3g}, {hi:.3g}], "
+                f"depth float32, {int(drawn.sum())} of {drawn.size} pixels drawn)")
+
     @property
     def width(self) -> int:
         return int(self.rgb.shape[1])

@@ -51,12 +51,13 @@ def transform_matrix(translate=(0.0, 0.0, 0.0), rotate=(0.0, 0.0, 0.0), scale=1.
 class Object:
     """A mesh placed in the world with a front and a back material.
 
+    material : the front material; None takes the default (GL's: ambient 0.2, diffuse 0.8)
     transform : (4, 4) world_from_object; back_material defaults to the front one
     crease_angle : degrees, for computed vertex normals
     """
 
     mesh: Mesh
-    material: Material = DEFAULT_MATERIAL
+    material: Material = DEFAULT_MATERIAL  # None is taken as the default too
     back_material: Material | None = None
     transform: np.ndarray = field(default_factory=lambda: np.eye(4))
     crease_angle: float = 30.0
@@ -64,7 +65,9 @@ class Object:
 
     def __post_init__(self) -> None:
         _check_type("Object.mesh", self.mesh, Mesh, "a phong.Mesh")
-        _check_type("Object.material", self.material, Material, "a phong.Material")
+        if self.material is None:  # a mesh file's part without a material (PLY, STL)
+            object.__setattr__(self, "material", DEFAULT_MATERIAL)
+        _check_type("Object.material", self.material, Material, "a phong.Material or None")
         if self.back_material is not None:
             _check_type("Object.back_material", self.back_material, Material,
                         "a phong.Material or None")
