@@ -169,3 +169,25 @@ def test_by_type_picks_the_implementation_of_the_argument_class():
         @value.register(int)
         def _wrong(a, b):
             return a
+
+
+def test_the_first_compile_is_announced_once_from_the_api(monkeypatch, capsys):
+    """An installation's first render compiles the kernels for 20-30 s: render() says so on
+    stderr, once per process, and marks them compiled afterwards."""
+    import phong
+    import phong._jit as jit
+    from phong import Light, Object, Scene
+    from phong.scene.shapes import sphere
+
+    if jit.numba.config.DISABLE_JIT:
+        pytest.skip("nothing compiles under NUMBA_DISABLE_JIT")
+    marked = []
+    monkeypatch.setattr(jit, "compiled_before", lambda: not marked == [] and marked[-1])
+    monkeypatch.setattr(jit, "mark_compiled", lambda: marked.append(True))
+    monkeypatch.setattr(jit, "_announced", False)
+    scene = Scene(lights=[Light()], objects=[Object(sphere(8, 4))])
+    phong.render(scene, 8, 8)
+    assert "compiling the renderer's kernels on first use" in capsys.readouterr().err
+    assert marked == [True]
+    phong.render(scene, 8, 8)
+    assert capsys.readouterr().err == "" and marked == [True]

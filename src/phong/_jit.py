@@ -70,7 +70,33 @@ class _UserWide(_KernelStamp, UserWideCacheLocator):
 
 
 def _marker() -> Path:
+    """The file that says the kernels are in the cache: beside them (NUMBA_CACHE_DIR when
+    set, else the package's own __pycache__)."""
+    cache_dir = os.environ.get("NUMBA_CACHE_DIR")
+    if cache_dir:
+        return Path(cache_dir) / f"phong-compiled-{_STAMP[:16]}"
     return _PACKAGE / "_kernels" / "__pycache__" / f"compiled-{_STAMP[:16]}"
+
+
+ANNOUNCE = True  # the CLI's -q turns the first-compile notice off
+_announced = False
+
+
+def first_use() -> bool:
+    """True when this installation has not compiled its kernels yet (the first render
+    compiles them: 20-30 s); then says so once per process on stderr, so that the wait does
+    not look like a hang. The caller marks them compiled after its render (`mark_compiled`).
+    """
+    global _announced
+    if numba.config.DISABLE_JIT or compiled_before():  # type: ignore[attr-defined]
+        return False
+    if ANNOUNCE and not _announced:
+        _announced = True
+        import sys
+
+        print("phong: compiling the renderer's kernels on first use (once per installation, "
+              "20-30 s; NUMBA_CACHE_DIR sets where they are kept)", file=sys.stderr, flush=True)
+    return True
 
 
 def compiled_before() -> bool:

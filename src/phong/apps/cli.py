@@ -162,12 +162,9 @@ def _render(args) -> int:
     t0 = time.perf_counter()
     scene = phong.load_scene(args.scene)
     _check_memory(args, scene, out)
-    from phong._jit import compiled_before, mark_compiled
+    import phong._jit
 
-    first = not compiled_before()
-    if first and not args.quiet and sys.stderr.isatty():
-        print("phong: compiling the renderer's kernels on first use (once, 20-30 s)",
-              file=sys.stderr)
+    phong._jit.ANNOUNCE = not args.quiet  # render() says so on the first compile
     progress = _Progress(not args.quiet)
     try:
         img = phong.render(scene, width=args.width, height=args.height, shading=args.shading,
@@ -184,8 +181,6 @@ def _render(args) -> int:
                                   "a smaller size or fewer samples") from None
     finally:
         progress.close()
-    if first:
-        mark_compiled()
     img.save(out, bits=args.bits, srgb=args.srgb)
     if not args.quiet:
         print(f"{out}: {img.width}x{img.height}, {scene.triangle_count()} triangles, "

@@ -12,6 +12,7 @@ import warnings
 
 import numpy as np
 
+from phong import _jit
 from phong.errors import InputError, PhongWarning
 from phong.image import Image
 from phong.lighting.layout import pack_lights, pack_materials, pack_model
@@ -119,6 +120,7 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
                  width, height)
     _warn_unsupported(scene)
     _warn_empty(scene)
+    first = _jit.first_use()
     view_from_world = scene.camera.view_from_world()
     clip_from_view = scene.camera.clip_from_view(width / height)
     two_side = scene.light_model.two_side
@@ -136,4 +138,6 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     bins = bin_stage(setup, width * s, height * s)
     target = resolve_target(width, height, s, background)
     draw_stage(setup, bins, state, inputs, target, progress)
+    if first:
+        _jit.mark_compiled()
     return Image(rgb=target.rgb, depth=target.depth)
