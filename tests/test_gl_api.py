@@ -326,3 +326,15 @@ def test_short_vectors_are_completed():
     assert np.allclose(gl.glGetLightfv(gl.GL_LIGHT0, gl.GL_POSITION), (1, 2, 3, 1))
     assert np.allclose(gl.glGetLightfv(gl.GL_LIGHT0, gl.GL_DIFFUSE), (0.5, 0.5, 0.5, 1))
     assert np.allclose(gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE), (0.1, 0.2, 0.3, 1))
+
+
+@pytest.mark.parametrize("name,shown", [
+    ("glLightfv", "(light, pname, params)"), ("glTranslatef", "(x, y, z)"),
+    ("glColor3f", "(red, green, blue)"), ("glColor4ub", "(red, green, blue, alpha)"),
+    ("glVertex3f", "(x, y, z)"), ("glNormal3f", "(nx, ny, nz)"),
+    ("gluSphere", "(quad, radius, slices, stacks)"), ("glutSolidTeapot", "(size)"),
+])
+def test_help_shows_gls_signature_without_the_context(name, shown):
+    import inspect
+
+    assert str(inspect.signature(getattr(gl, name))) == shown

@@ -9,6 +9,7 @@ glGetError; nothing is raised, unless the context is strict.
 from __future__ import annotations
 
 import functools
+import inspect
 
 import numpy as np
 
@@ -48,6 +49,9 @@ def command(fn=None, *, listable: bool = True, in_begin: bool = False):
             return f(ctx, *args)
 
         call.gl_impl = f
+        # help() and inspect show GL's signature: the context is implicit, as in C
+        sig = inspect.signature(f)
+        call.__signature__ = sig.replace(parameters=list(sig.parameters.values())[1:])
         return call
 
     return wrap(fn) if fn is not None else wrap

@@ -7,6 +7,7 @@ glBegin/glEnd block as arrays, so replaying it costs one submission per block.
 
 from __future__ import annotations
 
+import inspect
 import warnings
 from typing import Any
 
@@ -217,6 +218,10 @@ def _color_command(name: str, size: int, scale: float, vector: bool):
     f = from_array if vector else from_values
     f.__name__ = name
     general = command(f, in_begin=True)
+    channels = ["red", "green", "blue", "alpha"][:size]
+    general.__signature__ = inspect.Signature(
+        [inspect.Parameter("v" if vector else c, inspect.Parameter.POSITIONAL_OR_KEYWORD)
+         for c in (["v"] if vector else channels)])
     if vector or scale != 1.0:
         return general
     from phong.gl import context
@@ -245,6 +250,7 @@ def _color_command(name: str, size: int, scale: float, vector: bool):
                 ctx.track_color(v)
     call.__name__ = call.__qualname__ = name
     call.gl_impl = f  # type: ignore[attr-defined]
+    call.__signature__ = general.__signature__  # type: ignore[attr-defined]
     return call
 
 
