@@ -91,3 +91,30 @@ def test_fandisk_keeps_creases():
     m = with_normals(Mesh(mesh.positions, mesh.faces), 30.0)
     assert m.positions.shape[0] > mesh.positions.shape[0] * 1.05  # crease vertices split
     assert np.allclose(np.linalg.norm(m.normals, axis=1), 1.0, atol=1e-5)
+
+
+def test_an_explicit_crease_angle_recomputes_a_primitives_normals():
+    """Primitives carry their own normals; an explicit crease angle replaces them: a sphere
+    at 0 degrees is faceted (Gouraud then equals flat shading for a directional light and
+    no specular), at 30 it stays smooth; a cube at 180 is smoothed across its edges."""
+    import phong
+    from phong import Camera, Light, LightModel, Material, Object, Scene
+    from phong.scene.shapes import cube, sphere
+
+    matte = Material(ambient=(0, 0, 0), diffuse=(1, 1, 1))
+
+    def image(mesh, crease, shading="gouraud"):
+        scene = Scene(camera=Camera(eye=(1.5, 2.0, 4.0)), light_model=LightModel(ambient=(0,) * 3),
+                      lights=[Light(direction=(0.3, 0.5, 1.0))],
+                      objects=[Object(mesh, matte, crease_angle=crease)])
+        return phong.render(scene, 96, 96, shading=shading).rgb
+
+    ball = sphere(slices=16, stacks=8)
+    own, smooth, faceted = image(ball, None), image(ball, 30.0), image(ball, 0.0)
+    flat = image(ball, None, "flat")
+    # 22.5-degree steps, within 30: smooth, the angle-weighted normals close to the analytic
+    assert np.abs(own - smooth).mean() < 0.01 and np.abs(smooth - flat).max() > 0.1
+    assert np.abs(faceted - flat).max() < 1e-5  # at 0 degrees: each face its own normal
+    box = cube()
+    assert np.abs(image(box, None) - image(box, 30.0)).max() < 1e-5  # its own are flat
+    assert np.abs(image(box, 180.0) - image(box, None)).max() > 0.1  # rounded across edges

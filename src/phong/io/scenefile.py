@@ -394,7 +394,7 @@ def _objects(r: _Reader, base: Path, materials: dict[str, Material], index: int)
         r.fail("a zero scale flattens the object; expected non-zero factors", "scale")
     transform = transform_matrix(r.vector("translate", (0.0, 0.0, 0.0)),
                                  r.vector("rotate", (0.0, 0.0, 0.0)), scale)
-    crease = r.number("crease_angle", 30.0, lo=0.0, hi=180.0)
+    crease = r.number("crease_angle", None, lo=0.0, hi=180.0)  # given: recompute normals
     name = r.string("name", f"objects[{index}]")
     params = {k: r.table[k] for k in PRIMITIVE_PARAMS if k in r.table}
     shape = mesh_name.strip().lower()

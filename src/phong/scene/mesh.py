@@ -102,16 +102,21 @@ def float32_positions(positions: np.ndarray) -> tuple[np.ndarray, int | None]:
     return positions32, (None if finite.all() else int(np.argmin(finite)))
 
 
-def with_normals(mesh: Mesh, crease_angle: float = 30.0) -> Mesh:
-    """`mesh` with vertex normals: its own if it has them, else computed.
+DEFAULT_CREASE_ANGLE = 30.0
+
+
+def with_normals(mesh: Mesh, crease_angle: float | None = None) -> Mesh:
+    """`mesh` with vertex normals: its own if it has them and no crease angle is given (None),
+    else computed with `crease_angle` degrees (30 by default).
 
     Computed normals are the angle-weighted average of the face normals around a vertex
     (Thürmer & Wüthrich 1998), taken only over faces within `crease_angle` degrees of the
     corner's own face; a vertex whose corners disagree is split, so creases stay sharp
     (a cube stays faceted, a sphere smooth).
     """
-    if mesh.normals is not None:
+    if mesh.normals is not None and crease_angle is None:
         return mesh
+    crease_angle = DEFAULT_CREASE_ANGLE if crease_angle is None else crease_angle
     from phong._kernels.normals import corner_normals, face_normals_angles
 
     pos, faces = mesh.positions, mesh.faces
@@ -142,10 +147,11 @@ def with_normals(mesh: Mesh, crease_angle: float = 30.0) -> Mesh:
     )
 
 
-_normals_cache: weakref.WeakKeyDictionary[Mesh, dict[float, Mesh]] = weakref.WeakKeyDictionary()
+_normals_cache: weakref.WeakKeyDictionary[Mesh, dict[float | None, Mesh]] = \
+    weakref.WeakKeyDictionary()
 
 
-def mesh_with_normals(mesh: Mesh, crease_angle: float) -> Mesh:
+def mesh_with_normals(mesh: Mesh, crease_angle: float | None) -> Mesh:
     """`with_normals`, cached per mesh and crease angle (steady-state renders skip it)."""
     per_mesh = _normals_cache.setdefault(mesh, {})
     if crease_angle not in per_mesh:

@@ -53,14 +53,16 @@ class Object:
 
     material : the front material; None takes the default (GL's: ambient 0.2, diffuse 0.8)
     transform : (4, 4) world_from_object; back_material defaults to the front one
-    crease_angle : degrees, for computed vertex normals
+    crease_angle : degrees: vertex normals are recomputed from the faces, averaged only over
+        faces within this angle of each other (0: faceted; 180: all smooth), even where the
+        mesh has its own (a primitive's); None (the default): the mesh's own normals, or 30
     """
 
     mesh: Mesh
     material: Material = DEFAULT_MATERIAL  # None is taken as the default too
     back_material: Material | None = None
     transform: np.ndarray = field(default_factory=lambda: np.eye(4))
-    crease_angle: float = 30.0
+    crease_angle: float | None = None
     name: str = "object"
 
     def __post_init__(self) -> None:
@@ -79,10 +81,11 @@ class Object:
                              where="argument Object.transform")
         object.__setattr__(self, "transform", m.astype(np.float64))
         c = self.crease_angle
-        if isinstance(c, bool) or not isinstance(c, numbers.Real) or not 0.0 <= c <= 180.0:
-            raise InputError(f"crease_angle = {c!r}; expected degrees in [0, 180]",
-                             where="argument Object.crease_angle")
-        object.__setattr__(self, "crease_angle", float(c))
+        if c is not None:
+            if isinstance(c, bool) or not isinstance(c, numbers.Real) or not 0.0 <= c <= 180.0:
+                raise InputError(f"crease_angle = {c!r}; expected degrees in [0, 180] or None",
+                                 where="argument Object.crease_angle")
+            object.__setattr__(self, "crease_angle", float(c))
 
 
 @dataclass(frozen=True)
