@@ -191,3 +191,16 @@ def test_an_object_without_a_material_takes_the_default():
     assert obj.material is DEFAULT_MATERIAL
     img = phong.render(Scene(lights=[Light()], objects=[obj]), 16, 12)
     assert np.isfinite(img.rgb).all() and (img.depth < 1.0).any()
+
+
+def test_frozen_types_make_checked_changed_copies_with_replace():
+    scene = Scene(lights=[Light()], objects=[Object(sphere(8, 4))])
+    moved = scene.replace(camera=scene.camera.replace(eye=(0.0, 1.0, 6.0)))
+    assert moved.camera.eye == (0.0, 1.0, 6.0) and scene.camera.eye == (0.0, 0.0, 5.0)
+    assert moved.objects == scene.objects
+    brighter = Material().replace(diffuse=(1.0, 1.0, 1.0))
+    assert brighter.diffuse == (1.0, 1.0, 1.0) and Material().diffuse == (0.8, 0.8, 0.8)
+    with pytest.raises(InputError, match="near"):
+        scene.camera.replace(near=-1.0)  # checked as a new one is
+    assert Light().replace(type="point").type == "point"
+    assert LightModel().replace(two_side=True).two_side

@@ -13,6 +13,7 @@ import numpy as np
 
 from phong.errors import InputError
 from phong.scene._checks import number, vector3
+from phong.scene._frozen import Replaceable
 
 
 def look_at(eye, target, up) -> np.ndarray:
@@ -62,7 +63,7 @@ def ortho(left: float, right: float, bottom: float, top: float, near: float, far
 
 
 @dataclass(frozen=True)
-class Camera:
+class Camera(Replaceable):
     """A look-at camera, perspective (fov_y degrees) or orthographic (view `height` units tall).
 
     The horizontal extent follows the image's aspect ratio.

@@ -12,12 +12,13 @@ import numpy as np
 
 from phong.errors import InputError
 from phong.scene._checks import RGB, flag, number, vector3
+from phong.scene._frozen import Replaceable
 
 LIGHT_TYPES = ("directional", "point", "spot")
 
 
 @dataclass(frozen=True)
-class Light:
+class Light(Replaceable):
     """One light: directional (towards the light), point, or spot.
 
     attenuation : (k0, k1, k2), att = 1 / (k0 + k1·d + k2·d²); (0, 0, 1) is the inverse square law
@@ -72,7 +73,7 @@ class Light:
 
 
 @dataclass(frozen=True)
-class LightModel:
+class LightModel(Replaceable):
     """glLightModel: global ambient a_cs, local viewer, two-sided lighting, separate specular."""
 
     ambient: RGB = (0.2, 0.2, 0.2)

@@ -11,12 +11,13 @@ from typing import Any
 
 from phong.errors import InputError
 from phong.scene._checks import RGB, number, vector3
+from phong.scene._frozen import Replaceable
 
 __all__ = ["DEFAULT_MATERIAL", "RGB", "Material"]
 
 
 @dataclass(frozen=True)
-class Material:
+class Material(Replaceable):
     """Material colours (linear RGB) and exponents.
 
     ambient, diffuse, specular, emission : RGB, the a_cm, d_cm, s_cm, e_cm of GL 2.1 §2.14.1

@@ -10,6 +10,7 @@ import numpy as np
 
 from phong.errors import InputError
 from phong.scene._checks import FLOAT32_MAX, vector3
+from phong.scene._frozen import Replaceable
 from phong.scene.camera import Camera
 from phong.scene.lights import Light, LightModel
 from phong.scene.materials import DEFAULT_MATERIAL, Material
@@ -48,7 +49,7 @@ def transform_matrix(translate=(0.0, 0.0, 0.0), rotate=(0.0, 0.0, 0.0), scale=1.
 
 
 @dataclass(frozen=True)
-class Object:
+class Object(Replaceable):
     """A mesh placed in the world with a front and a back material.
 
     material : the front material; None takes the default (GL's: ambient 0.2, diffuse 0.8)
@@ -103,7 +104,7 @@ class RenderSettings:
 
 
 @dataclass(frozen=True)
-class Scene:
+class Scene(Replaceable):
     """Everything `phong.render` needs."""
 
     camera: Camera = field(default_factory=Camera)
