@@ -31,11 +31,16 @@ _COLOR_MATERIAL = int(C.GL_COLOR_MATERIAL)
 INDEX_TYPES = (int(C.GL_UNSIGNED_BYTE), int(C.GL_UNSIGNED_SHORT), int(C.GL_UNSIGNED_INT))
 
 
+MODE_NAMES = {int(getattr(C, n)): n for n in (
+    "GL_POINTS", "GL_LINES", "GL_LINE_LOOP", "GL_LINE_STRIP", "GL_TRIANGLES",
+    "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS", "GL_QUAD_STRIP", "GL_POLYGON")}
+
+
 def _draw(ctx, mode: int, positions, normals, colors, indices=None, call="glEnd",
           indexed=False, materials=None) -> None:
     """Submit a primitive; points and lines are accepted and not drawn (with a warning)."""
     if mode in {int(m) for m in OTHER_MODES}:
-        warnings.warn(f"{call}: {C.name_of(mode)} is not rasterized by phong.gl (triangles, "
+        warnings.warn(f"{call}: {MODE_NAMES[int(mode)]} is not rasterized by phong.gl (triangles, "
                       "quads and polygons are)", PhongWarning, stacklevel=4)
         return
     ctx.submit(mode, positions, normals, colors, indices, indexed, materials)
