@@ -158,9 +158,9 @@ def test_contexts_beyond_gl_max_viewport_are_refused():
 
 
 def test_a_context_that_would_not_fit_in_memory_is_a_resource_error(monkeypatch):
-    import phong.gl.context as context
+    import phong.raster.request as request
 
-    monkeypatch.setattr(context, "available_bytes", lambda: 1 << 20)
+    monkeypatch.setattr(request, "available_bytes", lambda: 1 << 20)
     t = time.perf_counter()
     with pytest.raises(ResourceError, match="GiB"):
         gl.Context(4096, 4096)
@@ -187,9 +187,9 @@ def test_read_pixels_partly_outside_reads_the_inside_and_refuses_what_cannot_fit
 
     mesa, ours = on_both(program)
     assert (mesa == ours).all() and (ours[..., 0] == 51).all()
-    import phong.gl.api.framebuffer as framebuffer
+    import phong.raster.request as request
 
-    monkeypatch.setattr(framebuffer, "available_bytes", lambda: 1 << 20)
+    monkeypatch.setattr(request, "available_bytes", lambda: 1 << 20)
     with pytest.raises(ResourceError, match="glReadPixels"):
         gl.glReadPixels(0, 0, 2**30, 2**30, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE)
 

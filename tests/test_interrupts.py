@@ -18,25 +18,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 from PIL import Image as PILImage
+from test_cli import SCENE as CLI_SCENE
 
 from phong.io.atomic import remove_stale, write_atomic
 
 pytestmark = pytest.mark.skipif(sys.platform == "win32", reason="POSIX signals")
 
-SCENE = """
-[render]
-width = 2400
-height = 2400
-shading = "gouraud"
-[camera]
-eye = [0.0, 0.0, 4.0]
-[[lights]]
-type = "directional"
-direction = [1.0, 1.0, 1.0]
-[[objects]]
-mesh = "sphere"
-segments = [32, 16]
-"""
+# test_cli's scene, large enough that its 16-bit PNG takes a while to encode
+SCENE = CLI_SCENE.replace("width = 32", "width = 2400").replace("height = 24", "height = 2400")
 
 
 def temporaries(folder: Path) -> list[Path]:

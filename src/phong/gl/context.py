@@ -12,7 +12,7 @@ import numbers
 
 import numpy as np
 
-from phong.errors import InputError, PhongError, ResourceError
+from phong.errors import InputError, PhongError
 from phong.gl import constants as C
 from phong.gl import draw
 from phong.gl.assembly import triangulate
@@ -29,7 +29,7 @@ from phong.gl.state import (
 )
 from phong.image import Image
 from phong.lighting.layout import model_row, stack_lights
-from phong.raster.request import available_bytes
+from phong.raster.request import require_memory
 
 _current: Context | None = None
 # colour and depth (4 + 4), the image read back (12) and a frame's working buffers (8)
@@ -78,11 +78,8 @@ class Context:
             raise InputError(f"context size {width}x{height}; at most {MAX_VIEWPORT_DIMS} "
                              "pixels along an axis (GL_MAX_VIEWPORT_DIMS, as Mesa)",
                              where="gl.Context")
-        need = width * height * CONTEXT_BYTES_PER_PIXEL
-        if need > available_bytes():
-            raise ResourceError(f"gl.Context({width}, {height}) needs about "
-                                f"{need / 2**30:.1f} GiB; {available_bytes() / 2**30:.1f} GiB "
-                                "free")
+        require_memory(width * height * CONTEXT_BYTES_PER_PIXEL,
+                       f"gl.Context({width}, {height})")
         self.width, self.height, self.strict = width, height, strict
         self.color = np.zeros((height, width, 4), dtype=np.uint8)  # bottom row first
         self.depth = np.ones((height, width), dtype=np.float32)

@@ -21,8 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from phong.errors import ResourceError
-from phong.raster.request import available_bytes
+from phong.raster.request import SMALL_BYTES, require_memory
 
 __all__ = [
     "GL_TRIANGLES", "GL_TRIANGLE_STRIP", "GL_TRIANGLE_FAN", "GL_QUADS", "GL_QUAD_STRIP",
@@ -90,11 +89,19 @@ def _xyz(x, y, z) -> np.ndarray:
     return out.reshape(1, 3) if out.ndim == 1 else out
 
 
+def draw_shape(ctx, call: str, counts: tuple, make, *args, **kwargs) -> None:
+    """Draw the shape `make(*args, **kwargs)` (a list of DrawCall) after `check_size` of its
+    tessellation `counts`; non-finite sizes draw as C computes them, without NumPy's
+    warnings."""
+    check_size(call, *counts)
+    with np.errstate(all="ignore"):
+        draw(ctx, make(*args, **kwargs))
+
+
 # a shape's peak memory per (slices + 1)(stacks + 1) through the pipeline (measured: 750 B
 # for glutSolidSphere and glutSolidTorus, whose strips repeat each ring vertex): positions,
 # normals, lit colours, clip coordinates and their share of the triangles
 SHAPE_BYTES_PER_VERTEX = 1024
-SMALL_BYTES = 64 << 20  # below this, a shape is drawn without asking how much memory is free
 
 
 def check_size(call: str, *counts: int) -> None:
@@ -103,10 +110,8 @@ def check_size(call: str, *counts: int) -> None:
     n = 1
     for c in counts:
         n *= abs(int(c)) + 1
-    need = n * SHAPE_BYTES_PER_VERTEX
-    if need > SMALL_BYTES and need > available_bytes():  # reading free memory costs 10 us
-        raise ResourceError(f"{call}{tuple(int(c) for c in counts)}: about {n} vertices, "
-                            f"{need / 2**30:.1f} GiB; {available_bytes() / 2**30:.1f} GiB free")
+    require_memory(n * SHAPE_BYTES_PER_VERTEX,
+                   f"{call}{tuple(int(c) for c in counts)} ({n} vertices)", floor=SMALL_BYTES)
 
 
 def draw(ctx, calls: list[DrawCall]) -> None:

@@ -49,11 +49,7 @@ def remove_stale(path: Path) -> list[Path]:
     prefix = _prefix(path)
     pattern = re.compile(re.escape(prefix) + r"(\d+)-[A-Za-z0-9_]+\.tmp$")
     removed: list[Path] = []
-    try:
-        names = os.listdir(path.parent)
-    except OSError:
-        return removed
-    for name in names:
+    for name in _listdir(path.parent):
         m = pattern.match(name)
         if m and int(m.group(1)) != os.getpid() and not _alive(int(m.group(1))):
             try:

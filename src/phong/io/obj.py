@@ -87,7 +87,7 @@ def read_obj(path: Path) -> list[tuple[Mesh, Material | None, str]]:
     InputError : naming the file and line of the first problem.
     ResourceError : the file would need more memory than is free.
     """
-    from phong.raster.request import available_bytes
+    from phong.raster.request import require_memory
 
     rd = _Reader(path)
     try:
@@ -95,13 +95,12 @@ def read_obj(path: Path) -> list[tuple[Mesh, Material | None, str]]:
         f = path.open("rb")
     except OSError as e:
         raise InputError(f"cannot read file: {e.strerror or e}", rd.src) from None
-    need = int(size * MEMORY_PER_FILE_BYTE)
-    if need > available_bytes():
+    try:
+        require_memory(int(size * MEMORY_PER_FILE_BYTE),
+                       f"{rd.src}: reading {size / 2**20:.0f} MB of OBJ")
+    except ResourceError:
         f.close()
-        raise ResourceError(
-            f"{rd.src}: reading {size / 2**20:.0f} MB of OBJ needs about {need / 2**30:.1f} "
-            f"GiB; {available_bytes() / 2**30:.1f} GiB free"
-        )
+        raise
     line0 = 1
     last_line = 0  # the number of a last line with no line end, once known
     try:

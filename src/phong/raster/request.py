@@ -22,6 +22,22 @@ def estimate_bytes(n_faces: int, n_vertices: int, width: int, height: int) -> in
             + int(n_faces * 1.3) * (129 + 8 * 2) + numba.get_num_threads() * TILE * TILE * 16)
 
 
+# below this, a hot path (a GLUT shape, a glReadPixels) goes on without reading free memory,
+# which costs 10 us
+SMALL_BYTES = 64 << 20
+
+
+def require_memory(need: int, what: str, floor: int = 0) -> None:
+    """ResourceError unless `need` bytes are free ("WHAT needs about X GiB; Y GiB free"),
+    refused before anything is allocated; a need up to `floor` is not checked."""
+    if need <= floor:
+        return
+    have = available_bytes()
+    if need > have:
+        raise ResourceError(f"{what} needs about {need / 2**30:.1f} GiB; "
+                            f"{have / 2**30:.1f} GiB free")
+
+
 def available_bytes() -> int:
     try:
         with open("/proc/meminfo") as f:

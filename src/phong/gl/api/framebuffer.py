@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from phong.errors import ResourceError
 from phong.gl import constants as C
 from phong.gl.api.command import _bad_enum, command, int32
-from phong.raster.request import available_bytes
+from phong.raster.request import SMALL_BYTES, require_memory
 
 
 def clamp01(values) -> np.ndarray:
@@ -70,9 +69,7 @@ def glReadPixels(ctx, x, y, width, height, format, type, array=None, outputType=
         return _bad_enum(ctx, "glReadPixels", "type", type)
     need = width * height * (4 if type == int(C.GL_FLOAT) else 1) * (
         1 if format == int(C.GL_DEPTH_COMPONENT) else len(channels[format]))
-    if need > 64 << 20 and need > available_bytes():  # reading free memory costs 10 us
-        raise ResourceError(f"glReadPixels: {width}x{height} pixels need {need / 2**30:.1f} "
-                            f"GiB; {available_bytes() / 2**30:.1f} GiB free")
+    require_memory(need, f"glReadPixels({width}x{height} pixels)", floor=SMALL_BYTES)
     ctx.flush()
     x0, y0 = min(max(x, 0), ctx.width), min(max(y, 0), ctx.height)  # the part inside
     x1, y1 = max(min(x + width, ctx.width), x0), max(min(y + height, ctx.height), y0)

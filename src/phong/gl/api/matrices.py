@@ -51,12 +51,6 @@ def multiply(ctx, m: np.ndarray) -> None:
     ctx.matrix = mul4(ctx.matrix, np.ascontiguousarray(m, dtype=np.float64))
 
 
-def translation(x: float, y: float, z: float) -> np.ndarray:
-    m = np.eye(4)
-    m[:3, 3] = (x, y, z)
-    return m
-
-
 def _cos_sin(degrees: float) -> tuple[float, float]:
     """cos and sin of an angle in degrees; nan for an infinite one, as C's libm gives."""
     if not math.isfinite(degrees):

@@ -4,23 +4,23 @@ from __future__ import annotations
 
 import numpy as np
 
+from phong._kernels.matrix import mul_translate
 from phong.gl.api.command import _floats, command
-from phong.gl.api.matrices import _cos_sin, glOrtho, multiply, translation
+from phong.gl.api.matrices import _cos_sin, glOrtho, multiply
 
 
 @command
 def gluPerspective(ctx, fovy, aspect, zNear, zFar):
     """GLU 1.3 gluPerspective (does nothing for a degenerate frustum, as libGLU)."""
-    fovy, aspect, n, f = (np.float64(v) for v in (fovy, aspect, zNear, zFar))
-    with np.errstate(all="ignore"):  # C's IEEE arithmetic: inf and nan go through quietly
-        c, s = _cos_sin(float(fovy) / 2)
-        if f == n or s == 0 or aspect == 0:
-            return
-        cot = np.float64(c) / s
-        m = np.zeros((4, 4))
-        m[0, 0], m[1, 1] = cot / aspect, cot
-        m[2, 2], m[2, 3] = -(f + n) / (f - n), -2 * n * f / (f - n)
-        m[3, 2] = -1.0
+    fovy, aspect, n, f = float(fovy), float(aspect), float(zNear), float(zFar)
+    c, s = _cos_sin(fovy / 2)  # Python floats: inf and nan go through as in C, quietly
+    if f == n or s == 0 or aspect == 0:
+        return
+    cot = c / s
+    m = np.zeros((4, 4))
+    m[0, 0], m[1, 1] = cot / aspect, cot
+    m[2, 2], m[2, 3] = -(f + n) / (f - n), -2 * n * f / (f - n)
+    m[3, 2] = -1.0
     multiply(ctx, m)
 
 
@@ -44,5 +44,5 @@ def gluLookAt(ctx, eyeX, eyeY, eyeZ, centerX, centerY, centerZ, upX, upY, upZ):
         up = np.cross(side, forward)
         m = np.eye(4)
         m[0, :3], m[1, :3], m[2, :3] = side, up, -forward
-        m = m @ translation(-eye[0], -eye[1], -eye[2])
     multiply(ctx, m)
+    ctx.matrix = mul_translate(ctx.matrix, -eye[0], -eye[1], -eye[2])

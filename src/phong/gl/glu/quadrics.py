@@ -10,14 +10,12 @@ from __future__ import annotations
 import warnings
 from dataclasses import dataclass
 
-import numpy as np
-
 from phong.errors import PhongWarning
 from phong.gl import constants as C
 from phong.gl.api.command import _bad_enum, command
 from phong.gl.api.signatures import checked
 from phong.gl.glu import shapes
-from phong.gl.shapes import check_size, draw
+from phong.gl.shapes import draw_shape
 
 
 @dataclass
@@ -74,26 +72,22 @@ def _style(quad: GLUquadric) -> tuple[str, str]:
 @command
 def gluSphere(ctx, quad, radius, slices, stacks):
     normals, orientation = _style(quad)
-    check_size("gluSphere", slices, stacks)
-    with np.errstate(all="ignore"):  # non-finite sizes draw as C computes them, quietly
-        draw(ctx, shapes.glu_sphere(float(radius), int(slices), int(stacks), normals,
-                                    orientation, current_normal=ctx.current_normal))
+    draw_shape(ctx, "gluSphere", (slices, stacks), shapes.glu_sphere, float(radius),
+               int(slices), int(stacks), normals, orientation,
+               current_normal=ctx.current_normal)
 
 
 @command
 def gluCylinder(ctx, quad, base, top, height, slices, stacks):
     normals, orientation = _style(quad)
-    check_size("gluCylinder", slices, stacks)
-    with np.errstate(all="ignore"):
-        draw(ctx, shapes.glu_cylinder(float(base), float(top), float(height), int(slices),
-                                      int(stacks), normals, orientation,
-                                      current_normal=ctx.current_normal))
+    draw_shape(ctx, "gluCylinder", (slices, stacks), shapes.glu_cylinder, float(base),
+               float(top), float(height), int(slices), int(stacks), normals, orientation,
+               current_normal=ctx.current_normal)
 
 
 @command
 def gluDisk(ctx, quad, inner, outer, slices, loops):
     normals, orientation = _style(quad)
-    check_size("gluDisk", slices, loops)
-    with np.errstate(all="ignore"):
-        draw(ctx, shapes.glu_disk(float(inner), float(outer), int(slices), int(loops),
-                                  normals, orientation, current_normal=ctx.current_normal))
+    draw_shape(ctx, "gluDisk", (slices, loops), shapes.glu_disk, float(inner), float(outer),
+               int(slices), int(loops), normals, orientation,
+               current_normal=ctx.current_normal)

@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-import numpy as np
-
 from phong.errors import InputError
 from phong.gl.api.command import command
 from phong.gl.glut import shapes
-from phong.gl.shapes import check_size, draw
+from phong.gl.shapes import draw_shape
 
 
 def _refuse_negative(call: str, slices, stacks, least: int) -> None:
@@ -22,35 +20,28 @@ def _refuse_negative(call: str, slices, stacks, least: int) -> None:
 @command
 def glutSolidSphere(ctx, radius, slices, stacks):
     _refuse_negative("glutSolidSphere", slices, stacks, 2)
-    check_size("glutSolidSphere", slices, stacks)
-    with np.errstate(all="ignore"):  # non-finite sizes draw as C computes them, quietly
-        draw(ctx, shapes.glut_solid_sphere(float(radius), int(slices), int(stacks)))
+    draw_shape(ctx, "glutSolidSphere", (slices, stacks), shapes.glut_solid_sphere,
+               float(radius), int(slices), int(stacks))
 
 
 @command
 def glutSolidCube(ctx, size):
-    with np.errstate(all="ignore"):
-        draw(ctx, shapes.glut_solid_cube(float(size)))
+    draw_shape(ctx, "glutSolidCube", (), shapes.glut_solid_cube, float(size))
 
 
 @command
 def glutSolidTorus(ctx, innerRadius, outerRadius, sides, rings):
-    check_size("glutSolidTorus", sides, rings)
-    with np.errstate(all="ignore"):
-        draw(ctx, shapes.glut_solid_torus(float(innerRadius), float(outerRadius), int(sides),
-                                          int(rings)))
+    draw_shape(ctx, "glutSolidTorus", (sides, rings), shapes.glut_solid_torus,
+               float(innerRadius), float(outerRadius), int(sides), int(rings))
 
 
 @command
 def glutSolidCone(ctx, base, height, slices, stacks):
     _refuse_negative("glutSolidCone", slices, stacks, 1)
-    check_size("glutSolidCone", slices, stacks)
-    with np.errstate(all="ignore"):
-        draw(ctx, shapes.glut_solid_cone(float(base), float(height), int(slices),
-                                         int(stacks)))
+    draw_shape(ctx, "glutSolidCone", (slices, stacks), shapes.glut_solid_cone,
+               float(base), float(height), int(slices), int(stacks))
 
 
 @command
 def glutSolidTeapot(ctx, size):
-    with np.errstate(all="ignore"):
-        draw(ctx, shapes.glut_solid_teapot(float(size)))
+    draw_shape(ctx, "glutSolidTeapot", (), shapes.glut_solid_teapot, float(size))
