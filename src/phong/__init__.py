@@ -5,8 +5,11 @@
     img.save("teapot.png")
 """
 
+import os
+
 from phong.errors import InputError, PhongError, ResourceError
 from phong.image import Image
+from phong.io.meshfiles import load_mesh
 from phong.raster.pipeline import render
 from phong.scene.camera import Camera
 from phong.scene.lights import Light, LightModel
@@ -20,12 +23,13 @@ __version__ = "0.1.0"
 __all__ = [
     "Camera", "Image", "InputError", "Light", "LightModel", "Material", "Mesh", "Object",
     "PhongError", "RenderSettings", "ResourceError", "SHADING_MODELS", "Scene", "render",
-    "transform_matrix", "load_scene", "__version__",
+    "transform_matrix", "load_mesh", "load_scene", "__version__",
 ]
 
 
-def load_scene(path):
-    """Load a TOML or JSON scene file (see DESIGN.md's keys); paths are relative to it."""
+def load_scene(path: str | os.PathLike) -> Scene:
+    """A Scene from a TOML or JSON scene file (its keys: docs/scene-files.md); mesh and
+    texture paths in it are relative to the file. InputError names the file and key."""
     from phong.io.scenefile import load_scene as _load
 
     return _load(path)

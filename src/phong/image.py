@@ -15,6 +15,7 @@ from phong.errors import InputError
 from phong.io.atomic import target, write_atomic
 
 FORMATS = (".png", ".npy")
+PASS_FIELDS = ("linear_depth", "normals", "albedo", "object_id", "material_id", "mask")
 
 
 def srgb_encode(linear: np.ndarray) -> np.ndarray:
@@ -58,28 +59,46 @@ def _encode(rgb: np.ndarray, scale: float, dtype, srgb: bool, rows: int = 256) -
 
 @dataclass(frozen=True)
 class Image:
-    """A rendered frame.
+    """A rendered frame, every plane top row first.
 
-    rgb : (H, W, 3) float32 linear colour, top row first (unclamped outside GL mode)
+    rgb : (H, W, 3) float32 linear colour (unclamped outside GL mode)
     depth : (H, W) float32 window depth in [0, 1], 1.0 where nothing was drawn
+
+    The passes `render(..., passes=...)` was asked for (`phong.raster.passes`), else None:
+    linear_depth (H, W) float32 eye distance along the view axis, 0 where nothing was drawn;
+    normals, albedo (H, W, 3) float32; object_id, material_id (H, W) int32, -1 where nothing;
+    mask (H, W) float32 coverage in [0, 1].
     """
 
     rgb: np.ndarray
     depth: np.ndarray
+    linear_depth: np.ndarray | None = None
+    normals: np.ndarray | None = None
+    albedo: np.ndarray | None = None
+    object_id: np.ndarray | None = None
+    material_id: np.ndarray | None = None
+    mask: np.ndarray | None = None
+
+    @property
+    def passes(self) -> tuple[str, ...]:
+        """The names of the planes this image holds besides rgb, in `PASSES` order."""
+        return ("depth", *(k for k in PASS_FIELDS if getattr(self, k) is not None))
 
     def __repr__(self) -> str:
         """One line: size, the planes held, the range of the colours and what was drawn."""
         drawn = self.depth < 1.0
         lo, hi = (float(self.rgb.min()), float(self.rgb.max())) if self.rgb.size else (0, 0)
         return (f"Image({self.width}x{self.height}, rgb float32 in [{lo:.3g}, {hi:.3g}], "
-                f"depth float32, {int(drawn.sum())} of {drawn.size} pixels drawn)")
+                f"{', '.join(self.passes)}, {int(drawn.sum())} of {drawn.size} pixels drawn)")
 
     @property
     def width(self) -> int:
+        """W, pixels."""
         return int(self.rgb.shape[1])
 
     @property
     def height(self) -> int:
+        """H, pixels."""
         return int(self.rgb.shape[0])
 
     def to_uint8(self, srgb: bool = False) -> np.ndarray:
@@ -124,6 +143,7 @@ class Image:
             f.write(block.tobytes())
 
     def png_bytes(self, bits: int = 8, srgb: bool = False) -> bytes:
+        """The colour as the bytes of a PNG file (8- or 16-bit RGB, sRGB-encoded or not)."""
         buf = io.BytesIO()
         self._writer(".png", bits, srgb)(buf)
         return buf.getvalue()
@@ -138,6 +158,45 @@ class Image:
         if ext not in FORMATS:
             raise InputError(_unknown_format(ext), source=str(path))
         write_atomic(path, self._writer(ext, bits, srgb))
+        return path
+
+    def save_pass(self, name: str, path: str | os.PathLike) -> Path:
+        """Write one pass atomically: .npy holds its array as it is (float32 or int32);
+        .png is for ids (16-bit grey, id + 1 so that 0 is nothing drawn) and the mask
+        (16-bit grey, coverage x 65535). depth is the window depth plane."""
+        from phong.raster.passes import ID_PASSES, PASSES
+
+        if name not in PASSES:
+            raise InputError(f"unknown pass {name!r}; expected one of {', '.join(PASSES)}",
+                             where="argument name")
+        plane = getattr(self, name)
+        if plane is None:
+            raise InputError(f"this image has no {name} pass; expected one of "
+                             f"{', '.join(self.passes)} (render(..., passes=[{name!r}]))",
+                             where="argument name")
+        path = Path(path)
+        ext = path.suffix.lower()
+        if ext == ".npy":
+            write_atomic(path, lambda f: np.save(f, np.ascontiguousarray(plane)))
+            return path
+        if ext != ".png" or name not in (*ID_PASSES, "mask"):
+            raise InputError(f"the {name} pass is saved as .npy"
+                             f"{' or .png' if name in (*ID_PASSES, 'mask') else ''}, not "
+                             f"{ext or '(no extension)'}", source=str(path))
+        if name == "mask":
+            grey = np.floor(np.clip(plane, 0.0, 1.0) * 65535.0 + 0.5).astype(np.uint16)
+        else:
+            if plane.size and int(plane.max()) >= 65535:
+                raise InputError(f"{name} reaches {int(plane.max())}; a 16-bit PNG holds ids "
+                                 "up to 65534: save it as .npy", source=str(path))
+            grey = (plane + 1).astype(np.uint16)
+
+        def write(f: BinaryIO) -> None:
+            from PIL import Image as PILImage
+
+            PILImage.fromarray(grey).save(f, format="PNG")
+
+        write_atomic(path, write)
         return path
 
     def _repr_png_(self) -> bytes:

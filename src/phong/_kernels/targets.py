@@ -33,12 +33,14 @@ class ResolveTarget(NamedTuple):
 
     rgb : (H, W, 3) float32, the mean of each pixel's s x s samples
     depth : (H, W) float32, the nearest sample's window depth (1.0 where none is covered)
+    coverage : (H, W) float32, the fraction of the pixel's samples a triangle covers
     samples : int, s, samples per pixel along each axis (an ordered grid)
     background : (3,) float32, the colour of uncovered samples
     """
 
     rgb: np.ndarray
     depth: np.ndarray
+    coverage: np.ndarray
     samples: int
     background: np.ndarray
 
@@ -73,8 +75,8 @@ def _unorm8(c):
 
 # --------------------------------------------------------------------------- ResolveTarget
 @kernel(inline=True)
-def _resolve_tile(rgb, depth, s, bg, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs, two_side,
-                  clamp):
+def _resolve_tile(rgb, depth, coverage, s, bg, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs,
+                  two_side, clamp):
     """Shade a rasterized tile's samples and average each pixel's s x s of them."""
     height = rgb.shape[0]
     inv_n = 1.0 / (s * s)
@@ -84,6 +86,7 @@ def _resolve_tile(rgb, depth, s, bg, x0, y0, x1, y1, zbuf, tri, bw, setup, input
             g = 0.0
             b = 0.0
             dmin = np.float32(1.0)
+            covered = 0
             for sy in range(py * s - y0, py * s - y0 + s):
                 for sx in range(px * s - x0, px * s - x0 + s):
                     t = tri[sy, sx]
@@ -98,16 +101,18 @@ def _resolve_tile(rgb, depth, s, bg, x0, y0, x1, y1, zbuf, tri, bw, setup, input
                     g += c[1]
                     b += c[2]
                     dmin = min(dmin, zbuf[sy, sx])
+                    covered += 1
             row = height - 1 - py
             rgb[row, px, 0] = r * inv_n
             rgb[row, px, 1] = g * inv_n
             rgb[row, px, 2] = b * inv_n
             depth[row, px] = dmin
+            coverage[row, px] = covered * inv_n
 
 
 @kernel(inline=True)
 def _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, two_side):
-    rgb, depth, s, bg = target
+    rgb, depth, coverage, s, bg = target
     height = rgb.shape[0]
     for tile in prange(tile_lo, tile_hi):
         x0, y0, x1, y1 = tile_rect(bins, tile)
@@ -119,13 +124,14 @@ def _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, two_sid
                     rgb[row, px, 1] = bg[1]
                     rgb[row, px, 2] = bg[2]
                     depth[row, px] = 1.0
+                    coverage[row, px] = 0.0
             continue
         zbuf = np.ones((TILE, TILE), dtype=np.float32)  # a render starts cleared
         tri = np.full((TILE, TILE), -1, dtype=np.int32)
         bw = np.empty((TILE, TILE, 2), dtype=np.float32)
         rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw))
-        _resolve_tile(rgb, depth, s, bg, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs, two_side,
-                      state.clamp)
+        _resolve_tile(rgb, depth, coverage, s, bg, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs,
+                      two_side, state.clamp)
 
 
 @kernel(parallel=True)

@@ -83,6 +83,10 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--bits", type=int, choices=[8, 16], default=8,
                    help="PNG bit depth (default: 8)")
     r.add_argument("--cull", action="store_true", default=None, help="cull back faces")
+    r.add_argument("--passes", metavar="NAMES", type=_pass_names, default=(),
+                   help="comma-separated passes to write beside OUT as OUT_STEM.NAME.npy "
+                        "(ids and mask: .png, 16-bit grey, id + 1): depth, linear_depth, "
+                        "normals, albedo, object_id, material_id, mask, or all")
     r.add_argument("-q", "--quiet", action="store_true", help="no progress display")
     i = sub.add_parser("info", help="describe a scene: triangles, lights, materials, bounds",
                        description="Describe SCENE: its render settings, camera, objects, "
@@ -112,6 +116,27 @@ class _Progress:
             sys.stderr.write("\n")
 
 
+def _pass_names(text: str) -> tuple[str, ...]:
+    from phong.raster.passes import PASSES, check_passes
+
+    names = [n.strip() for n in text.split(",") if n.strip()]
+    if names == ["all"]:
+        return PASSES
+    try:
+        return check_passes(names)
+    except InputError as e:
+        raise argparse.ArgumentTypeError(e.message) from None
+
+
+def pass_path(out: Path, name: str) -> Path:
+    """Where `phong render -o OUT --passes` writes pass `name`: OUT_STEM.NAME.npy, or .png
+    for the ids and the mask."""
+    from phong.raster.passes import ID_PASSES
+
+    ext = ".png" if name in (*ID_PASSES, "mask") else ".npy"
+    return out.with_name(f"{out.stem}.{name}{ext}")
+
+
 def _check_arguments(args) -> Path:
     """Refuse bad options and an unwritable output before any work is done."""
     from phong.image import check_output_path
@@ -121,6 +146,10 @@ def _check_arguments(args) -> Path:
         raise InputError("the output would overwrite the scene file; expected another "
                          "output path", source=str(out))
     check_output_path(out)
+    for name in args.passes:
+        if os.path.realpath(pass_path(out, name)) == os.path.realpath(args.scene):
+            raise InputError(f"the {name} pass would overwrite the scene file; expected "
+                             "another output path", source=str(pass_path(out, name)))
     for name in ("width", "height"):
         v = getattr(args, name)
         if v is not None and v < 1:
@@ -169,7 +198,7 @@ def _render(args) -> int:
     try:
         img = phong.render(scene, width=args.width, height=args.height, shading=args.shading,
                            specular=args.specular, samples=args.samples, cull=args.cull,
-                           progress=progress)
+                           progress=progress, passes=args.passes)
     except InputError as e:
         if e.source:
             raise
@@ -182,6 +211,8 @@ def _render(args) -> int:
     finally:
         progress.close()
     img.save(out, bits=args.bits, srgb=args.srgb)
+    for name in args.passes:
+        img.save_pass(name, pass_path(out, name))
     if not args.quiet:
         print(f"{out}: {img.width}x{img.height}, {scene.triangle_count()} triangles, "
               f"{time.perf_counter() - t0:.2f} s")

@@ -29,7 +29,7 @@ from __future__ import annotations
 import os
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -37,6 +37,9 @@ from phong.errors import InputError
 from phong.io.meshchecks import check_file
 from phong.scene.materials import Material
 from phong.scene.mesh import Mesh, float32_positions
+
+if TYPE_CHECKING:
+    from phong.scene.scene import Object
 
 SUPPORTED_EXTENSIONS: tuple[str, ...] = (".obj", ".ply", ".stl", ".off", ".glb", ".gltf")
 
@@ -258,3 +261,27 @@ def _material(geometry: Any) -> Material | None:
             extra={"source": "trimesh SimpleMaterial"},
         )
     return None
+
+
+def load_mesh(path: str | os.PathLike, transform: np.ndarray | None = None,
+              crease_angle: float | None = None) -> list[Object]:
+    """The objects of a mesh file, as a scene file's ``mesh = "path"`` makes them.
+
+    One `Object` per material (OBJ: the faces under each ``usemtl``) or per geometry (PLY,
+    STL, OFF, glTF/GLB nodes, their node transforms applied), each with the file's material
+    or the default one (GL's: ambient 0.2, diffuse 0.8), named ``"<stem or node>:<part>"``.
+
+    transform : (4, 4) world_from_object for every part (`phong.transform_matrix`), or None
+    crease_angle : degrees, as `phong.Object`'s: recompute vertex normals; None keeps the
+        file's normals (computed with 30 degrees where it has none)
+
+    Raises `phong.InputError` naming the file (and, for OBJ/MTL, the line) when the file
+    is missing, unreadable, malformed or has no faces.
+    """
+    from phong.scene.materials import DEFAULT_MATERIAL
+    from phong.scene.scene import Object
+
+    kw = {} if transform is None else {"transform": transform}
+    return [Object(part.mesh, part.material or DEFAULT_MATERIAL, None,
+                   crease_angle=crease_angle, name=part.name, **kw)
+            for part in load_mesh_file(path)]

@@ -9,6 +9,7 @@ stages into its framebuffer (`phong.gl.draw`).
 from __future__ import annotations
 
 import warnings
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -18,6 +19,7 @@ from phong.image import Image
 from phong.lighting.layout import pack_lights, pack_materials, pack_model
 from phong.raster.bin import bin_stage
 from phong.raster.clip import clip_stage
+from phong.raster.passes import check_passes, compute_passes
 from phong.raster.request import check_memory, check_options, check_request
 from phong.raster.state import CULL, raster_state
 from phong.raster.targets import Progress, draw_stage, resolve_target
@@ -87,8 +89,9 @@ def _warn_nothing_in_view(scene: Scene, face) -> None:
 
 def render(scene: Scene, width: int | None = None, height: int | None = None,
            shading: str | None = None, specular: str | None = None, samples: int | None = None,
-           background=None, cull: bool | None = None, clamp: bool = False,
-           progress: Progress | None = None) -> Image:
+           background: Sequence[float] | None = None, cull: bool | None = None,
+           clamp: bool = False,
+           progress: Progress | None = None, passes: Sequence[str] = ()) -> Image:
     """Render `scene` by rasterization; arguments left None come from the scene's settings.
 
     Parameters
@@ -98,10 +101,13 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     samples : 1, 4 or 16 supersamples per pixel (ordered grid, box filter)
     cull : drop back faces; clamp : clamp lit colours to [0, 1] as GL does
     progress : called with (tiles done, tiles) after each batch of tiles
+    passes : names from `phong.raster.passes.PASSES` ("depth", "linear_depth", "normals",
+        "albedo", "object_id", "material_id", "mask"): planes to fill besides the colour
 
     Returns
     -------
-    Image with rgb (H, W, 3) float32 linear and depth (H, W) float32, top row first.
+    Image with rgb (H, W, 3) float32 linear and depth (H, W) float32, top row first, and
+    the passes asked for (the others None).
     """
     if not isinstance(scene, Scene):
         raise InputError(f"scene is {type(scene).__name__}; expected a phong.Scene (build one, "
@@ -115,7 +121,8 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     background = st.background if background is None else background
     cull = st.cull if cull is None else cull
     s = check_request(width, height, samples, shading, specular)
-    background = check_options(background, cull, clamp, progress)
+    bg = check_options(background, cull, clamp, progress)
+    passes = check_passes(passes)
     check_memory(scene.triangle_count(), sum(o.mesh.positions.shape[0] for o in scene.objects),
                  width, height)
     _warn_unsupported(scene)
@@ -136,8 +143,12 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     setup = clip_stage(geo.vertices.clip, geo.faces, state)
     _warn_nothing_in_view(scene, setup.face)
     bins = bin_stage(setup, width * s, height * s)
-    target = resolve_target(width, height, s, background)
+    target = resolve_target(width, height, s, bg)
     draw_stage(setup, bins, state, inputs, target, progress)
+    planes = compute_passes(passes, scene, geo, shading, view_from_world, width, height,
+                            state.cull, two_side)
+    if "mask" in passes:
+        planes["mask"] = target.coverage
     if first:
         _jit.mark_compiled()
-    return Image(rgb=target.rgb, depth=target.depth)
+    return Image(rgb=target.rgb, depth=target.depth, **planes)

@@ -29,6 +29,7 @@ def resolve_target(width: int, height: int, samples_per_axis: int,
     """A width x height float image resolved from s x s samples per pixel."""
     return ResolveTarget(rgb=np.empty((height, width, 3), dtype=np.float32),
                          depth=np.empty((height, width), dtype=np.float32),
+                         coverage=np.empty((height, width), dtype=np.float32),
                          samples=int(samples_per_axis),
                          background=np.asarray(background, dtype=np.float32).reshape(3))
 

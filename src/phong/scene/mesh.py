@@ -8,10 +8,14 @@ from __future__ import annotations
 
 import weakref
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from phong.errors import InputError
+
+if TYPE_CHECKING:
+    import trimesh
 
 
 @dataclass(frozen=True, eq=False)
@@ -62,6 +66,35 @@ class Mesh:
                     raise InputError(f"{key} has {a.shape[0]} rows for {n} vertices; expected "
                                      f"one per vertex", where=f"argument Mesh.{key}")
                 object.__setattr__(self, key, _frozen(a, value))
+
+    def __repr__(self) -> str:
+        """One line: counts and which optional arrays the mesh holds."""
+        extra = [k for k in ("normals", "uvs") if getattr(self, k) is not None]
+        return (f"Mesh({self.positions.shape[0]} vertices, {self.faces.shape[0]} triangles"
+                f"{', ' + ' and '.join(extra) if extra else ''})")
+
+    @classmethod
+    def from_trimesh(cls, tm: trimesh.Trimesh | trimesh.Scene) -> Mesh:
+        """The Mesh of a trimesh.Trimesh (or a flattened trimesh.Scene), vertex for vertex:
+        its vertices, faces, the vertex normals it holds and its UVs (`phong.io.trimeshes`)."""
+        from phong.io.trimeshes import from_trimesh
+
+        return from_trimesh(tm)
+
+    def to_trimesh(self) -> trimesh.Trimesh:
+        """This mesh as a trimesh.Trimesh (vertices and faces in order, process=False),
+        with its normals and UVs."""
+        from phong.io.trimeshes import to_trimesh
+
+        return to_trimesh(self)
+
+    @property
+    def bounds(self) -> np.ndarray:
+        """(2, 3) float64 min and max corners of the positions (trimesh's `bounds`)."""
+        if self.positions.shape[0] == 0:
+            return np.zeros((2, 3))
+        return np.array([self.positions.min(axis=0), self.positions.max(axis=0)],
+                        dtype=np.float64)
 
 
 def _frozen(a: np.ndarray, given) -> np.ndarray:

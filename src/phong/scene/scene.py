@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import numbers
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -28,7 +29,9 @@ def _check_type(key: str, value, kind: type, expected: str) -> None:
                          where=f"argument {key}")
 
 
-def transform_matrix(translate=(0.0, 0.0, 0.0), rotate=(0.0, 0.0, 0.0), scale=1.0) -> np.ndarray:
+def transform_matrix(translate: Sequence[float] = (0.0, 0.0, 0.0),
+                     rotate: Sequence[float] = (0.0, 0.0, 0.0),
+                     scale: float | Sequence[float] = 1.0) -> np.ndarray:
     """world_from_object = T · Rz · Ry · Rx · S (rotations in degrees about x, then y, then z).
 
     Each argument is checked as the scene files' keys are: 3 finite numbers (scale: one, or
@@ -88,6 +91,13 @@ class Object(Replaceable):
                                  where="argument Object.crease_angle")
             object.__setattr__(self, "crease_angle", float(c))
 
+    def __repr__(self) -> str:
+        """One line: name, mesh, material names, whether it is moved."""
+        back = f", back {self.back_material.name!r}" if self.back_material else ""
+        moved = "" if np.array_equal(self.transform, np.eye(4)) else ", transformed"
+        return (f"Object({self.name!r}, {self.mesh!r}, material {self.material.name!r}{back}"
+                f"{moved})")
+
 
 @dataclass(frozen=True)
 class RenderSettings:
@@ -129,7 +139,18 @@ class Scene(Replaceable):
             object.__setattr__(self, key, items)
 
     def triangle_count(self) -> int:
+        """The number of triangles of all objects."""
         return sum(int(o.mesh.faces.shape[0]) for o in self.objects)
+
+    def materials(self) -> list[Material]:
+        """The distinct materials of the objects (equal ones once), in order of first use:
+        each object's material, then its back material; the table `material_id` indexes."""
+        seen: dict[Material, None] = {}
+        for o in self.objects:
+            seen.setdefault(o.material)
+            if o.back_material is not None:
+                seen.setdefault(o.back_material)
+        return list(seen)
 
     def bounds(self) -> tuple[np.ndarray, np.ndarray]:
         """World-space axis-aligned bounds (lo, hi) of all objects."""
