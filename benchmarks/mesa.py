@@ -103,7 +103,8 @@ class MesaRenderer:
         for i, li in enumerate(scene.lights[:8]):
             light = GL.GL_LIGHT0 + i
             GL.glEnable(light)
-            GL.glLightfv(light, GL.GL_POSITION, view @ li.position4())
+            frame = view if li.space == "world" else np.eye(4)  # view: a headlight
+            GL.glLightfv(light, GL.GL_POSITION, frame @ li.position4())
             GL.glLightfv(light, GL.GL_AMBIENT, (*li.ambient, 1.0))
             GL.glLightfv(light, GL.GL_DIFFUSE, (*li.diffuse, 1.0))
             GL.glLightfv(light, GL.GL_SPECULAR, (*li.specular, 1.0))

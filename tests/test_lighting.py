@@ -222,3 +222,52 @@ def test_gl_mode_clamps_per_vertex_for_gouraud():
                                    objects=[phong.Object(phong.scene.shapes.sphere(), mat)]),
                        64, 64, shading="gouraud", clamp=True)
     assert img.rgb.max() <= 1.0
+
+
+HEADLIGHTS = [Light(type="point", position=(0.0, 0.0, 0.0), space="view"),
+              Light(type="spot", position=(0.0, 0.0, 0.0), spot_direction=(0.0, 0.0, -1.0),
+                    spot_cutoff=10.0, space="view"),
+              Light(direction=(0.0, 0.0, 1.0), space="view")]
+EYES = [(0.0, 0.0, 4.0), (4.0, 0.0, 0.0), (0.0, 0.0, -4.0), (-1.5, 2.0, -3.0), (0.5, -3.9, 0.3)]
+
+
+def facing_pixel(lights, eye, diffuse_only, n=33):
+    """The centre pixel (the optical axis) of a unit sphere at the origin seen from `eye`:
+    the sphere's point nearest the eye, whose normal points at the eye."""
+    up = (0.0, 0.0, 1.0) if abs(eye[1]) > 3.0 else (0.0, 1.0, 0.0)
+    scene = phong.Scene(camera=phong.Camera.look_at(eye, (0.0, 0.0, 0.0), up, fov_y=40.0),
+                        lights=lights, light_model=NO_AMBIENT,
+                        objects=[phong.Object(phong.scene.shapes.sphere(slices=96, stacks=48),
+                                              diffuse_only)])
+    return phong.render(scene, n, n, shading="phong").rgb[n // 2, n // 2]
+
+
+@pytest.mark.parametrize("light", HEADLIGHTS, ids=["point", "spot", "directional"])
+def test_a_view_space_light_moves_with_the_camera(light, diffuse_only):
+    """A headlight lights the facing point head-on (n·L = 1, no attenuation) from any eye."""
+    for eye in EYES:
+        np.testing.assert_allclose(facing_pixel([light], eye, diffuse_only),
+                                   diffuse_only.diffuse, atol=TOL, err_msg=str(eye))
+
+
+def test_a_world_space_light_stays_put(diffuse_only):
+    light = Light(type="point", position=(0.0, 0.0, 4.0))  # at the first eye, in the world
+    seen = [facing_pixel([light], eye, diffuse_only) for eye in EYES]
+    np.testing.assert_allclose(seen[0], diffuse_only.diffuse, atol=TOL)
+    assert (seen[1] < 0.5 * seen[0]).all() and (seen[2] == 0.0).all()  # side-on, behind
+
+
+def test_pack_lights_moves_world_lights_only():
+    from phong.lighting.layout import LIGHT_POSITION, LIGHT_SPOT_DIRECTION, pack_lights
+
+    view = phong.Camera(eye=(3.0, 1.0, 2.0), target=(0.0, 0.5, 0.0)).view_from_world()
+    spot = dict(type="spot", position=(1.0, 2.0, 3.0), spot_direction=(0.0, -1.0, 0.0),
+                spot_cutoff=30.0)
+    world, eye = pack_lights([Light(**spot), Light(**spot, space="view")], view)
+    np.testing.assert_allclose(world[LIGHT_POSITION:LIGHT_POSITION + 3],
+                               (view @ (1.0, 2.0, 3.0, 1.0))[:3], atol=1e-5)
+    np.testing.assert_allclose(eye[LIGHT_POSITION:LIGHT_POSITION + 3], (1.0, 2.0, 3.0))
+    np.testing.assert_allclose(eye[LIGHT_SPOT_DIRECTION:LIGHT_SPOT_DIRECTION + 3],
+                               (0.0, -1.0, 0.0))
+    with pytest.raises(phong.InputError, match="space"):
+        Light(space="camera")

@@ -58,8 +58,10 @@ def gl_draw(scene: Scene, width: int, height: int):
     gl.glLoadMatrixf(scene.camera.clip_from_view(width / height).T.reshape(-1))
     gl.glMatrixMode(gl.GL_MODELVIEW)
     view = scene.camera.view_from_world()
-    gl.glLoadMatrixf(view.T.reshape(-1))  # lights are given in world space
     for i, light in enumerate(scene.lights):
+        # world-space lights through the view matrix; view-space ones (headlights) as given
+        frame = view if light.space == "world" else np.eye(4)
+        gl.glLoadMatrixf(frame.T.reshape(-1))
         n = gl.GL_LIGHT0 + i
         gl.glEnable(n)
         for pname, value in ((gl.GL_AMBIENT, light.ambient), (gl.GL_DIFFUSE, light.diffuse),
@@ -110,3 +112,21 @@ def test_render_and_gl_agree_within_one_step(two_side, local_viewer, separate_sp
     both = covered_r & covered_g
     diff = np.abs(rendered.astype(int) - drawn.astype(int))[both]
     assert diff.max() <= 1, f"{(diff.max(axis=1) > 1).sum()} pixels differ by more than 1/255"
+
+
+def test_headlights_agree_with_gl_lights_given_under_an_identity_modelview():
+    """space="view" lights are GL lights specified with the identity modelview: a point
+    light near the eye and a spot along the view axis, whichever way the camera looks."""
+    base = parity_scene(True, True, False)
+    lights = [Light(type="point", position=(0.3, 0.4, 0.0), diffuse=(0.7, 0.7, 0.6),
+                    attenuation=(0.6, 0.05, 0.02), space="view"),
+              Light(type="spot", position=(0.0, 0.0, 0.0), spot_direction=(0.0, 0.0, -1.0),
+                    spot_cutoff=20.0, spot_exponent=4.0, diffuse=(0.3, 0.3, 0.5), space="view"),
+              base.lights[0]]
+    for eye in ((0.5, 1.2, 4.0), (-3.0, 2.0, 2.0)):
+        scene = base.replace(lights=lights, camera=base.camera.replace(eye=eye))
+        image = phong.render(scene, 160, 120, shading="gouraud", clamp=True)
+        drawn, depth = gl_draw(scene, 160, 120)
+        both = (image.depth < 1.0) & (depth < 1.0)
+        diff = np.abs(image.to_uint8().astype(int) - drawn.astype(int))[both]
+        assert both.mean() > 0.3 and diff.max() <= 1

@@ -125,6 +125,8 @@ BAD = [
     ("[[lights]]\ntype = \"directional\"\ndirection = [0, 0, 0]", "key lights[0].direction",
      "non-zero"),
     ("[[lights]]\ntype = \"area\"", "key lights[0].type", "directional, point, spot"),
+    ("[[lights]]\nspace = \"eye\"", "key lights[0].space", "world, view"),
+    ("[[lights]]\nspace = 1", "key lights[0].space", "a string"),
     ("[[lights]]\ntype = \"directional\"\nposition = [0, 1, 0]", "key lights[0].position",
      "direction"),
     ("[[lights]]\ntype = \"point\"\ndirection = [0, 1, 0]", "key lights[0].direction",
@@ -465,7 +467,9 @@ def test_examples_load(name):
     assert scene.triangle_count() > 0 and scene.lights
 
 
-def test_defaults_are_gl_defaults(tmp_path):
+def test_defaults_are_the_python_types_defaults(tmp_path):
+    """Every light is white unless it says otherwise (GL's light 0; the Python default),
+    the first and the others alike; tests/test_defaults.py checks every field."""
     scene = load_scene(write(tmp_path, """
 [[lights]]
 type = "point"
@@ -480,10 +484,10 @@ mesh = "cube"
     l0, l1, l2 = scene.lights
     assert l0.diffuse == (1.0, 1.0, 1.0) and l0.specular == (1.0, 1.0, 1.0)
     assert l0.ambient == (0.0, 0.0, 0.0) and l0.attenuation == (1.0, 0.0, 0.0)
-    assert l1.diffuse == (0.0, 0.0, 0.0) and l1.specular == (0.0, 0.0, 0.0)
-    assert l1.direction == (0.0, 0.0, 1.0)
-    assert l2.diffuse == (0.5, 0.5, 0.5) and l2.specular == (0.0, 0.0, 0.0)
-    assert l2.type == "directional"
+    assert l1.diffuse == (1.0, 1.0, 1.0) and l1.specular == (1.0, 1.0, 1.0)
+    assert l1.direction == (0.0, 0.0, 1.0) and l1 == Light()
+    assert l2.diffuse == (0.5, 0.5, 0.5) and l2.specular == (1.0, 1.0, 1.0)
+    assert l2.type == "directional" and l2.space == "world"
     m = scene.objects[0].material
     assert m == Material()
     assert (m.ambient, m.diffuse, m.specular, m.emission, m.shininess) == (
@@ -509,8 +513,16 @@ position = [0, 3, 0]
 direction = [0, 1, 0]
 """))
     assert [li.type for li in scene.lights] == ["point", "spot", "directional"]
-    assert scene.lights[1] == Light(type="spot", position=(0, 3, 0), spot_cutoff=20.0,
-                                    diffuse=(0, 0, 0), specular=(0, 0, 0))
+    assert scene.lights[1] == Light(type="spot", position=(0, 3, 0), spot_cutoff=20.0)
+
+
+def test_a_headlight(tmp_path):
+    scene = load_scene(write(tmp_path, """
+[[lights]]
+position = [0, 0, 0]
+space = "view"
+"""))
+    assert scene.lights == [Light(type="point", position=(0, 0, 0), space="view")]
 
 
 def test_primitive_names_ignore_case_and_ortho_camera(tmp_path):
@@ -537,7 +549,9 @@ def test_the_documented_keys_are_the_accepted_keys():
     d = tomllib.loads(re.search(r"```toml\n(.*?)```", doc, re.S).group(1))
     assert set(d) == S.TOP_KEYS
     assert set(d["render"]) == S.RENDER_KEYS
-    assert set(d["camera"]) == S.CAMERA_KEYS
+    alternatives = {"intrinsics", "image_size", "extrinsics"}  # commented: they replace keys
+    assert set(d["camera"]) | alternatives == S.CAMERA_KEYS
+    assert all(f"# {key} = " in doc for key in alternatives)
     assert set(d["light_model"]) == S.MODEL_KEYS
     assert set(d["lights"][0]) | {"direction"} == S.LIGHT_KEYS and "direction =" in doc
     assert set(next(iter(d["materials"].values()))) == S.MATERIAL_KEYS

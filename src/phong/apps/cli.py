@@ -233,6 +233,10 @@ def _info(args) -> int:
           f"samples {st.samples}")
     lens = (f"fov_y {cam.fov_y:.4g}" if cam.projection == "perspective"
             else f"ortho, height {cam.height:.4g}")
+    if cam.aspect is not None:
+        lens += f", aspect {cam.aspect:.6g}"
+    if any(cam.center):
+        lens += f", center {_vec(cam.center)}"
     print(f"camera     eye {_vec(cam.eye)}, target {_vec(cam.target)}, {lens}, "
           f"near {cam.near:.4g}, far {cam.far:.4g}")
     print(f"objects    {len(scene.objects)}")
@@ -250,10 +254,11 @@ def _info(args) -> int:
         extra = (f", cutoff {li.spot_cutoff:.4g}, exponent {li.spot_exponent:.4g}"
                  if li.type == "spot" else "")
         att = f", attenuation {_vec(li.attenuation)}" if li.type != "directional" else ""
-        print(f"  [{i}] {li.type}, {where}, diffuse {_vec(li.diffuse)}{att}{extra}")
-    mats = {id(m): m for o in scene.objects for m in (o.material, o.back_material) if m}
+        space = ", in view space" if li.space == "view" else ""
+        print(f"  [{i}] {li.type}, {where}{space}, diffuse {_vec(li.diffuse)}{att}{extra}")
+    mats = scene.materials()
     print(f"materials  {len(mats)}")
-    for m in mats.values():
+    for m in mats:
         print(f"  {m.name}: diffuse {_vec(m.diffuse)}, specular {_vec(m.specular)}, "
               f"shininess {m.shininess:.4g}")
     return 0

@@ -2,7 +2,10 @@
 
 Every key is checked: an unknown key, a wrong type or an out-of-range value raises an
 `InputError` naming the file and the key (``lights[1].spot_cutoff``), and what was expected.
-Paths are relative to the scene file.
+Paths are relative to the scene file. A key left out takes the default of the Python type
+it sets (`Camera()`, `Light()`, `Material()`, `RenderSettings()`, ...): one set of defaults.
+The [camera] table is read in `scenefile_camera`, [[lights]] and [light_model] in
+`scenefile_lights`, each value through `scenefile_tables.TableReader`.
 """
 
 from __future__ import annotations
@@ -12,20 +15,18 @@ import os
 import re
 import tomllib
 from pathlib import Path
-from typing import Any, NoReturn
 
 from phong.errors import InputError, ResourceError
-from phong.scene import _checks as checks
-from phong.scene.camera import Camera
-from phong.scene.lights import LIGHT_TYPES, Light, LightModel
+from phong.io.scenefile_camera import CAMERA_KEYS as CAMERA_KEYS
+from phong.io.scenefile_camera import read_camera
+from phong.io.scenefile_lights import LIGHT_KEYS as LIGHT_KEYS
+from phong.io.scenefile_lights import MODEL_KEYS as MODEL_KEYS
+from phong.io.scenefile_lights import read_light, read_light_model
+from phong.io.scenefile_tables import TableReader, json_object
 from phong.scene.materials import Material
 from phong.scene.scene import Object, RenderSettings, Scene, transform_matrix
 
 RENDER_KEYS = {"width", "height", "shading", "specular", "background", "method", "samples", "cull"}
-CAMERA_KEYS = {"eye", "target", "up", "fov_y", "near", "far", "projection", "height"}
-MODEL_KEYS = {"ambient", "local_viewer", "two_side", "separate_specular"}
-LIGHT_KEYS = {"type", "position", "direction", "ambient", "diffuse", "specular", "attenuation",
-              "spot_direction", "spot_cutoff", "spot_exponent", "shadows"}
 MATERIAL_KEYS = {"ambient", "diffuse", "specular", "emission", "shininess", "reflective",
                  "transmissive", "ior", "texture"}
 OBJECT_KEYS = {"mesh", "segments", "material", "back_material", "translate", "rotate", "scale",
@@ -39,140 +40,7 @@ MESH_EXTENSIONS = (".obj", ".ply", ".stl", ".off", ".glb", ".gltf")
 _DEFAULT_COUNTS = {"sphere": (64, 32), "cylinder": (64, 1), "cone": (64, 1), "torus": (64, 32),
                    "plane": (1, 1), "teapot": (8,)}
 _BYTES_PER_VERTEX = 512  # building a primitive (float64 temporaries) and rendering it, roughly
-
-
-class _Table(dict):
-    """A JSON object that remembers the keys it was given more than once."""
-
-    duplicates: tuple[str, ...] = ()
-
-
-def _json_object(pairs: list[tuple[str, Any]]) -> _Table:
-    table = _Table()
-    dups = []
-    for key, value in pairs:
-        if key in table:
-            dups.append(key)
-        table[key] = value
-    table.duplicates = tuple(dups)
-    return table
-
-
-def _show(value, limit: int = 60) -> str:
-    """repr(value), shortened for a one-line message."""
-    text = repr(value)
-    return text if len(text) <= limit else text[: limit - 3] + "..."
-
-
-def _is_number(x) -> bool:
-    return isinstance(x, (int, float)) and not isinstance(x, bool)
-
-
-def _qualify(e: InputError, source: str, prefix: str) -> InputError:
-    """`e`, from a constructor that knows no file, with the file and the full key path."""
-    where = e.where
-    if where and where.startswith("key ") and not where.startswith(f"key {prefix}."):
-        where = f"key {prefix}.{where.removeprefix('key ').split('.')[-1]}"
-    return InputError(e.message, source=e.source or source, where=where)
-
-
-class _Reader:
-    """Typed access to one table, with the file and key path for messages."""
-
-    def __init__(self, source: str, path: str, table: Any, allowed: set[str]):
-        self.source, self.path = source, path
-        if not isinstance(table, dict):
-            self.fail(f"expected a table, got {type(table).__name__}")
-        self.table = table
-        for key in getattr(table, "duplicates", ()):
-            self.fail(f"duplicate key {key!r}; expected each key once per table", key)
-        for key in table:
-            if key not in allowed:
-                self.fail(f"unknown key {key!r}; expected one of {', '.join(sorted(allowed))}",
-                          key)
-
-    def where(self, key: str | None = None) -> str:
-        full = f"{self.path}.{key}" if self.path and key else (key or self.path)
-        return f"key {full}"
-
-    def fail(self, message: str, key: str | None = None) -> NoReturn:
-        raise InputError(message, source=self.source, where=self.where(key))
-
-    def has(self, key: str) -> bool:
-        return key in self.table
-
-    def number(self, key: str, default=None, lo=None, hi=None, lo_open=False) -> float:
-        """The types' rule (`phong.scene._checks.number`), with this file's key path."""
-        if key not in self.table:
-            return default
-        try:
-            return checks.number(key, self.table[key], lo=lo, hi=hi, lo_open=lo_open)
-        except InputError as e:
-            self.fail(e.message, key)
-
-    def integer(self, key: str, default=None, lo=None) -> int:
-        if key not in self.table:
-            return default
-        v = self.table[key]
-        if isinstance(v, bool) or not isinstance(v, int):
-            self.fail(f"expected a whole number, got {_show(v)}", key)
-        if lo is not None and v < lo:
-            self.fail(f"{_show(v)} is out of range; expected a whole number >= {lo}", key)
-        return v
-
-    def boolean(self, key: str, default=None) -> bool:
-        if key not in self.table:
-            return default
-        v = self.table[key]
-        if not isinstance(v, bool):
-            self.fail(f"expected true or false, got {_show(v)}", key)
-        return v
-
-    def string(self, key: str, default=None, choices=None) -> str:
-        if key not in self.table:
-            return default
-        v = self.table[key]
-        if not isinstance(v, str):
-            self.fail(f"expected a string, got {_show(v)}", key)
-        if choices is not None and v not in choices:
-            self.fail(f"unknown {key} {_show(v)}; expected one of {', '.join(choices)}", key)
-        return v
-
-    def vector(self, key: str, default=None, lo=None) -> tuple[float, float, float]:
-        """A list of 3 numbers, then the types' rule (`phong.scene._checks.vector3`)."""
-        if key not in self.table:
-            return default
-        v = self.table[key]
-        if not (isinstance(v, list) and len(v) == 3 and all(_is_number(x) for x in v)):
-            self.fail(f"expected a list of 3 numbers, got {_show(v)}", key)
-        try:
-            return checks.vector3(key, v, lo=lo)
-        except InputError as e:
-            self.fail(e.message, key)
-
-    def image(self, key: str, base: Path) -> str | None:
-        """An image file's resolved path; it must exist and be readable as an image."""
-        name = self.string(key)
-        if name is None:
-            return None
-        if not name.strip():
-            self.fail("empty file name; expected an image file path", key)
-        p = (base / name).resolve()
-        if not p.exists():
-            self.fail(f"image file {name!r} not found (looked for {p}); expected a path "
-                      "relative to the scene file", key)
-        if not p.is_file():
-            self.fail(f"{name!r} is not a file (looked at {p}); expected an image file", key)
-        try:
-            from PIL import Image as PILImage
-
-            with PILImage.open(p) as im:
-                im.verify()
-        except Exception as e:  # Pillow raises many types; the user needs the file and reason
-            reason = getattr(e, "strerror", None) or str(e) or type(e).__name__
-            self.fail(f"cannot read image file {name!r}: {reason}; expected a PNG, JPEG or "
-                      "other image Pillow reads", key)
-        return str(p)
+_MATERIAL, _SETTINGS = Material(), RenderSettings()  # the defaults of every key left out
 
 
 _MUST_BE = re.compile(r"(.+?) must be (.+), got (.+)")
@@ -206,7 +74,7 @@ def _read(path: Path) -> dict:
         raise InputError(f"cannot read scene file: {e.strerror or e}", source=src) from None
     if path.suffix.lower() == ".json":
         try:
-            data = json.loads(text, object_pairs_hook=_json_object)
+            data = json.loads(text, object_pairs_hook=json_object)
         except json.JSONDecodeError as e:
             raise InputError(f"invalid JSON: {e.msg} (column {e.colno}); expected JSON syntax",
                              source=src, where=f"line {e.lineno}") from None
@@ -240,66 +108,19 @@ def _read(path: Path) -> dict:
     return data
 
 
-def _material(r: _Reader, base: Path, name: str) -> Material:
+def _material(r: TableReader, base: Path, name: str) -> Material:
     return Material(
-        ambient=r.vector("ambient", (0.2, 0.2, 0.2)),
-        diffuse=r.vector("diffuse", (0.8, 0.8, 0.8)),
-        specular=r.vector("specular", (0.0, 0.0, 0.0)),
-        emission=r.vector("emission", (0.0, 0.0, 0.0)),
-        shininess=r.number("shininess", 0.0, lo=0.0),
-        reflective=r.vector("reflective", (0.0, 0.0, 0.0), lo=0.0),
-        transmissive=r.vector("transmissive", (0.0, 0.0, 0.0), lo=0.0),
-        ior=r.number("ior", 1.0, lo=0.0, lo_open=True),
+        ambient=r.vector("ambient", _MATERIAL.ambient),
+        diffuse=r.vector("diffuse", _MATERIAL.diffuse),
+        specular=r.vector("specular", _MATERIAL.specular),
+        emission=r.vector("emission", _MATERIAL.emission),
+        shininess=r.number("shininess", _MATERIAL.shininess, lo=0.0),
+        reflective=r.vector("reflective", _MATERIAL.reflective, lo=0.0),
+        transmissive=r.vector("transmissive", _MATERIAL.transmissive, lo=0.0),
+        ior=r.number("ior", _MATERIAL.ior, lo=0.0, lo_open=True),
         texture=r.image("texture", base),
         name=name,
     )
-
-
-def _light(r: _Reader, index: int) -> Light:
-    kind = r.string("type", None, LIGHT_TYPES)
-    if kind is None:
-        kind = ("spot" if r.has("spot_direction") or r.has("spot_cutoff")
-                else "point" if r.has("position") else "directional")
-    on = (1.0, 1.0, 1.0) if index == 0 else (0.0, 0.0, 0.0)  # GL: only light 0 is white
-    if kind == "directional" and r.has("position"):
-        r.fail("a directional light has a direction (towards the light), not a position; "
-               "expected direction = [x, y, z] or type = \"point\"", "position")
-    if kind != "directional" and r.has("direction"):
-        r.fail(f"a {kind} light has a position, not a direction; expected position = "
-               "[x, y, z] or type = \"directional\"", "direction")
-    if kind != "spot":
-        for key in ("spot_direction", "spot_cutoff", "spot_exponent"):
-            if r.has(key):
-                r.fail(f"{key} belongs to spot lights, but this light is {kind}; expected "
-                       "type = \"spot\" or no spot keys", key)
-    cutoff = r.number("spot_cutoff", 180.0)  # GL's default, for spots too
-    if not (0.0 <= cutoff <= 90.0 or cutoff == 180.0):
-        r.fail(f"{cutoff} is out of range; expected degrees in [0, 90] or 180", "spot_cutoff")
-    att = r.vector("attenuation", (1.0, 0.0, 0.0), lo=0.0)
-    if sum(att) == 0.0:
-        r.fail("[0, 0, 0] divides by zero; expected at least one term > 0", "attenuation")
-    direction = r.vector("direction", (0.0, 0.0, 1.0))
-    if not any(direction):
-        r.fail("[0, 0, 0] has no direction; expected a non-zero vector", "direction")
-    spot_direction = r.vector("spot_direction", (0.0, 0.0, -1.0))
-    if not any(spot_direction):
-        r.fail("[0, 0, 0] has no direction; expected a non-zero vector", "spot_direction")
-    try:
-        return Light(
-            type=kind,
-            position=r.vector("position", (0.0, 0.0, 1.0)),
-            direction=direction,
-            ambient=r.vector("ambient", (0.0, 0.0, 0.0)),
-            diffuse=r.vector("diffuse", on),
-            specular=r.vector("specular", on),
-            attenuation=att,
-            spot_direction=spot_direction,
-            spot_cutoff=cutoff,
-            spot_exponent=r.number("spot_exponent", 0.0, lo=0.0, hi=128.0),
-            shadows=r.boolean("shadows", False),
-        )
-    except InputError as e:
-        raise _qualify(e, r.source, r.path) from None
 
 
 def _counts(value) -> list[int] | None:
@@ -327,7 +148,7 @@ def _shape_vertices(name: str, params: dict) -> tuple[str, int] | None:
     return key, (counts[0] + 1) * (counts[-1] + 1) + 2 * (counts[0] + 1)
 
 
-def _shape(r: _Reader, name: str, params: dict):
+def _shape(r: TableReader, name: str, params: dict):
     """make_shape, refusing sizes beyond memory and naming the key of a bad parameter."""
     from phong.raster.request import available_bytes
     from phong.scene.shapes import make_shape
@@ -365,7 +186,8 @@ def _shape(r: _Reader, name: str, params: dict):
                             f"{name}; expected fewer segments") from None
 
 
-def _objects(r: _Reader, base: Path, materials: dict[str, Material], index: int) -> list[Object]:
+def _objects(r: TableReader, base: Path, materials: dict[str, Material],
+             index: int) -> list[Object]:
     from phong.io import load_mesh_file
     from phong.scene.shapes import SHAPES
 
@@ -385,7 +207,7 @@ def _objects(r: _Reader, base: Path, materials: dict[str, Material], index: int)
                        f"{', '.join(materials) or 'none defined'}", key)
             return materials[v]
         path = f"{r.path}.{key}"
-        return _material(_Reader(r.source, path, v, MATERIAL_KEYS), base, path)
+        return _material(TableReader(r.source, path, v, MATERIAL_KEYS), base, path)
 
     front, back = pick("material"), pick("back_material")
     scale = r.table.get("scale", 1.0)
@@ -447,72 +269,49 @@ def load_scene(path) -> Scene:
     src = str(path)
     base = path.parent
     data = _read(path)
-    _Reader(src, "", data, TOP_KEYS)
+    TableReader(src, "", data, TOP_KEYS)
 
-    rr = _Reader(src, "render", _section(src, data, "render", dict, "a table [render]"),
-                 RENDER_KEYS)
-    method = rr.string("method", "raster", ("raster", "trace"))
+    rr = TableReader(src, "render", _section(src, data, "render", dict, "a table [render]"),
+                     RENDER_KEYS)
+    method = rr.string("method", _SETTINGS.method, ("raster", "trace"))
     if method == "trace":
         rr.fail("method 'trace' (ray tracing) is not available in this version; "
                 "expected 'raster'", "method")
     from phong.raster.request import SAMPLES
     from phong.shading.models import SHADING_MODELS
 
-    samples = rr.integer("samples", 1)
+    samples = rr.integer("samples", _SETTINGS.samples)
     if samples not in SAMPLES:
         rr.fail(f"{samples} samples per pixel is not supported; expected one of "
                 f"{', '.join(map(str, SAMPLES))}", "samples")
     settings = RenderSettings(
-        width=rr.integer("width", 800, lo=1),
-        height=rr.integer("height", 600, lo=1),
-        shading=rr.string("shading", "gouraud", tuple(SHADING_MODELS)),
-        specular=rr.string("specular", "blinn", ("blinn", "phong")),
-        background=rr.vector("background", (0.0, 0.0, 0.0)),
+        width=rr.integer("width", _SETTINGS.width, lo=1),
+        height=rr.integer("height", _SETTINGS.height, lo=1),
+        shading=rr.string("shading", _SETTINGS.shading, tuple(SHADING_MODELS)),
+        specular=rr.string("specular", _SETTINGS.specular, ("blinn", "phong")),
+        background=rr.vector("background", _SETTINGS.background),
         samples=samples,
-        cull=rr.boolean("cull", False),
+        cull=rr.boolean("cull", _SETTINGS.cull),
         method=method,
     )
-
-    cr = _Reader(src, "camera", _section(src, data, "camera", dict, "a table [camera]"),
-                 CAMERA_KEYS)
-    projection = cr.string("projection", "perspective", ("perspective", "ortho"))
-    near, far = cr.number("near", 0.1), cr.number("far", 100.0)
-    if not near < far:
-        cr.fail(f"near ({near}) is not less than far ({far}); expected near < far", "near")
-    if projection == "perspective" and near <= 0.0:
-        cr.fail(f"{near} is out of range; expected near > 0 for a perspective camera", "near")
-    fov_y = cr.number("fov_y", 45.0)
-    if not 0.0 < fov_y < 180.0:
-        cr.fail(f"{fov_y} is out of range; expected degrees in (0, 180)", "fov_y")
-    try:
-        camera = Camera(eye=cr.vector("eye", (0.0, 0.0, 5.0)),
-                        target=cr.vector("target", (0.0, 0.0, 0.0)),
-                        up=cr.vector("up", (0.0, 1.0, 0.0)),
-                        fov_y=fov_y, near=near, far=far, projection=projection,
-                        height=cr.number("height", 2.0, lo=0.0, lo_open=True))
-    except InputError as e:
-        raise _qualify(e, src, "camera") from None
-
-    mr = _Reader(src, "light_model",
-                 _section(src, data, "light_model", dict, "a table [light_model]"), MODEL_KEYS)
-    model = LightModel(ambient=mr.vector("ambient", (0.2, 0.2, 0.2)),
-                       local_viewer=mr.boolean("local_viewer", False),
-                       two_side=mr.boolean("two_side", False),
-                       separate_specular=mr.boolean("separate_specular", False))
-
+    camera = read_camera(TableReader(src, "camera", _section(src, data, "camera", dict,
+                                                             "a table [camera]"), CAMERA_KEYS),
+                         (settings.width, settings.height))
+    model = read_light_model(TableReader(src, "light_model", _section(
+        src, data, "light_model", dict, "a table [light_model]"), MODEL_KEYS))
     lights_data = _section(src, data, "lights", list, "an array of tables [[lights]]")
-    lights = [_light(_Reader(src, f"lights[{i}]", t, LIGHT_KEYS), i)
+    lights = [read_light(TableReader(src, f"lights[{i}]", t, LIGHT_KEYS))
               for i, t in enumerate(lights_data)]
 
     mats_data = _section(src, data, "materials", dict, "a table of named materials "
                          "[materials.NAME]")
-    _Reader(src, "materials", mats_data, set(mats_data))  # duplicate names in JSON
-    materials = {name: _material(_Reader(src, f"materials.{name}", t, MATERIAL_KEYS), base, name)
-                 for name, t in mats_data.items()}
+    TableReader(src, "materials", mats_data, set(mats_data))  # duplicate names in JSON
+    materials = {name: _material(TableReader(src, f"materials.{name}", t, MATERIAL_KEYS), base,
+                                 name) for name, t in mats_data.items()}
 
     objs_data = _section(src, data, "objects", list, "an array of tables [[objects]]")
     objects: list[Object] = []
     for i, t in enumerate(objs_data):
-        objects += _objects(_Reader(src, f"objects[{i}]", t, OBJECT_KEYS), base, materials, i)
+        objects += _objects(TableReader(src, f"objects[{i}]", t, OBJECT_KEYS), base, materials, i)
     return Scene(camera=camera, lights=lights, objects=objects, light_model=model,
                  settings=settings, source=src)

@@ -108,14 +108,16 @@ def stack_lights(rows: list[np.ndarray]) -> np.ndarray:
 
 
 def pack_lights(lights: list[Light], view_from_world: np.ndarray) -> np.ndarray:
-    """A scene's lights (world space) as (L, LIGHT_SIZE) float32 rows in view space."""
+    """A scene's lights as (L, LIGHT_SIZE) float32 rows in view space: world-space lights
+    moved by `view_from_world`, view-space ones (``space="view"``, headlights) as given."""
     rows = []
     for light in lights:
         spot = light.type == "spot"
+        m = view_from_world if light.space == "world" else np.eye(4)
         rows.append(light_row(
             light.ambient, light.diffuse, light.specular,
-            view_from_world @ light.position4(),
-            view_from_world[:3, :3] @ np.asarray(light.spot_direction, dtype=np.float64),
+            m @ light.position4(),
+            m[:3, :3] @ np.asarray(light.spot_direction, dtype=np.float64),
             light.spot_exponent, light.spot_cutoff if spot else 180.0, light.attenuation))
     return stack_lights(rows)
 

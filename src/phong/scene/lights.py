@@ -1,7 +1,11 @@
 """Light sources and the light model, with OpenGL's defaults (glLight, glLightModel).
 
 Positions and directions are given in world space and moved into view space when packed
-for the kernels (lighting happens in eye space, as in GL: `phong.lighting.layout`).
+for the kernels (lighting happens in eye space, as in GL: `phong.lighting.layout`); a light
+with ``space="view"`` is given in view space already and moves with the camera (a headlight).
+
+Defaults are GL's light 0 for every light (white diffuse and specular), in Python and in
+scene files alike; only `phong.gl` gives GL_LIGHT1..7 GL's black.
 """
 
 from __future__ import annotations
@@ -15,36 +19,61 @@ from phong.scene._checks import RGB, flag, number, vector3
 from phong.scene._frozen import Replaceable
 
 LIGHT_TYPES = ("directional", "point", "spot")
+LIGHT_SPACES = ("world", "view")
+
+
+class _Unset(tuple):
+    """A default value not given by the caller (so `Light` can tell its type from what was)."""
+
+
+class _UnsetNumber(float):
+    """A default number not given by the caller."""
+
+
+def _given(value) -> bool:
+    return not isinstance(value, _Unset | _UnsetNumber)
 
 
 @dataclass(frozen=True)
 class Light(Replaceable):
     """One light: directional (towards the light), point, or spot.
 
+    type : left out, it follows from what is given, as in a scene file: spot keys make a
+        spot light, a position a point light, else directional; a directional light given
+        a position, another a direction, or a non-spot light given spot keys is refused
     attenuation : (k0, k1, k2), att = 1 / (k0 + k1·d + k2·d²); (0, 0, 1) is the inverse square law
     spot_cutoff : degrees in [0, 90], or 180 for no cone; spot_exponent in [0, 128]
+    space : "world" (the default) or "view": the frame of position, direction and
+        spot_direction; a view-space light is attached to the camera (eye at the origin,
+        looking down -Z), e.g. a headlight: Light(type="point", position=(0, 0, 0), space="view")
     """
 
-    type: str = "directional"
-    position: tuple[float, float, float] = (0.0, 0.0, 1.0)
-    direction: tuple[float, float, float] = (0.0, 0.0, 1.0)
+    type: str = ""
+    position: tuple[float, float, float] = _Unset((0.0, 0.0, 1.0))
+    direction: tuple[float, float, float] = _Unset((0.0, 0.0, 1.0))
     ambient: RGB = (0.0, 0.0, 0.0)
     diffuse: RGB = (1.0, 1.0, 1.0)
     specular: RGB = (1.0, 1.0, 1.0)
     attenuation: tuple[float, float, float] = (1.0, 0.0, 0.0)
-    spot_direction: tuple[float, float, float] = (0.0, 0.0, -1.0)
-    spot_cutoff: float = 180.0
-    spot_exponent: float = 0.0
+    spot_direction: tuple[float, float, float] = _Unset((0.0, 0.0, -1.0))
+    spot_cutoff: float = _UnsetNumber(180.0)
+    spot_exponent: float = _UnsetNumber(0.0)
     shadows: bool = False
+    space: str = "world"
 
     def __post_init__(self) -> None:
+        self._infer_type()
         if self.type not in LIGHT_TYPES:
             raise InputError(f"light type {self.type!r}; expected one of {', '.join(LIGHT_TYPES)}",
                              where="key type")
+        if self.space not in LIGHT_SPACES:
+            raise InputError(f"light space {self.space!r}; expected one of "
+                             f"{', '.join(LIGHT_SPACES)}", where="key space")
         for key in ("ambient", "diffuse", "specular"):
             object.__setattr__(self, key, vector3(key, getattr(self, key)))
         for key in ("position", "direction", "spot_direction"):
-            object.__setattr__(self, key, vector3(key, getattr(self, key)))
+            if _given(getattr(self, key)):  # a default stays marked as one (for replace)
+                object.__setattr__(self, key, vector3(key, getattr(self, key)))
         att = vector3("attenuation", self.attenuation, lo=0.0)
         if sum(att) == 0.0:
             raise InputError("attenuation [0, 0, 0] divides by zero; expected a term > 0",
@@ -54,9 +83,11 @@ class Light(Replaceable):
         if not (0.0 <= c <= 90.0 or c == 180.0):
             raise InputError(f"spot_cutoff = {c}; expected degrees in [0, 90] or 180",
                              where="key spot_cutoff")
-        object.__setattr__(self, "spot_cutoff", c)
-        object.__setattr__(self, "spot_exponent",
-                           number("spot_exponent", self.spot_exponent, lo=0.0, hi=128.0))
+        if _given(self.spot_cutoff):
+            object.__setattr__(self, "spot_cutoff", c)
+        if _given(self.spot_exponent):
+            object.__setattr__(self, "spot_exponent",
+                               number("spot_exponent", self.spot_exponent, lo=0.0, hi=128.0))
         object.__setattr__(self, "shadows", flag("shadows", self.shadows))
         if self.type == "directional" and not any(self.direction):
             raise InputError("direction [0, 0, 0]; expected a non-zero vector",
@@ -65,8 +96,32 @@ class Light(Replaceable):
             raise InputError("spot_direction [0, 0, 0]; expected a non-zero vector",
                              where="key spot_direction")
 
+    def _infer_type(self) -> None:
+        """The type from the keys given, when left out; refuse keys of another type."""
+        spot_keys = [k for k in ("spot_direction", "spot_cutoff", "spot_exponent")
+                     if _given(getattr(self, k))]
+        kind = self.type
+        if kind == "":
+            kind = ("spot" if spot_keys else "point" if _given(self.position)
+                    else "directional")
+            object.__setattr__(self, "type", kind)
+        if kind not in LIGHT_TYPES:
+            return  # refused by the caller's check, with the choices
+        if kind == "directional" and _given(self.position):
+            raise InputError("a directional light has a direction (towards the light), not a "
+                             "position; expected direction = [x, y, z] or type = \"point\"",
+                             where="key position")
+        if kind != "directional" and _given(self.direction):
+            raise InputError(f"a {kind} light has a position, not a direction; expected "
+                             "position = [x, y, z] or type = \"directional\"",
+                             where="key direction")
+        if kind != "spot" and spot_keys:
+            raise InputError(f"{spot_keys[0]} belongs to spot lights, but this light is {kind}; "
+                             "expected type = \"spot\" or no spot keys",
+                             where=f"key {spot_keys[0]}")
+
     def position4(self) -> np.ndarray:
-        """GL's homogeneous position: (direction, 0) or (position, 1), world space."""
+        """GL's homogeneous position: (direction, 0) or (position, 1), in `space`."""
         if self.type == "directional":
             return np.array([*self.direction, 0.0])
         return np.array([*self.position, 1.0])

@@ -1,0 +1,50 @@
+"""Scene files' [[lights]] and [light_model] tables, read into `Light` and `LightModel`.
+
+A key left out takes the Python type's default (one set of defaults: every light is white,
+GL's light 0, unless it says otherwise; `phong.gl` alone keeps GL_LIGHT1..7 black).
+"""
+
+from __future__ import annotations
+
+from phong.errors import InputError
+from phong.io.scenefile_tables import TableReader, qualify
+from phong.scene.lights import LIGHT_SPACES, LIGHT_TYPES, Light, LightModel
+
+MODEL_KEYS = {"ambient", "local_viewer", "two_side", "separate_specular"}
+LIGHT_KEYS = {"type", "position", "direction", "ambient", "diffuse", "specular", "attenuation",
+              "spot_direction", "spot_cutoff", "spot_exponent", "shadows", "space"}
+_MODEL = LightModel()
+
+
+def read_light(r: TableReader) -> Light:
+    """One [[lights]] table: the keys it gives, read by their kind, then `Light`'s own rules
+    (its type, when not given, follows from its keys: spot keys make a spot light, a
+    position a point light, else directional; keys of another type are refused)."""
+    kw: dict = {}
+    if r.has("type"):
+        kw["type"] = r.string("type", None, LIGHT_TYPES)
+    for key in ("position", "direction", "ambient", "diffuse", "specular", "spot_direction"):
+        if r.has(key):
+            kw[key] = r.vector(key)
+    if r.has("attenuation"):
+        kw["attenuation"] = r.vector("attenuation", lo=0.0)
+    if r.has("spot_cutoff"):
+        kw["spot_cutoff"] = r.number("spot_cutoff")
+    if r.has("spot_exponent"):
+        kw["spot_exponent"] = r.number("spot_exponent", lo=0.0, hi=128.0)
+    if r.has("shadows"):
+        kw["shadows"] = r.boolean("shadows")
+    if r.has("space"):
+        kw["space"] = r.string("space", None, LIGHT_SPACES)
+    try:
+        return Light(**kw)
+    except InputError as e:
+        raise qualify(e, r.source, r.path) from None
+
+
+def read_light_model(r: TableReader) -> LightModel:
+    """The [light_model] table."""
+    return LightModel(ambient=r.vector("ambient", _MODEL.ambient),
+                      local_viewer=r.boolean("local_viewer", _MODEL.local_viewer),
+                      two_side=r.boolean("two_side", _MODEL.two_side),
+                      separate_specular=r.boolean("separate_specular", _MODEL.separate_specular))
