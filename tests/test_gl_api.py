@@ -99,6 +99,16 @@ ERROR_CASES = {
     "end list without new": lambda g: g.glEndList(),
     "bad depth func": lambda g: g.glDepthFunc(g.GL_LIGHTING),
     "bad cull face": lambda g: g.glCullFace(g.GL_CCW),
+    "bad fog pname": lambda g: g.glFogf(g.GL_LIGHTING, 1.0),
+    "bad stencil func": lambda g: g.glStencilFunc(g.GL_LIGHTING, 0, 255),
+    "bad alpha func": lambda g: g.glAlphaFunc(g.GL_FRONT, 0.5),
+    "bad clip plane": lambda g: g.glClipPlane(g.GL_LIGHT0, (0.0, 0.0, 1.0, 0.0)),
+    "bad render mode": lambda g: g.glRenderMode(g.GL_LIGHTING),
+    "bad texture target": lambda g: g.glBindTexture(g.GL_LIGHTING, 1),
+    "negative scissor": lambda g: g.glScissor(0, 0, -1, 4),
+    "pop an empty attribute stack": lambda g: g.glPopAttrib(),
+    "bad interleaved format": lambda g: g.glInterleavedArrays(g.GL_LIGHTING, 0,
+                                                                         np.zeros(6, np.float32)),
 }
 
 

@@ -652,3 +652,54 @@ def homogeneous_vertices_lit(g):
                 for dx, dz in ((0, 0), (0, step), (step, step), (step, 0)):
                     g.glVertex4f((xa + dx) * w, -1.0 * w, (za + dz) * w, w)
     g.glEnd()
+
+
+def _decal(g, offset=None, factor=-1.0, units=-1.0, tilt=35.0):
+    """A tilted grey quad, then a coplanar red decal quad on it with other vertices (its own
+    triangles, so depths differ by rounding and z-fight), drawn with `offset` on or off."""
+    setup_view(g, eye=(0.0, 0.0, 4.0))
+    g.glRotatef(tilt, 1.0, 0.0, 0.0)
+    g.glRotatef(20.0, 0.0, 1.0, 0.0)
+    g.glColor3f(0.5, 0.5, 0.5)
+    g.glBegin(g.GL_QUADS)
+    for x, y in ((-1.5, -1.5), (1.5, -1.5), (1.5, 1.5), (-1.5, 1.5)):
+        g.glVertex3f(x, y, 0.0)
+    g.glEnd()
+    if offset:
+        g.glEnable(g.GL_POLYGON_OFFSET_FILL)
+        g.glPolygonOffset(factor, units)
+    g.glColor3f(0.9, 0.1, 0.1)
+    g.glBegin(g.GL_TRIANGLE_FAN)  # a hexagon: its triangles cross the quad's diagonal
+    for k in range(6):
+        a = 2 * math.pi * k / 6 + 0.3
+        g.glVertex3f(1.1 * math.cos(a), 1.1 * math.sin(a), 0.0)
+    g.glEnd()
+    g.glDisable(g.GL_POLYGON_OFFSET_FILL)
+
+
+@program()
+def decal_offset_both(g):
+    """glPolygonOffset(-1, -1) pulls the decal in front: no z-fighting."""
+    _decal(g, True, -1.0, -1.0)
+
+
+@program()
+def decal_offset_factor_only(g):
+    _decal(g, True, -2.0, 0.0)
+
+
+@program()
+def decal_offset_units_only(g):
+    _decal(g, True, 0.0, -4.0)
+
+
+@program()
+def decal_offset_pushed_behind(g):
+    """A positive offset pushes the decal behind the quad: the quad hides it."""
+    _decal(g, True, 1.0, 1.0)
+
+
+@program()
+def decal_offset_steep(g):
+    """A steep plane: the factor term dominates (m is large)."""
+    _decal(g, True, -1.0, -1.0, tilt=75.0)

@@ -25,7 +25,8 @@ class SetupTriangles(NamedTuple):
 
     xy : (T, 6) int32 window x, y of the 3 vertices in 1/256 sample units (snapped; the guard
         band keeps them below 2^24), counter-clockwise (back faces are re-ordered, flagged)
-    z : (T, 3) float32 window depth in [0, 1]
+    z : (T, 3) float32 window depth in [0, 1] (glDepthRange), plus the triangle's polygon
+        offset where the state has one (then the rasterizer clamps each fragment's depth)
     invw : (T, 3) float32 1 / w_clip, for perspective-correct interpolation
     bary : (T, 9) float32 row-major 3x3: row k = barycentrics of vertex k with respect to the
         original face's vertices; for an unclipped face only bary[t, 0] is written, as
@@ -189,7 +190,8 @@ def _emit(out, t, f, p, b, i0, i1, i2, state, identity):
         iw = 1.0 / p[v, 3]
         xw = (p[v, 0] * iw + 1.0) * 0.5 * vp[2] + vp[0]
         yw = (p[v, 1] * iw + 1.0) * 0.5 * vp[3] + vp[1]
-        zw = (p[v, 2] * iw + 1.0) * 0.5
+        zw = (p[v, 2] * iw + 1.0) * 0.5 * (state.depth_far - state.depth_near) \
+            + state.depth_near
         xy[t, 2 * k] = np.int32(math.floor(xw * SUBPIXEL + 0.5))
         xy[t, 2 * k + 1] = np.int32(math.floor(yw * SUBPIXEL + 0.5))
         z[t, k] = min(max(zw, 0.0), 1.0)
@@ -206,6 +208,8 @@ def _emit(out, t, f, p, b, i0, i1, i2, state, identity):
         x2, y2 = np.int64(xy[t, 4]), np.int64(xy[t, 5])
         area = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
         drawn = area != 0  # degenerate after snapping: skipped, never fatal
+        if drawn and (state.offset_factor != 0.0 or state.offset_units != 0.0):
+            _offset_depth(z, t, x0, y0, x1, y1, x2, y2, area, state)
     if drawn:
         is_back = area < 0
         if not state.front_ccw:
@@ -248,6 +252,25 @@ def _emit(out, t, f, p, b, i0, i1, i2, state, identity):
             bbox[t, 2] = sy0
             bbox[t, 3] = sy1
             face[t] = f
+
+
+@kernel(inline=True)
+def _offset_depth(z, t, x0, y0, x1, y1, x2, y2, area, state):
+    """glPolygonOffset (GL 2.1 §3.5.5): o = m·factor + r·units, added to the depth of every
+    fragment of triangle t (added here to its vertices: depth is affine in window space),
+    m = max(|dz/dx|, |dz/dy|) in window pixels. The rasterizer clamps the fragment's depth to
+    [0, 1] afterwards, as GL and llvmpipe do; r·units comes in state.offset_units."""
+    z0 = np.float64(z[t, 0])
+    dz1 = np.float64(z[t, 1]) - z0
+    dz2 = np.float64(z[t, 2]) - z0
+    # the plane's gradient from the snapped vertices (1/256 pixel units, so the area's
+    # SUBPIXEL^2 and the differences' SUBPIXEL leave one SUBPIXEL)
+    inv = SUBPIXEL / np.float64(area)
+    dzdx = (dz1 * (y2 - y0) - dz2 * (y1 - y0)) * inv
+    dzdy = (dz2 * (x1 - x0) - dz1 * (x2 - x0)) * inv
+    o = max(abs(dzdx), abs(dzdy)) * state.offset_factor + state.offset_units
+    for k in range(3):
+        z[t, k] = np.float32(np.float64(z[t, k]) + o)
 
 
 CHUNK = 1024  # faces per task of the parallel set-up loop

@@ -71,9 +71,10 @@ def rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, depth, vis):
     """Rasterize tile `tile`, the samples [x0, x1) x [y0, y1), of `bins` into `vis`.
 
     setup : `SetupTriangles`; bins : `TileBins`; state : `RasterState` (depth function,
-    depth mask, 24-bit quantisation); depth : (TILE, TILE) float32, the target's depth on
-    entry, the nearest passing fragment's on return (unchanged where the mask is off);
-    vis : the tile's `TileVisibility`, its `tri` all -1 on entry.
+    depth mask, 24-bit quantisation, whether a polygon offset is on); depth : (TILE, TILE)
+    float32, the target's depth on entry, the nearest passing fragment's on return
+    (unchanged where the mask is off); vis : the tile's `TileVisibility`, its `tri` all -1
+    on entry.
 
     Edge functions are exact int64 on snapped coordinates, with the top-left fill rule (in
     image space; see `_is_top_left`), so a sample on an edge shared by two triangles is
@@ -82,20 +83,23 @@ def rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, depth, vis):
     tri, bw = vis
     lo, hi = bins.start[tile], bins.start[tile + 1]
     f, w, q = state.depth_func, state.depth_write, state.depth_quant
+    # a polygon offset can take depth out of [0, 1]: each fragment's is clamped back (GL 2.1
+    # §3.5.5); without one, interpolation stays inside (to rounding) and needs no clamp
+    offset = state.offset_factor != 0.0 or state.offset_units != 0.0
     # the common depth states are compiled apart, so that their samples test one comparison
-    if f == DEPTH_LESS and w and q == 0.0:  # phong.render's
+    if f == DEPTH_LESS and w and q == 0.0 and not offset:  # phong.render's
         _rasterize(setup, bins.items, lo, hi, x0, y0, x1, y1, depth, tri, bw, DEPTH_LESS,
-                   True, 0.0)
-    elif f == DEPTH_LESS and w:  # phong.gl's usual
+                   True, 0.0, False)
+    elif f == DEPTH_LESS and w and not offset:  # phong.gl's usual
         _rasterize(setup, bins.items, lo, hi, x0, y0, x1, y1, depth, tri, bw, DEPTH_LESS,
-                   True, q)
+                   True, q, False)
     else:
-        _rasterize(setup, bins.items, lo, hi, x0, y0, x1, y1, depth, tri, bw, f, w, q)
+        _rasterize(setup, bins.items, lo, hi, x0, y0, x1, y1, depth, tri, bw, f, w, q, offset)
 
 
 @kernel(inline=True)
 def _rasterize(setup, items, lo, hi, x0, y0, x1, y1, depth, tri, bw, depth_func, write_depth,
-               zquant):
+               zquant, clamp_depth):
     xy, z, bbox = setup.xy, setup.z, setup.bbox
     for it in range(lo, hi):
         t = items[it]
@@ -141,6 +145,8 @@ def _rasterize(setup, items, lo, hi, x0, y0, x1, y1, depth, tri, bw, depth_func,
                     w1 = (e1 + b1) * inv_area
                     w2 = (e2 + b2) * inv_area
                     zz = np.float32(z0 + w1 * dz1 + w2 * dz2)
+                    if clamp_depth:
+                        zz = min(max(zz, np.float32(0.0)), np.float32(1.0))
                     if zquant != 0.0:
                         zz = np.float32(np.floor(zz * zquant + 0.5) / zquant)
                     lx = sx - x0

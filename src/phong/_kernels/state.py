@@ -27,6 +27,10 @@ class RasterState(NamedTuple):
     depth_quant : float64, 2^24 - 1 to round fragment depth as a 24-bit buffer stores it, 0
     two_side : bool, back faces take the back colour (two-sided lighting)
     clamp : bool, clamp colours to [0, 1] in the colour sum, as GL does
+    depth_near, depth_far : float64, glDepthRange: window z = near + (far - near)(z_ndc + 1)/2
+    offset_factor : float64, glPolygonOffset's factor, times the triangle's max |dz/dx|, |dz/dy|
+    offset_units : float64, glPolygonOffset's units times r, the depth buffer's resolvable
+        difference; with either non-zero each fragment's depth is offset, then clamped to [0, 1]
     """
 
     viewport: np.ndarray
@@ -38,3 +42,7 @@ class RasterState(NamedTuple):
     depth_quant: float
     two_side: bool
     clamp: bool
+    depth_near: float
+    depth_far: float
+    offset_factor: float
+    offset_units: float

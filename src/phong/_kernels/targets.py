@@ -33,7 +33,8 @@ class ResolveTarget(NamedTuple):
 
     rgb : (H, W, 3) float32, the mean of each pixel's s x s samples
     depth : (H, W) float32, the nearest sample's window depth (1.0 where none is covered)
-    coverage : (H, W) float32, the fraction of the pixel's samples a triangle covers
+    coverage : (H, W) float32, the fraction of the pixel's samples a triangle covers, or
+        (0, 0) when not wanted (the render pass `mask`; not allocating it saves its page faults)
     samples : int, s, samples per pixel along each axis (an ordered grid)
     background : (3,) float32, the colour of uncovered samples
     """
@@ -79,6 +80,7 @@ def _resolve_tile(rgb, depth, coverage, s, bg, x0, y0, x1, y1, zbuf, tri, bw, se
                   two_side, clamp):
     """Shade a rasterized tile's samples and average each pixel's s x s of them."""
     height = rgb.shape[0]
+    keep_coverage = coverage.shape[0] > 0
     inv_n = 1.0 / (s * s)
     for py in range(y0 // s, y1 // s):
         for px in range(x0 // s, x1 // s):
@@ -107,7 +109,8 @@ def _resolve_tile(rgb, depth, coverage, s, bg, x0, y0, x1, y1, zbuf, tri, bw, se
             rgb[row, px, 1] = g * inv_n
             rgb[row, px, 2] = b * inv_n
             depth[row, px] = dmin
-            coverage[row, px] = covered * inv_n
+            if keep_coverage:
+                coverage[row, px] = covered * inv_n
 
 
 @kernel(inline=True)
@@ -124,7 +127,8 @@ def _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, two_sid
                     rgb[row, px, 1] = bg[1]
                     rgb[row, px, 2] = bg[2]
                     depth[row, px] = 1.0
-                    coverage[row, px] = 0.0
+                    if coverage.shape[0] > 0:
+                        coverage[row, px] = 0.0
             continue
         zbuf = np.ones((TILE, TILE), dtype=np.float32)  # a render starts cleared
         tri = np.full((TILE, TILE), -1, dtype=np.int32)

@@ -12,7 +12,13 @@ Errors are recorded for glGetError as GL does; `gl.Context(..., strict=True)` ra
 `gl.GLArgumentError` (a TypeError, where PyOpenGL's ctypes raises ArgumentError) at once.
 """
 
+import inspect as _inspect
+import types as _types
+
 from phong.gl.api import accepted as _accepted
+from phong.gl.api import arrays as _arrays
+from phong.gl.api import attrib as _attrib
+from phong.gl.api import docs as _docs
 from phong.gl.api import framebuffer as _framebuffer
 from phong.gl.api import geometry as _geometry
 from phong.gl.api import lighting as _lighting
@@ -20,20 +26,50 @@ from phong.gl.api import lists as _lists
 from phong.gl.api import matrices as _matrices
 from phong.gl.api import modes as _modes
 from phong.gl.api import queries as _queries
+from phong.gl.api import undrawn as _undrawn
 from phong.gl.constants import *  # noqa: F403
 from phong.gl.constants import NAMES as _NAMES
 from phong.gl.context import Context, GLArgumentError, GLError, current
 from phong.gl.glu import errors as _glu_errors
 from phong.gl.glu import matrices as _glu_matrices
+from phong.gl.glu import project as _glu_project
 from phong.gl.glu import quadrics as _glu_quadrics
 from phong.gl.glut import solids as _glut_solids
+from phong.gl.glut import windows as _glut_windows
 
 _FUNCTIONS = {}
-for _module in (_modes, _framebuffer, _queries, _lighting, _matrices, _geometry, _lists,
-                _accepted, _glu_errors, _glu_matrices, _glu_quadrics, _glut_solids):
+# the stubs of commands phong.gl does not draw first: an implementation below replaces one
+_MODULES = (_undrawn, _modes, _framebuffer, _queries, _lighting, _matrices, _geometry, _lists,
+            _accepted, _arrays, _attrib, _glu_errors, _glu_matrices, _glu_project,
+            _glu_quadrics, _glut_solids, _glut_windows)
+for _module in _MODULES:
     for _name in dir(_module):
         if _name.startswith(("gl", "glu", "glut")) and callable(getattr(_module, _name)):
             _FUNCTIONS[_name] = getattr(_module, _name)
+
+
+def _documented(name: str, f):
+    """f with "name(params): what it does" as its docstring's first line (`api.docs`); a
+    function shared by two names (glRectd = glRectf) is copied, so each shows its own."""
+    doc = f.__doc__ or ""
+    if doc.startswith(f"{name}("):
+        return f
+    if getattr(f, "__name__", name) != name and isinstance(f, _types.FunctionType):
+        g = _types.FunctionType(f.__code__, f.__globals__, name, f.__defaults__, f.__closure__)
+        g.__dict__.update(f.__dict__)
+        g.__kwdefaults__, g.__qualname__, g.__module__ = f.__kwdefaults__, name, f.__module__
+        f = g
+    line = _docs.one_line(name)
+    if line is not None:
+        try:
+            shown = str(_inspect.signature(f))
+        except (TypeError, ValueError):
+            shown = "(...)"
+        f.__doc__ = f"{name}{shown}: {line}" + (f"\n\n{_inspect.cleandoc(doc)}" if doc else "")
+    return f
+
+
+_FUNCTIONS = {_name: _documented(_name, _f) for _name, _f in _FUNCTIONS.items()}
 globals().update(_FUNCTIONS)
 GLUquadric = _glu_quadrics.GLUquadric
 

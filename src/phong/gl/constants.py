@@ -1,9 +1,11 @@
-"""OpenGL 1.x and GLU enumerants, with the values of the GL headers (and PyOpenGL).
+"""OpenGL 1.x, GLU and GLUT enumerants, with the values of the GL headers (and PyOpenGL).
 
 Each is a `GLenum`, an int that prints its name, as PyOpenGL's constants do.
 """
 
 from __future__ import annotations
+
+from phong.gl import enumerants as _enumerants
 
 
 class GLenum(int):
@@ -98,6 +100,12 @@ _VALUES = {
     "GLU_OUTSIDE": 100020, "GLU_INSIDE": 100021,
 }
 _VALUES.update({f"GL_LIGHT{i}": 0x4000 + i for i in range(8)})
+# then every other enumerant of GL 1.0-1.5, GLU and GLUT that PyOpenGL exports (the names
+# above come first, so that name_of prefers them where two names share a value)
+for _block in (_enumerants.GL, _enumerants.GLU, _enumerants.GLUT):
+    for _item in _block.split():
+        _name, _, _value = _item.partition("=")
+        _VALUES.setdefault(_name, int(_value, 16))
 
 NAMES: dict[str, GLenum] = {k: GLenum(v, k) for k, v in _VALUES.items()}
 globals().update(NAMES)

@@ -99,6 +99,11 @@ class Context:
         self.clear_color = np.zeros(4)
         self.clear_depth = 1.0
         self.viewport = (0, 0, width, height)
+        self.scissor = (0, 0, width, height)  # glScissor's box
+        self.depth_range = (0.0, 1.0)  # glDepthRange's near, far
+        self.polygon_offset = (0.0, 0.0)  # glPolygonOffset's factor, units
+        self.other: dict = {}  # state kept for queries and stacks only (glClipPlane, names)
+        self.warned: set[str] = set()  # the commands that warned in this context (once each)
         self.matrix_mode = int(C.GL_MODELVIEW)
         self.stacks = {int(C.GL_MODELVIEW): [np.eye(4)], int(C.GL_PROJECTION): [np.eye(4)],
                        int(C.GL_TEXTURE): [np.eye(4)]}
@@ -228,15 +233,25 @@ class Context:
             draw.draw_batch(self, parts, self._batch_key)
 
     def clear(self, mask: int) -> None:
+        """glClear: the buffers of `mask`, inside the scissor box when its test is on."""
         self.flush()
+        color, depth = self.color, self.depth
+        if self.is_enabled(C.GL_SCISSOR_TEST):
+            x, y, w, h = self.scissor
+            x0, y0 = min(max(x, 0), self.width), min(max(y, 0), self.height)
+            x1, y1 = min(max(x + w, x0), self.width), min(max(y + h, y0), self.height)
+            color, depth = color[y0:y1, x0:x1], depth[y0:y1, x0:x1]
         if mask & int(C.GL_COLOR_BUFFER_BIT):
             c = np.clip(self.clear_color, 0.0, 1.0)
             rgba = np.rint(np.float32(c) * np.float32(255.0)).astype(np.uint8)
-            self.color.view(np.uint32).fill(rgba.view(np.uint32)[0])  # one word per pixel
+            if color is self.color:
+                color.view(np.uint32).fill(rgba.view(np.uint32)[0])  # one word per pixel
+            else:
+                color[...] = rgba
         if mask & int(C.GL_DEPTH_BUFFER_BIT):
             q = float(2**24 - 1)
             # Mesa truncates the clear depth to 24 bits (fragments round to nearest)
-            self.depth.fill(np.float32(np.floor(min(max(self.clear_depth, 0.0), 1.0) * q) / q))
+            depth[...] = np.float32(np.floor(min(max(self.clear_depth, 0.0), 1.0) * q) / q)
 
     def image(self) -> Image:
         """The colour buffer as a phong `Image` (top row first; depth in [0, 1])."""

@@ -98,13 +98,18 @@ def batch_key(ctx) -> tuple:
     return (ctx.is_enabled(C.GL_CULL_FACE) and ctx.cull_face_mode, ctx.front_face,
             ctx.is_enabled(C.GL_DEPTH_TEST), ctx.depth_func, ctx.depth_mask, ctx.viewport,
             ctx.is_enabled(C.GL_LIGHTING) and ctx.light_model.two_side,
-            ctx.shade_model == int(C.GL_FLAT))
+            ctx.shade_model == int(C.GL_FLAT),
+            ctx.scissor if ctx.is_enabled(C.GL_SCISSOR_TEST) else None, ctx.depth_range,
+            # phong.gl fills every polygon (glPolygonMode warns), so GL_POLYGON_OFFSET_FILL
+            # is the offset that applies
+            ctx.polygon_offset if ctx.is_enabled(C.GL_POLYGON_OFFSET_FILL) else (0.0, 0.0))
 
 
 def draw_batch(ctx, parts: list, key: tuple) -> None:
     """Rasterize queued primitives [(clip, colors, faces, provoking), ...] drawn under
     `key` into the context's framebuffer."""
-    cull_mode, front_face, depth_test, depth_func, depth_mask, viewport, two_side, flat = key
+    (cull_mode, front_face, depth_test, depth_func, depth_mask, viewport, two_side, flat,
+     scissor, depth_range, offset) = key
     if len(parts) == 1:
         clip, colors, faces, provoking = parts[0]
     else:
@@ -121,7 +126,8 @@ def draw_batch(ctx, parts: list, key: tuple) -> None:
                          front_ccw=front_face == int(C.GL_CCW),
                          depth_func=(depth_func - int(C.GL_NEVER)) if depth_test else DEPTH_ALWAYS,
                          depth_write=bool(depth_test and depth_mask), depth_quant=DEPTH_BITS_24,
-                         two_side=bool(two_side), clamp=True)
+                         two_side=bool(two_side), clamp=True, scissor=scissor,
+                         depth_range=depth_range, polygon_offset=offset)
     inputs = (FaceColors(key=np.ascontiguousarray(provoking, dtype=np.int32), colors=colors)
               if flat else VertexColors(faces=faces, colors=colors))
     setup = clip_stage(clip, faces, state)

@@ -143,7 +143,7 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     setup = clip_stage(geo.vertices.clip, geo.faces, state)
     _warn_nothing_in_view(scene, setup.face)
     bins = bin_stage(setup, width * s, height * s)
-    target = resolve_target(width, height, s, bg)
+    target = resolve_target(width, height, s, bg, coverage="mask" in passes)
     draw_stage(setup, bins, state, inputs, target, progress)
     planes = compute_passes(passes, scene, geo, shading, view_from_world, width, height,
                             state.cull, two_side)

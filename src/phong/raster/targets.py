@@ -25,11 +25,13 @@ __all__ = ["FramebufferTarget", "ResolveTarget", "VisibilityTarget", "draw_stage
 
 
 def resolve_target(width: int, height: int, samples_per_axis: int,
-                   background) -> ResolveTarget:
-    """A width x height float image resolved from s x s samples per pixel."""
+                   background, coverage: bool = False) -> ResolveTarget:
+    """A width x height float image resolved from s x s samples per pixel, with the
+    covered fraction of each pixel when `coverage`."""
     return ResolveTarget(rgb=np.empty((height, width, 3), dtype=np.float32),
                          depth=np.empty((height, width), dtype=np.float32),
-                         coverage=np.empty((height, width), dtype=np.float32),
+                         coverage=np.empty((height, width) if coverage else (0, 0),
+                                           dtype=np.float32),
                          samples=int(samples_per_axis),
                          background=np.asarray(background, dtype=np.float32).reshape(3))
 

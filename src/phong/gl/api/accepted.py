@@ -7,11 +7,8 @@ PhongWarning says so.
 
 from __future__ import annotations
 
-import warnings
-
-from phong.errors import PhongWarning
 from phong.gl import constants as C
-from phong.gl.api.command import _bad_enum, command
+from phong.gl.api.command import _bad_enum, command, warn_once
 
 GL_LINE, GL_POINT, GL_FILL = int(C.GL_LINE), int(C.GL_POINT), int(C.GL_FILL)
 GL_PACK_ALIGNMENT, GL_UNPACK_ALIGNMENT = int(C.GL_PACK_ALIGNMENT), int(C.GL_UNPACK_ALIGNMENT)
@@ -52,14 +49,13 @@ def glPolygonMode(ctx, face, mode):
         return _bad_enum(ctx, "glPolygonMode", "face", face)
     if int(mode) not in (GL_LINE, GL_POINT, GL_FILL):
         return _bad_enum(ctx, "glPolygonMode", "mode", mode)
+    front, back = ctx.other.get(int(C.GL_POLYGON_MODE), (GL_FILL, GL_FILL))
+    face = int(face)
+    ctx.other[int(C.GL_POLYGON_MODE)] = (int(mode) if face != int(C.GL_BACK) else front,
+                                         int(mode) if face != int(C.GL_FRONT) else back)
     if int(mode) != GL_FILL:
-        warnings.warn("glPolygonMode: GL_LINE and GL_POINT are not drawn by phong.gl; "
-                      "polygons stay filled", PhongWarning, stacklevel=3)
-
-
-@command
-def glPolygonOffset(ctx, factor, units):
-    return None
+        warn_once(ctx, "glPolygonMode", "GL_LINE and GL_POINT are not drawn by phong.gl; "
+                  "polygons stay filled")
 
 
 @command
@@ -69,9 +65,10 @@ def glBlendFunc(ctx, sfactor, dfactor):
 
 @command
 def glColorMask(ctx, red, green, blue, alpha):
+    ctx.other[int(C.GL_COLOR_WRITEMASK)] = tuple(int(bool(c)) for c in (red, green, blue, alpha))
     if not (red and green and blue and alpha):
-        warnings.warn("glColorMask: colour masks are not implemented by phong.gl; all "
-                      "channels are written", PhongWarning, stacklevel=3)
+        warn_once(ctx, "glColorMask", "colour masks are not implemented by phong.gl; all "
+                  "channels are written")
 
 
 @command(listable=False)

@@ -10,9 +10,11 @@ from __future__ import annotations
 
 import functools
 import inspect
+import warnings
 
 import numpy as np
 
+from phong.errors import PhongWarning
 from phong.gl import constants as C
 from phong.gl.api.signatures import checker, positional
 from phong.gl.context import Context, current
@@ -81,3 +83,18 @@ def _bad_enum(ctx: Context, call: str, what: str, value) -> None:
     shown = C.name_of(value) if isinstance(value, int) else repr(value)
     ctx.error(C.GL_INVALID_ENUM, call, f"{what} {shown}")
 
+
+
+def warn_once(ctx: Context, call: str, what: str, key: str | None = None,
+              stacklevel: int = 4) -> None:
+    """A PhongWarning "call: what" saying what the image loses, once per command (or `key`,
+    e.g. "glEnable(GL_FOG)") and context: a program that calls glFogf every frame hears it
+    once, and every new Context (a new program, a test) hears it again.
+
+    stacklevel : 4 points at the program's line when the command's implementation calls this
+    """
+    key = call if key is None else key
+    if key in ctx.warned:
+        return
+    ctx.warned.add(key)
+    warnings.warn(f"{call}: {what}", PhongWarning, stacklevel=stacklevel)

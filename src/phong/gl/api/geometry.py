@@ -206,18 +206,41 @@ def glNormal3fv(ctx, v):
 glNormal3dv = glNormal3fv
 
 
+def _signed_normal(name: str, bits: int, vector: bool):
+    """glNormal3{b,s,i}[v]: a signed integer c maps to (2c + 1)/(2^bits - 1) (GL 2.1 table
+    2.9, as Mesa converts it)."""
+    a = 2.0 / (2.0**bits - 1.0)
+
+    def f(ctx, *v):
+        values = np.asarray(v[0] if vector else v, dtype=np.float64).reshape(-1)[:3]
+        ctx.current_normal = tuple(float(x) * a + a / 2 for x in values)
+
+    f.__name__ = name
+    made = command(f, in_begin=True)
+    made.__signature__ = inspect.Signature(
+        [inspect.Parameter(p, inspect.Parameter.POSITIONAL_OR_KEYWORD)
+         for p in (["v"] if vector else ["nx", "ny", "nz"])])
+    return made
+
+
+for _t, _bits in (("b", 8), ("s", 16), ("i", 32)):
+    globals()[f"glNormal3{_t}"] = _signed_normal(f"glNormal3{_t}", _bits, False)
+    globals()[f"glNormal3{_t}v"] = _signed_normal(f"glNormal3{_t}v", _bits, True)
+
+
 def _set_color(ctx, rgba) -> None:
     ctx.current_color = tuple(float(x) for x in rgba)
     ctx.track_color(ctx.current_color)
 
 
-def _color_command(name: str, size: int, scale: float, vector: bool):
+def _color_command(name: str, size: int, scale: float, vector: bool, bias: float = 0.0):
+    """glColor{3,4}{type}[v]: channel = c·scale + bias (GL 2.1 table 2.9)."""
     def from_array(ctx, v):
-        c = [float(x) * scale for x in np.asarray(v).reshape(-1)[:size]]
+        c = [float(x) * scale + bias for x in np.asarray(v).reshape(-1)[:size]]
         _set_color(ctx, (*c, 1.0) if size == 3 else c)
 
     def from_values(ctx, *v):
-        c = [x * scale for x in _plain(v[:size])]
+        c = [x * scale + bias for x in _plain(v[:size])]
         _set_color(ctx, (*c, 1.0) if size == 3 else c)
 
     f = from_array if vector else from_values
@@ -259,12 +282,17 @@ def _color_command(name: str, size: int, scale: float, vector: bool):
     return call
 
 
+# unsigned c maps to c/(2^b - 1), signed c to (2c + 1)/(2^b - 1), as Mesa converts them
+_COLOR_TYPES = {"f": (1.0, 0.0), "d": (1.0, 0.0), "ub": (1 / 255.0, 0.0),
+                "us": (1 / 65535.0, 0.0), "ui": (1 / 4294967295.0, 0.0),
+                "b": (2 / 255.0, 1 / 255.0), "s": (2 / 65535.0, 1 / 65535.0),
+                "i": (2 / 4294967295.0, 1 / 4294967295.0)}
 for _size in (3, 4):
-    for _t, _scale in (("f", 1.0), ("d", 1.0), ("ub", 1 / 255.0), ("us", 1 / 65535.0)):
+    for _t, (_scale, _bias) in _COLOR_TYPES.items():
         globals()[f"glColor{_size}{_t}"] = _color_command(f"glColor{_size}{_t}", _size, _scale,
-                                                          False)
+                                                          False, _bias)
         globals()[f"glColor{_size}{_t}v"] = _color_command(f"glColor{_size}{_t}v", _size,
-                                                           _scale, True)
+                                                           _scale, True, _bias)
 
 
 # --------------------------------------------------------------------------- client arrays
@@ -456,4 +484,4 @@ def glRectfv(ctx, v1, v2):
     _rect(ctx, a[0], a[1], b[0], b[1])
 
 
-glRectdv = glRectiv = glRectfv
+glRectdv = glRectiv = glRectsv = glRectfv

@@ -241,3 +241,23 @@ def glColorMaterial(ctx, face, mode):
         return _bad_enum(ctx, "glColorMaterial", "mode", mode)
     ctx.color_material_face, ctx.color_material_mode = int(face), int(mode)
     ctx.track_color(ctx.current_color)  # GL: the material follows the colour at once
+
+
+def _as_ints(values, pname: int):
+    """glGet*iv of a colour maps [-1, 1] to [-2^31, 2^31 - 1] (GL 2.1 §6.1.2), others round."""
+    if values is None:
+        return None
+    v = np.asarray(values, dtype=np.float64)
+    colours = (int(C.GL_AMBIENT), int(C.GL_DIFFUSE), int(C.GL_SPECULAR), int(C.GL_EMISSION))
+    v = np.floor(v / INT_SCALE) if int(pname) in colours else np.round(v)
+    return v.astype(np.int32) if v.ndim else np.int32(v)
+
+
+@command(listable=False)
+def glGetLightiv(ctx, light, pname):
+    return _as_ints(glGetLightfv.gl_impl(ctx, light, pname), pname)
+
+
+@command(listable=False)
+def glGetMaterialiv(ctx, face, pname):
+    return _as_ints(glGetMaterialfv.gl_impl(ctx, face, pname), pname)

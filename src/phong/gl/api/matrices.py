@@ -129,3 +129,21 @@ def glOrtho(ctx, left, right, bottom, top, near, far):
     m[1, 1], m[1, 3] = 2 / (t - b), -(t + b) / (t - b)
     m[2, 2], m[2, 3] = -2 / (f - n), -(f + n) / (f - n)
     multiply(ctx, m)
+
+
+@command
+def glLoadTransposeMatrixf(ctx, m):
+    """glLoadMatrixf of the transpose: m is given row-major (GL 1.3)."""
+    ctx.matrix = np.asarray(m, dtype=np.float64).reshape(-1)[:16].reshape(4, 4).copy()
+
+
+glLoadTransposeMatrixd = glLoadTransposeMatrixf
+
+
+@command
+def glMultTransposeMatrixf(ctx, m):
+    """glMultMatrixf of the transpose: m is given row-major (GL 1.3)."""
+    multiply(ctx, np.asarray(m, dtype=np.float64).reshape(-1)[:16].reshape(4, 4))
+
+
+glMultTransposeMatrixd = glMultTransposeMatrixf

@@ -1,13 +1,11 @@
 """glEnable / glDisable and the calls that set how primitives are drawn: glShadeModel,
-glCullFace, glFrontFace, glDepthFunc, glDepthMask, glViewport, glHint."""
+glCullFace, glFrontFace, glDepthFunc, glDepthMask, glDepthRange, glViewport, glScissor,
+glPolygonOffset, glHint."""
 
 from __future__ import annotations
 
-import warnings
-
-from phong.errors import PhongWarning
 from phong.gl import constants as C
-from phong.gl.api.command import FACES, LIGHTS, _bad_enum, command
+from phong.gl.api.command import FACES, LIGHTS, _bad_enum, command, warn_once
 from phong.gl.context import Context
 from phong.gl.state import MAX_VIEWPORT_DIMS
 
@@ -15,12 +13,33 @@ CAPS = {int(c) for c in (C.GL_LIGHTING, C.GL_DEPTH_TEST, C.GL_CULL_FACE, C.GL_NO
                          C.GL_RESCALE_NORMAL, C.GL_COLOR_MATERIAL, C.GL_BLEND, C.GL_TEXTURE_2D,
                          C.GL_FOG, C.GL_ALPHA_TEST, C.GL_SCISSOR_TEST, C.GL_STENCIL_TEST,
                          C.GL_DITHER, C.GL_LINE_SMOOTH, C.GL_POLYGON_SMOOTH, C.GL_POINT_SMOOTH,
-                         C.GL_MULTISAMPLE, C.GL_POLYGON_OFFSET_FILL, C.GL_AUTO_NORMAL)}
+                         C.GL_MULTISAMPLE, C.GL_POLYGON_OFFSET_FILL, C.GL_AUTO_NORMAL,
+                         C.GL_POLYGON_OFFSET_LINE, C.GL_POLYGON_OFFSET_POINT, C.GL_TEXTURE_1D,
+                         C.GL_TEXTURE_3D, C.GL_TEXTURE_CUBE_MAP, C.GL_LINE_STIPPLE,
+                         C.GL_POLYGON_STIPPLE, C.GL_COLOR_LOGIC_OP, C.GL_INDEX_LOGIC_OP,
+                         C.GL_TEXTURE_GEN_S, C.GL_TEXTURE_GEN_T, C.GL_TEXTURE_GEN_R,
+                         C.GL_TEXTURE_GEN_Q, C.GL_SAMPLE_ALPHA_TO_COVERAGE,
+                         C.GL_SAMPLE_ALPHA_TO_ONE, C.GL_SAMPLE_COVERAGE, C.GL_COLOR_SUM,
+                         C.GL_MAP1_COLOR_4, C.GL_MAP1_INDEX, C.GL_MAP1_NORMAL,
+                         C.GL_MAP1_TEXTURE_COORD_1, C.GL_MAP1_TEXTURE_COORD_2,
+                         C.GL_MAP1_TEXTURE_COORD_3, C.GL_MAP1_TEXTURE_COORD_4,
+                         C.GL_MAP1_VERTEX_3, C.GL_MAP1_VERTEX_4, C.GL_MAP2_COLOR_4,
+                         C.GL_MAP2_INDEX, C.GL_MAP2_NORMAL, C.GL_MAP2_TEXTURE_COORD_1,
+                         C.GL_MAP2_TEXTURE_COORD_2, C.GL_MAP2_TEXTURE_COORD_3,
+                         C.GL_MAP2_TEXTURE_COORD_4, C.GL_MAP2_VERTEX_3, C.GL_MAP2_VERTEX_4)}
 CAPS |= set(LIGHTS)
+CLIP_PLANES = tuple(int(C.GL_CLIP_PLANE0) + i for i in range(6))
+CAPS |= set(CLIP_PLANES)
+_MAPS = "evaluators are not drawn by phong.gl; the curve or surface is missing"
 UNDRAWN = {int(C.GL_BLEND): "blending", int(C.GL_TEXTURE_2D): "texturing", int(C.GL_FOG): "fog",
-           int(C.GL_ALPHA_TEST): "the alpha test", int(C.GL_SCISSOR_TEST): "the scissor test",
-           int(C.GL_STENCIL_TEST): "the stencil test",
-           int(C.GL_POLYGON_OFFSET_FILL): "polygon offset"}
+           int(C.GL_ALPHA_TEST): "the alpha test", int(C.GL_STENCIL_TEST): "the stencil test",
+           int(C.GL_TEXTURE_1D): "texturing", int(C.GL_TEXTURE_3D): "texturing",
+           int(C.GL_TEXTURE_CUBE_MAP): "texturing",
+           int(C.GL_POLYGON_STIPPLE): "polygon stippling",
+           int(C.GL_COLOR_LOGIC_OP): "the logic op", int(C.GL_COLOR_SUM): "the colour sum",
+           int(C.GL_SAMPLE_ALPHA_TO_COVERAGE): "multisample coverage",
+           int(C.GL_SAMPLE_COVERAGE): "multisample coverage",
+           **{p: "user clip planes" for p in CLIP_PLANES}}
 
 
 def _set_cap(ctx: Context, cap, on: bool, call: str) -> None:
@@ -29,8 +48,8 @@ def _set_cap(ctx: Context, cap, on: bool, call: str) -> None:
         _bad_enum(ctx, call, "capability", cap)
         return
     if on and cap in UNDRAWN:
-        warnings.warn(f"{call}({C.name_of(cap)}): {UNDRAWN[cap]} is not implemented by phong.gl "
-                      "and is ignored", PhongWarning, stacklevel=3)
+        warn_once(ctx, f"{call}({C.name_of(cap)})", f"{UNDRAWN[cap]} is not implemented by "
+                  "phong.gl and is ignored", stacklevel=5)
     if cap in LIGHTS:
         ctx.lights[cap - LIGHTS[0]].enabled = on
         ctx.lighting_changed()
@@ -102,3 +121,23 @@ def glHint(ctx, target, mode):
     if int(mode) not in (int(C.GL_DONT_CARE), int(C.GL_FASTEST), int(C.GL_NICEST)):
         _bad_enum(ctx, "glHint", "mode", mode)
 
+
+
+@command
+def glDepthRange(ctx, n, f):
+    """Window z = n + (f - n)(z_ndc + 1)/2 (GL 2.1 §2.11.1); n and f clamped to [0, 1]."""
+    ctx.depth_range = (float(min(max(float(n), 0.0), 1.0)), float(min(max(float(f), 0.0), 1.0)))
+
+
+@command
+def glScissor(ctx, x, y, width, height):
+    if width < 0 or height < 0:
+        return ctx.error(C.GL_INVALID_VALUE, "glScissor", f"negative size {width}x{height}")
+    ctx.scissor = (int(x), int(y), int(width), int(height))
+
+
+@command
+def glPolygonOffset(ctx, factor, units):
+    """o = m·factor + r·units is added to each fragment's depth of polygons drawn with
+    GL_POLYGON_OFFSET_FILL on (GL 2.1 §3.5.5; `phong.raster.state` says what r is)."""
+    ctx.polygon_offset = (float(factor), float(units))

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from phong.gl import constants as C
+from phong.gl.api.attrib import MAX_ATTRIB_STACK_DEPTH
 from phong.gl.api.command import INT_SCALE, MAX_LIST_NESTING, _bad_enum, command
 from phong.gl.api.modes import CAPS
 from phong.gl.context import Context
@@ -82,6 +83,22 @@ def _get(ctx: Context, pname: int, call: str):
         int(C.GL_LIST_INDEX): (ctx.compiling[0] if ctx.compiling else 0,),
         int(C.GL_LIST_MODE): (ctx.compiling[1] if ctx.compiling else 0,),
         int(C.GL_LIST_BASE): (ctx.list_base,),
+        int(C.GL_POLYGON_OFFSET_FACTOR): (ctx.polygon_offset[0],),
+        int(C.GL_POLYGON_OFFSET_UNITS): (ctx.polygon_offset[1],),
+        int(C.GL_DEPTH_RANGE): ctx.depth_range,
+        int(C.GL_SCISSOR_BOX): ctx.scissor,
+        int(C.GL_POLYGON_MODE): ctx.other.get(int(C.GL_POLYGON_MODE),
+                                              (int(C.GL_FILL), int(C.GL_FILL))),
+        int(C.GL_COLOR_WRITEMASK): ctx.other.get(int(C.GL_COLOR_WRITEMASK), (1, 1, 1, 1)),
+        int(C.GL_ATTRIB_STACK_DEPTH): (len(ctx.other.get("attrib stack", ())),),
+        int(C.GL_CLIENT_ATTRIB_STACK_DEPTH): (len(ctx.other.get("client attrib stack", ())),),
+        int(C.GL_MAX_ATTRIB_STACK_DEPTH): (MAX_ATTRIB_STACK_DEPTH,),
+        int(C.GL_MAX_CLIENT_ATTRIB_STACK_DEPTH): (MAX_ATTRIB_STACK_DEPTH,),
+        int(C.GL_MAX_CLIP_PLANES): (8,),  # Mesa's (phong.gl applies none)
+        int(C.GL_RED_BITS): (8,), int(C.GL_GREEN_BITS): (8,), int(C.GL_BLUE_BITS): (8,),
+        int(C.GL_ALPHA_BITS): (8,), int(C.GL_DEPTH_BITS): (24,), int(C.GL_STENCIL_BITS): (0,),
+        int(C.GL_DOUBLEBUFFER): (0,), int(C.GL_RGBA_MODE): (1,),
+        int(C.GL_RENDER_MODE): (int(C.GL_RENDER),),
     }
     if p in table:
         return np.array(table[p], dtype=np.float64)

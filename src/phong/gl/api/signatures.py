@@ -29,6 +29,7 @@ import re
 
 import numpy as np
 
+from phong.gl.api import names as _names
 from phong.gl.constants import GLenum
 from phong.gl.context import GLArgumentError
 
@@ -64,7 +65,14 @@ SIGNATURES: dict[str, str] = {
     "gluPerspective": "ffff", "gluQuadricDrawStyle": "qi", "gluQuadricNormals": "qi",
     "gluQuadricOrientation": "qi", "gluSphere": "qfii",
     "glutSolidCone": "ffii", "glutSolidCube": "f", "glutSolidSphere": "fii",
-    "glutSolidTeapot": "f", "glutSolidTorus": "ffii",
+    "glutSolidTeapot": "f", "glutSolidTorus": "ffii", "glutSolidCylinder": "ffii",
+    "glNormal3bv": "v3", "glNormal3sv": "v3", "glNormal3iv": "v3",
+    "gluProject": "fff|***", "gluUnProject": "fff|***", "gluUnProject4": "ffff|*****",
+    "gluPickMatrix": "ffff|*", "gluPartialDisk": "qffiiff", "gluQuadricTexture": "qi",
+    "gluGetString": "i", "gluCheckExtension": "**", "glDrawRangeElements": "iiiiip",
+    "glMultiDrawArrays": "ppi", "glMultiDrawElements": "ipi*i", "glArrayElement": "i",
+    "glInterleavedArrays": "iip", "glGetPointerv": "i|*", "glPushAttrib": "i",
+    "glPopAttrib": "", "glPushClientAttrib": "i", "glPopClientAttrib": "",
 }
 for _n in (1, 2, 3, 4):  # glTexCoord{1234}{fdis}[v], glVertex{234}{fdis}v, glColor{34}*
     for _t in "fdis":
@@ -74,9 +82,15 @@ for _n in (1, 2, 3, 4):  # glTexCoord{1234}{fdis}[v], glVertex{234}{fdis}v, glCo
             SIGNATURES[f"glVertex{_n}{_t}"] = ("f" if _t in "fd" else "i") * _n
             SIGNATURES[f"glVertex{_n}{_t}v"] = f"v{_n}"
 for _n in (3, 4):
-    for _t in ("f", "d", "ub", "us"):
+    for _t in ("f", "d", "ub", "us", "ui", "b", "s", "i"):
         SIGNATURES[f"glColor{_n}{_t}"] = ("f" if _t in "fd" else "i") * _n
         SIGNATURES[f"glColor{_n}{_t}v"] = f"v{_n}"
+
+# every other GL 1.x, GLU and GLUT command: its C parameters as PyOpenGL names them
+C_SIGNATURES: dict[str, tuple[list[str], str]] = {
+    m[1]: (m[2].split(",") if m[2] else [], m[3])
+    for group in _names.GROUPS
+    for m in re.finditer(r"(\w+)\(([^;]*);([^)]*)\)", getattr(_names, group))}
 
 # the parameters of commands implemented with *args, by name without size and type
 PARAMETERS = {"glColor": ["red", "green", "blue", "alpha"], "glTexCoord": ["s", "t", "r", "q"],
@@ -158,6 +172,8 @@ def checker(name: str, params: list[str]):
     """check(args) for the command `name` with parameter names `params`, raising
     GLArgumentError for a wrong count or type; None for a command with no signature."""
     sig = SIGNATURES.get(name)
+    if sig is None and name in C_SIGNATURES:
+        sig = C_SIGNATURES[name][1]
     if sig is None:
         return None
     required, _, optional = sig.partition("|")

@@ -1,4 +1,4 @@
-"""gluErrorString."""
+"""GLU's strings: gluErrorString, gluGetString, gluCheckExtension."""
 
 from __future__ import annotations
 
@@ -13,3 +13,18 @@ ERROR_STRINGS = {0: b"no error", 0x0500: b"invalid enumerant", 0x0501: b"invalid
 def gluErrorString(error) -> bytes:
     """GLU's message for a GL error code, as bytes (PyOpenGL returns bytes)."""
     return ERROR_STRINGS.get(int(error), b"unknown error")
+
+
+@checked
+def gluGetString(name) -> bytes | None:
+    """GLU_VERSION (1.3, Mesa's libGLU) or GLU_EXTENSIONS (none), as bytes; None otherwise."""
+    return {100800: b"1.3", 100801: b""}.get(int(name))
+
+
+@checked
+def gluCheckExtension(extName, extString) -> bool:
+    """Whether extName is one of the space-separated names of extString."""
+    def text(s):
+        return s.decode("latin-1") if isinstance(s, (bytes, bytearray)) else str(s)
+
+    return text(extName) in text(extString).split()

@@ -25,6 +25,8 @@ class GLUquadric:
     normals: int = int(C.GLU_SMOOTH)
     orientation: int = int(C.GLU_OUTSIDE)
     draw_style: int = int(C.GLU_FILL)
+    texture: bool = False
+    callback: object = None
 
 
 @checked
@@ -91,3 +93,23 @@ def gluDisk(ctx, quad, inner, outer, slices, loops):
     draw_shape(ctx, "gluDisk", (slices, loops), shapes.glu_disk, float(inner), float(outer),
                int(slices), int(loops), normals, orientation,
                current_normal=ctx.current_normal)
+
+
+@command
+def gluPartialDisk(ctx, quad, inner, outer, slices, loops, start, sweep):
+    normals, orientation = _style(quad)
+    draw_shape(ctx, "gluPartialDisk", (slices, loops), shapes.glu_partial_disk, float(inner),
+               float(outer), int(slices), int(loops), float(start), float(sweep), normals,
+               orientation, current_normal=ctx.current_normal)
+
+
+@command
+def gluQuadricTexture(ctx, quad, texture):
+    """Whether the quadric makes texture coordinates: kept; textures are not drawn."""
+    quad.texture = bool(texture)
+
+
+def gluQuadricCallback(quadric, which=None, function=None):
+    """gluQuadricCallback(quadric, which, function): set the quadric's error callback
+    (GLU_ERROR); kept, never called: phong.gl's quadrics raise or warn instead."""
+    quadric.callback = function

@@ -1,9 +1,14 @@
-"""GLUT's solid shapes, drawn with freeglut's geometry (`phong.gl.glut.shapes`)."""
+"""GLUT's solid shapes, drawn with freeglut's geometry (`phong.gl.glut.shapes`); the wire
+shapes (lines) and the Platonic solids are accepted, drawn nothing, and warn."""
 
 from __future__ import annotations
 
+import inspect
+import re
+
 from phong.errors import InputError
-from phong.gl.api.command import command
+from phong.gl.api.command import command, warn_once
+from phong.gl.api.signatures import C_SIGNATURES
 from phong.gl.glut import shapes
 from phong.gl.shapes import draw_shape
 
@@ -45,3 +50,34 @@ def glutSolidCone(ctx, base, height, slices, stacks):
 @command
 def glutSolidTeapot(ctx, size):
     draw_shape(ctx, "glutSolidTeapot", (), shapes.glut_solid_teapot, float(size))
+
+
+@command
+def glutSolidCylinder(ctx, radius, height, slices, stacks):
+    _refuse_negative("glutSolidCylinder", slices, stacks, 1)
+    draw_shape(ctx, "glutSolidCylinder", (slices, stacks), shapes.glut_solid_cylinder,
+               float(radius), float(height), int(slices), int(stacks))
+
+
+def _undrawn_solid(name: str, lost: str):
+    params = C_SIGNATURES[name][0]
+
+    def f(ctx, *args):
+        warn_once(ctx, name, lost)
+
+    f.__name__ = f.__qualname__ = name
+    shape = re.sub(r"glut(Wire|Solid)", "", name)
+    kind = "wireframe" if "Wire" in name else "solid"
+    f.__doc__ = f"{name}({', '.join(params)}): draw a {kind} {shape.lower()} (freeglut); {lost}"
+    f.__signature__ = inspect.Signature(  # type: ignore[attr-defined]
+        [inspect.Parameter(p, inspect.Parameter.POSITIONAL_OR_KEYWORD) for p in ["ctx", *params]])
+    return command(f)
+
+
+_WIRE = "wireframe solids are lines, which phong.gl does not rasterize; nothing is drawn"
+_SOLID = "this solid is not implemented by phong.gl; nothing is drawn"
+for _name in C_SIGNATURES:
+    if _name.startswith("glutWire"):
+        globals()[_name] = _undrawn_solid(_name, _WIRE)
+    elif _name.startswith("glutSolid") and _name not in globals():
+        globals()[_name] = _undrawn_solid(_name, _SOLID)

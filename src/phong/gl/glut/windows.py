@@ -1,0 +1,419 @@
+"""GLUT's windows, callbacks, menus and text, headless.
+
+There is no window system and no event loop (yet): a GLUT window is a `phong.gl.Context`
+of glutInitWindowSize (300 x 300 by default, as freeglut), made current by
+glutCreateWindow and glutSetWindow. Callbacks are kept per window; glutMainLoop (and
+glutMainLoopEvent, glutCheckLoop) draws each window once, its reshape callback (or GLUT's
+default, glViewport of the whole window) then its display callback, and returns, so the
+program goes on after it (a warning says so, once). glutSwapBuffers finishes drawing (the
+one buffer is front and back); glutGet answers from the current window. Input, timer and
+idle callbacks are never called; menus, overlays, game mode, colour maps and text draw
+nothing; window placement, titles and cursors change nothing in the image and are
+accepted in silence. GLUT's warnings are once per command and process (there may be no
+context yet when GLUT is called).
+"""
+
+from __future__ import annotations
+
+import inspect
+import re
+import time
+import warnings
+from dataclasses import dataclass, field
+
+from phong.errors import PhongWarning
+from phong.gl import constants as C
+from phong.gl.api.signatures import C_SIGNATURES, checker
+
+_WARNED: set[str] = set()
+
+
+@dataclass
+class Window:
+    ctx: object
+    title: str
+    callbacks: dict = field(default_factory=dict)
+    data: object = None
+
+
+@dataclass
+class _Glut:
+    init_size: tuple[int, int] = (300, 300)
+    init_position: tuple[int, int] = (-1, -1)
+    display_mode: int = 0
+    started: float = field(default_factory=time.monotonic)
+    windows: dict[int, Window] = field(default_factory=dict)
+    window: int = 0  # the current window's id, 0 for none
+    menus: int = 0
+    menu: int = 0
+    menu_data: dict = field(default_factory=dict)
+
+
+STATE = _Glut()
+
+
+def _warn(call: str, what: str) -> None:
+    if call not in _WARNED:
+        _WARNED.add(call)
+        warnings.warn(f"{call}: {what}", PhongWarning, stacklevel=4)
+
+
+def _glut(doc: str, lost: str | None = None):
+    """A GLUT function checked as PyOpenGL's ctypes layer checks it, with the one-line `doc`;
+    `lost`: the warning it gives, once."""
+    def wrap(f):
+        name = f.__name__
+        params = C_SIGNATURES[name][0]
+        check = checker(name, params)
+
+        def call(*args):
+            if check is not None:
+                check(args)
+            if lost is not None:
+                _warn(name, lost)
+            return f(*args)
+
+        call.__name__ = call.__qualname__ = name
+        call.__doc__ = f"{name}({', '.join(params)}): {doc}" + (f"; {lost}" if lost else "")
+        call.__signature__ = inspect.Signature(
+            [inspect.Parameter(p, inspect.Parameter.POSITIONAL_OR_KEYWORD) for p in params])
+        return call
+    return wrap
+
+
+def _current() -> Window | None:
+    return STATE.windows.get(STATE.window)
+
+
+# --------------------------------------------------------------------------- set-up
+def glutInit(*args):
+    """glutInit(argv): start GLUT; returns the arguments as a list of str (PyOpenGL's)."""
+    STATE.started = time.monotonic()
+    if len(args) == 1 and isinstance(args[0], (list, tuple)):
+        args = tuple(args[0])
+    return [a.decode() if isinstance(a, bytes) else str(a) for a in args]
+
+
+@_glut("set the initial display mode (GLUT_RGBA, GLUT_DOUBLE, GLUT_DEPTH, ...)")
+def glutInitDisplayMode(displayMode):
+    STATE.display_mode = int(displayMode)
+
+
+@_glut("set the size of the windows created next")
+def glutInitWindowSize(width, height):
+    STATE.init_size = (int(width), int(height))
+
+
+@_glut("set the position of the windows created next")
+def glutInitWindowPosition(x, y):
+    STATE.init_position = (int(x), int(y))
+
+
+def _create_window(title, size: tuple[int, int]) -> int:
+    from phong.gl.context import Context
+
+    ctx = Context(max(size[0], 1), max(size[1], 1))
+    wid = max(STATE.windows, default=0) + 1
+    STATE.windows[wid] = Window(ctx, title.decode() if isinstance(title, bytes) else str(title))
+    STATE.window = wid
+    return wid
+
+
+@_glut("create a window: here an offscreen phong.gl.Context of glutInitWindowSize, made "
+       "current; returns its id")
+def glutCreateWindow(title):
+    return _create_window(title, STATE.init_size)
+
+
+@_glut("create a subwindow: here another offscreen context, made current; returns its id",
+       "subwindows are separate offscreen framebuffers; they are not composed into their "
+       "parent")
+def glutCreateSubWindow(window, x, y, width, height):
+    return _create_window("subwindow", (int(width), int(height)))
+
+
+def glutDestroyWindow(window=None):
+    """glutDestroyWindow(window): destroy a window (its context is dropped)."""
+    wid = STATE.window if window is None else int(window)
+    STATE.windows.pop(wid, None)
+    if STATE.window == wid:
+        STATE.window = 0
+
+
+@_glut("the current window's id, 0 if none")
+def glutGetWindow():
+    return STATE.window
+
+
+@_glut("make a window (its context) current")
+def glutSetWindow(window):
+    w = STATE.windows.get(int(window))
+    if w is not None:
+        STATE.window = int(window)
+        w.ctx.make_current()
+
+
+# --------------------------------------------------------------------------- the loop
+def _draw_all() -> None:
+    for wid, w in list(STATE.windows.items()):
+        glutSetWindow(wid)
+        ctx = w.ctx
+        reshape, display = w.callbacks.get("glutReshapeFunc"), w.callbacks.get("glutDisplayFunc")
+        if reshape is not None:
+            reshape(ctx.width, ctx.height)  # type: ignore[attr-defined]
+        else:  # GLUT's default reshape
+            from phong.gl.api.modes import glViewport
+
+            glViewport(0, 0, ctx.width, ctx.height)  # type: ignore[attr-defined]
+        if display is not None:
+            display()
+        ctx.flush()  # type: ignore[attr-defined]
+
+
+_ONCE = ("there is no event loop in phong.gl: each window is drawn once (reshape, then "
+         "display) and the call returns")
+
+
+@_glut("run GLUT's event loop", _ONCE)
+def glutMainLoop():
+    _draw_all()
+
+
+@_glut("run one pass of GLUT's event loop (freeglut)", _ONCE)
+def glutMainLoopEvent():
+    _draw_all()
+
+
+@_glut("run one pass of GLUT's event loop (PyOpenGL's name for glutMainLoopEvent)", _ONCE)
+def glutCheckLoop():
+    _draw_all()
+
+
+@_glut("leave GLUT's event loop (freeglut)")
+def glutLeaveMainLoop():
+    return None
+
+
+@_glut("swap the window's buffers: here, finish drawing into its one buffer")
+def glutSwapBuffers():
+    w = _current()
+    if w is not None:
+        w.ctx.flush()
+
+
+@_glut("mark the current window for redisplay (the display callback runs in glutMainLoop)")
+def glutPostRedisplay():
+    return None
+
+
+@_glut("mark a window for redisplay (the display callback runs in glutMainLoop)")
+def glutPostWindowRedisplay(window):
+    return None
+
+
+# --------------------------------------------------------------------------- callbacks
+def _callback(name: str, does: str, lost: str | None):
+    def f(function, *rest):
+        w = _current()
+        if w is not None:
+            w.callbacks[name] = function
+
+    f.__name__ = name
+    return _glut(does, lost)(f)
+
+
+_NEVER = "phong.gl has no window events; the callback is kept and never called"
+for _name in C_SIGNATURES:
+    if _name.endswith("Func") and _name.startswith("glut") and _name not in (
+            "glutTimerFunc", "glutForceJoystickFunc"):
+        _event = re.sub(r"^glut|Func$", "", _name)
+        _used = _name in ("glutDisplayFunc", "glutReshapeFunc")
+        globals()[_name] = _callback(
+            _name, f"set the current window's {_event.lower()} callback"
+            + (" (called by glutMainLoop)" if _used else ""), None if _used else _NEVER)
+
+
+@_glut("call function(value) after milliseconds", "phong.gl has no event loop; timers never "
+       "fire")
+def glutTimerFunc(milliseconds, function, value):
+    return None
+
+
+# --------------------------------------------------------------------------- state
+_SIZES = {"GLUT_WINDOW_DEPTH_SIZE": 24, "GLUT_WINDOW_RED_SIZE": 8, "GLUT_WINDOW_GREEN_SIZE": 8,
+          "GLUT_WINDOW_BLUE_SIZE": 8, "GLUT_WINDOW_ALPHA_SIZE": 8,
+          "GLUT_WINDOW_BUFFER_SIZE": 32, "GLUT_WINDOW_RGBA": 1, "GLUT_DISPLAY_MODE_POSSIBLE": 1}
+
+
+@_glut("a GLUT state value (GLUT_WINDOW_WIDTH, GLUT_ELAPSED_TIME, ...), from the current "
+       "window; -1 for an unknown query, as freeglut")
+def glutGet(query):
+    q, w = int(query), _current()
+    width, height = (w.ctx.width, w.ctx.height) if w is not None else (0, 0)
+    values = {"GLUT_WINDOW_WIDTH": width, "GLUT_WINDOW_HEIGHT": height,
+              "GLUT_SCREEN_WIDTH": width, "GLUT_SCREEN_HEIGHT": height,
+              "GLUT_WINDOW_X": max(STATE.init_position[0], 0),
+              "GLUT_WINDOW_Y": max(STATE.init_position[1], 0),
+              "GLUT_INIT_WINDOW_WIDTH": STATE.init_size[0],
+              "GLUT_INIT_WINDOW_HEIGHT": STATE.init_size[1],
+              "GLUT_INIT_WINDOW_X": STATE.init_position[0],
+              "GLUT_INIT_WINDOW_Y": STATE.init_position[1],
+              "GLUT_INIT_DISPLAY_MODE": STATE.display_mode,
+              "GLUT_ELAPSED_TIME": int((time.monotonic() - STATE.started) * 1000),
+              "GLUT_WINDOW_DOUBLEBUFFER": int(bool(STATE.display_mode & int(C.GLUT_DOUBLE))),
+              "GLUT_WINDOW_STENCIL_SIZE": 0, "GLUT_WINDOW_PARENT": 0,
+              "GLUT_WINDOW_NUM_CHILDREN": 0, "GLUT_WINDOW_COLORMAP_SIZE": 0,
+              "GLUT_WINDOW_NUM_SAMPLES": 0, "GLUT_WINDOW_STEREO": 0,
+              "GLUT_WINDOW_CURSOR": 0, "GLUT_MENU_NUM_ITEMS": 0, **_SIZES}
+    for k, v in values.items():
+        if hasattr(C, k) and int(getattr(C, k)) == q:
+            return int(v)
+    return -1
+
+
+@_glut("an input device's property: 0, there are none headless")
+def glutDeviceGet(query):
+    return 0
+
+
+@_glut("the modifier keys of the current input event: 0, there are none headless")
+def glutGetModifiers():
+    return 0
+
+
+@_glut("an overlay layer's property: 0, there are no overlays headless")
+def glutLayerGet(query):
+    return 0
+
+
+@_glut("whether the GL extension is supported: 0 (phong.gl implements none)")
+def glutExtensionSupported(extension):
+    return 0
+
+
+@_glut("the address of a GL function: None, phong.gl has no C entry points")
+def glutGetProcAddress(procName=None):
+    return None
+
+
+@_glut("keep a pointer with the current window (freeglut)")
+def glutSetWindowData(data):
+    w = _current()
+    if w is not None:
+        w.data = data
+
+
+@_glut("the pointer kept with the current window (freeglut)")
+def glutGetWindowData():
+    w = _current()
+    return None if w is None else w.data
+
+
+# --------------------------------------------------------------------------- menus
+@_glut("create a menu with a callback; returns its id",
+       "menus do not exist headless; menu callbacks are never called")
+def glutCreateMenu(func):
+    STATE.menus += 1
+    STATE.menu = STATE.menus
+    return STATE.menu
+
+
+@_glut("the current menu's id")
+def glutGetMenu():
+    return STATE.menu
+
+
+@_glut("make a menu current")
+def glutSetMenu(menu):
+    STATE.menu = int(menu)
+
+
+@_glut("keep a pointer with the current menu (freeglut)")
+def glutSetMenuData(data):
+    STATE.menu_data[STATE.menu] = data
+
+
+@_glut("the pointer kept with the current menu (freeglut)")
+def glutGetMenuData():
+    return STATE.menu_data.get(STATE.menu)
+
+
+# --------------------------------------------------------------------------- the rest
+def _accept(name: str, does: str, lost: str | None, result=None):
+    def f(*args):
+        return result
+
+    f.__name__ = name
+    return _glut(does, lost)(f)
+
+
+_MENUS = "menus do not exist headless; menu callbacks are never called"
+_TEXT = "text is not drawn by phong.gl"
+_NO_WINDOW = "there is no window system headless; the framebuffer keeps its size"
+_NOT_HERE = "not available headless (no window system); nothing changes"
+_REST: dict[str, tuple[str, str | None, object]] = {
+    "glutDestroyMenu": ("destroy a menu", _MENUS, None),
+    "glutAddMenuEntry": ("add an entry to the current menu", _MENUS, None),
+    "glutAddSubMenu": ("add a submenu to the current menu", _MENUS, None),
+    "glutChangeToMenuEntry": ("change a menu item to an entry", _MENUS, None),
+    "glutChangeToSubMenu": ("change a menu item to a submenu", _MENUS, None),
+    "glutRemoveMenuItem": ("remove a menu item", _MENUS, None),
+    "glutAttachMenu": ("attach the current menu to a mouse button", _MENUS, None),
+    "glutDetachMenu": ("detach the menu of a mouse button", _MENUS, None),
+    "glutBitmapCharacter": ("draw a bitmap character at the raster position", _TEXT, None),
+    "glutBitmapString": ("draw a bitmap string at the raster position (freeglut)", _TEXT,
+                         None),
+    "glutStrokeCharacter": ("draw a stroke (line) character", _TEXT, None),
+    "glutStrokeString": ("draw a stroke (line) string (freeglut)", _TEXT, None),
+    "glutBitmapWidth": ("a bitmap character's width in pixels: 0, no font is kept", _TEXT, 0),
+    "glutBitmapLength": ("a bitmap string's width in pixels: 0, no font is kept", _TEXT, 0),
+    "glutBitmapHeight": ("a bitmap font's height in pixels: 0, no font is kept", _TEXT, 0),
+    "glutStrokeWidth": ("a stroke character's width: 0, no font is kept", _TEXT, 0),
+    "glutStrokeLength": ("a stroke string's width: 0, no font is kept", _TEXT, 0),
+    "glutStrokeHeight": ("a stroke font's height: 0, no font is kept", _TEXT, 0.0),
+    "glutReshapeWindow": ("ask for a new window size", _NO_WINDOW, None),
+    "glutFullScreen": ("make the window full screen", _NO_WINDOW, None),
+    "glutFullScreenToggle": ("toggle full screen (freeglut)", _NO_WINDOW, None),
+    "glutPositionWindow": ("move the window", None, None),
+    "glutShowWindow": ("show the window", None, None),
+    "glutHideWindow": ("hide the window", None, None),
+    "glutIconifyWindow": ("iconify the window", None, None),
+    "glutPushWindow": ("push the window below others", None, None),
+    "glutPopWindow": ("pop the window above others", None, None),
+    "glutSetWindowTitle": ("set the window's title", None, None),
+    "glutSetIconTitle": ("set the window's icon title", None, None),
+    "glutSetCursor": ("set the window's cursor", None, None),
+    "glutWarpPointer": ("move the mouse pointer", None, None),
+    "glutInitDisplayString": ("set the initial display mode from a string", None, None),
+    "glutInitContextVersion": ("ask for a GL context version (freeglut)", None, None),
+    "glutInitContextFlags": ("ask for GL context flags (freeglut)", None, None),
+    "glutInitContextProfile": ("ask for a GL context profile (freeglut)", None, None),
+    "glutSetOption": ("set a freeglut option", None, None),
+    "glutIgnoreKeyRepeat": ("ignore key repeats in the current window", None, None),
+    "glutSetKeyRepeat": ("set the key repeat mode", None, None),
+    "glutForceJoystickFunc": ("poll the joystick now", None, None),
+    "glutReportErrors": ("report GL errors (for debugging)", None, None),
+    "glutGetModeValues": ("the values a display mode allows (freeglut): none", None, None),
+    "glutUseLayer": ("choose the normal or overlay layer", _NOT_HERE, None),
+    "glutEstablishOverlay": ("make an overlay for the window", _NOT_HERE, None),
+    "glutRemoveOverlay": ("remove the window's overlay", _NOT_HERE, None),
+    "glutShowOverlay": ("show the window's overlay", _NOT_HERE, None),
+    "glutHideOverlay": ("hide the window's overlay", _NOT_HERE, None),
+    "glutPostOverlayRedisplay": ("mark the overlay for redisplay", _NOT_HERE, None),
+    "glutPostWindowOverlayRedisplay": ("mark a window's overlay for redisplay", _NOT_HERE,
+                                       None),
+    "glutSetColor": ("set a colour-index map entry", _NOT_HERE, None),
+    "glutGetColor": ("a colour-index map entry's component: 0.0", _NOT_HERE, 0.0),
+    "glutCopyColormap": ("copy a window's colour map", _NOT_HERE, None),
+    "glutGameModeString": ("set the game mode's display settings", _NOT_HERE, None),
+    "glutEnterGameMode": ("enter game mode: returns 0, there is no screen", _NOT_HERE, 0),
+    "glutLeaveGameMode": ("leave game mode", _NOT_HERE, None),
+    "glutGameModeGet": ("a game mode property: 0", _NOT_HERE, 0),
+    "glutVideoResizeGet": ("a video resize property: 0", _NOT_HERE, 0),
+    "glutSetupVideoResizing": ("set up video resizing", _NOT_HERE, None),
+    "glutStopVideoResizing": ("stop video resizing", _NOT_HERE, None),
+    "glutVideoResize": ("resize the video output", _NOT_HERE, None),
+    "glutVideoPan": ("pan the video output", _NOT_HERE, None),
+}
+for _name, (_does, _lost, _result) in _REST.items():
+    globals()[_name] = _accept(_name, _does, _lost, _result)

@@ -1,0 +1,37 @@
+"""The README's "From Python" section runs as written: its code blocks, in order, as one
+script (in a scratch folder beside a link to examples/), on a fork-based pool too."""
+
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _section(title: str, text: str) -> str:
+    start = text.index(f"## {title}")
+    end = text.find("\n## ", start + 1)
+    return text[start:end if end >= 0 else None]
+
+
+def test_from_python_runs_as_written(tmp_path):
+    blocks = re.findall(r"```python\n(.*?)```",
+                        _section("From Python", (ROOT / "README.md").read_text()), re.S)
+    assert len(blocks) >= 4
+    script = "\n".join(blocks)
+    for needed in ("load_mesh", "from_intrinsics", "passes=", "Pool(", "from_trimesh",
+                   "framing", 'space="view"'):
+        assert needed in script, needed
+    (tmp_path / "readme.py").write_text(script + "\nprint('ran', len(images))\n")
+    (tmp_path / "examples").symlink_to(ROOT / "examples")
+    env = dict(os.environ, PYTHONWARNINGS="ignore")
+    run = subprocess.run([sys.executable, "readme.py"], cwd=tmp_path, capture_output=True,
+                         text=True, timeout=600, env=env)
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert "ran 16" in run.stdout
+    for name in ("out.png", "sphere.png", "closer.png", "ids.png", "framed.png"):
+        assert (tmp_path / name).stat().st_size > 0, name
