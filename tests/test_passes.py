@@ -240,3 +240,47 @@ def test_cli_writes_the_passes_beside_the_output(tmp_path):
                          capture_output=True, text=True, timeout=300)
     assert bad.returncode == 2 and "unknown pass 'colour'" in bad.stderr
     assert not (tmp_path / "x.png").exists()
+
+
+@pytest.mark.nojit
+@pytest.mark.parametrize("seed", range(4))
+@pytest.mark.parametrize("flat,two_side,ortho", [(False, False, False), (True, True, False),
+                                                 (False, True, True), (True, False, True)])
+def test_the_passes_kernel_equals_its_numpy_twin(seed, flat, two_side, ortho):
+    from reference.passes import passes as twin
+
+    from phong._kernels.passes import fill_passes
+
+    rng = np.random.default_rng(seed)
+    n_vert, n_face, h, w = 30, 40, 7, 9
+    view_pos = rng.normal(size=(n_vert, 3)).astype(np.float32) - np.float32([0, 0, 5])
+    view_nrm = rng.normal(size=(n_vert, 3)).astype(np.float32)
+    view_nrm[0] = 0.0  # a zero normal: zero out
+    faces = rng.integers(0, n_vert, size=(n_face, 3)).astype(np.int32)
+    faces[0] = (1, 1, 2)  # degenerate: zero face normal
+    face_obj = rng.integers(0, 3, size=n_face).astype(np.int32)
+    obj_mat = rng.integers(0, 4, size=(3, 2)).astype(np.int32)
+    row_diffuse = rng.random((4, 3)).astype(np.float32)
+    row_id = np.array([0, 1, 0, 2], dtype=np.int32)
+    face_id = rng.integers(-1, n_face, size=(h, w)).astype(np.int32)
+    bary = rng.random((h, w, 3)).astype(np.float32)
+    bary /= bary.sum(axis=-1, keepdims=True)
+    q, _ = np.linalg.qr(rng.normal(size=(3, 3)))
+    out = {"linear_depth": np.empty((h, w), np.float32),
+           "normals": np.empty((h, w, 3), np.float32),
+           "albedo": np.empty((h, w, 3), np.float32),
+           "object_id": np.empty((h, w), np.int32), "material_id": np.empty((h, w), np.int32)}
+    fill_passes(face_id, bary, faces, view_pos, view_nrm, face_obj, obj_mat, row_diffuse,
+                row_id, q, flat, two_side, ortho, out["linear_depth"], out["normals"],
+                out["albedo"], out["object_id"], out["material_id"])
+    ref = twin(face_id, bary, faces, view_pos, view_nrm, face_obj, obj_mat, row_diffuse,
+               row_id, q, flat, two_side, ortho)
+    for name in out:
+        np.testing.assert_allclose(out[name], ref[name], atol=1e-6, err_msg=name)
+    # a pass not wanted is an empty array, left alone
+    empty = np.empty((0, 0), np.float32)
+    ids = np.empty((h, w), np.int32)
+    fill_passes(face_id, bary, faces, view_pos, view_nrm, face_obj, obj_mat, row_diffuse,
+                row_id, q, flat, two_side, ortho, empty, np.empty((0, 0, 3), np.float32),
+                np.empty((0, 0, 3), np.float32), ids, np.empty((0, 0), np.int32))
+    assert np.array_equal(ids, ref["object_id"])

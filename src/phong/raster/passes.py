@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from phong._kernels.passes import fill_passes
 from phong.errors import InputError
 from phong.raster.bin import bin_stage
 from phong.raster.clip import clip_stage
@@ -30,7 +31,6 @@ from phong.raster.state import raster_state
 from phong.raster.targets import draw_stage, visibility_target
 from phong.raster.vertex import FrameGeometry
 from phong.scene.scene import Scene
-from phong.shading.models import face_normals
 
 PASSES = ("depth", "linear_depth", "normals", "albedo", "object_id", "material_id", "mask")
 ID_PASSES = ("object_id", "material_id")
@@ -56,7 +56,8 @@ def compute_passes(names: tuple[str, ...], scene: Scene, geo: FrameGeometry, sha
                    view_from_world: np.ndarray, width: int, height: int, cull: int,
                    two_side: bool) -> dict[str, np.ndarray]:
     """The point-sampled passes among `names` (not depth or mask, which the colour's
-    resolve gives), from a visibility buffer at pixel centres over the frame's geometry."""
+    resolve gives), from a visibility buffer at pixel centres over the frame's geometry
+    (`phong._kernels.passes.fill_passes`)."""
     wanted = [n for n in names if n not in ("depth", "mask")]
     if not wanted:
         return {}
@@ -64,54 +65,24 @@ def compute_passes(names: tuple[str, ...], scene: Scene, geo: FrameGeometry, sha
     setup = clip_stage(geo.vertices.clip, geo.faces, state)
     target = visibility_target(width, height)
     draw_stage(setup, bin_stage(setup, width, height), state, None, target)
-    hit = target.face_id >= 0
-    face = target.face_id[hit]
-    tri = geo.faces[face]
-    bary = target.bary[hit].astype(np.float64)
-    out: dict[str, np.ndarray] = {}
-    view_pos = geo.vertices.view_pos
-    obj = geo.face_obj[face]
 
-    def plane(values: np.ndarray, fill, dtype, channels: int = 0) -> np.ndarray:
-        shape = (height, width, channels) if channels else (height, width)
-        a = np.full(shape, fill, dtype=dtype)
-        a[hit] = values
-        return a
+    def plane(name: str, dtype, channels: int = 0) -> np.ndarray:
+        shape = (height, width) if name in wanted else (0, 0)
+        return np.empty(shape + ((channels,) if channels else ()), dtype=dtype)
 
-    if "linear_depth" in wanted:
-        z = np.einsum("nk,nk->n", view_pos[tri, 2].astype(np.float64), bary)
-        out["linear_depth"] = plane(-z, 0.0, np.float32)
-    if "normals" in wanted:
-        if shading in ("flat", "constant"):
-            n = face_normals(view_pos, geo.faces[face]).astype(np.float64)
-        else:
-            n = np.einsum("nkc,nk->nc", geo.vertices.view_nrm[tri].astype(np.float64), bary)
-            length = np.sqrt(np.einsum("nc,nc->n", n, n))[:, None]
-            n = np.divide(n, length, out=np.zeros_like(n), where=length > 0)
-        # view_from_world is rigid (a look-at): its rotation's transpose is its inverse
-        out["normals"] = plane(n @ view_from_world[:3, :3], 0.0, np.float32, 3)
-    if "albedo" in wanted or "material_id" in wanted:
-        side = _back_facing(view_pos, tri, scene.camera.projection) if two_side else \
-            np.zeros(face.shape[0], dtype=bool)
-        row = geo.obj_mat[obj, side.astype(np.int64)]  # rows of geo.materials
-        if "albedo" in wanted:
-            diffuse = np.array([m.diffuse for m in geo.materials], dtype=np.float32)
-            out["albedo"] = plane(diffuse.reshape(-1, 3)[row], 0.0, np.float32, 3)
-        if "material_id" in wanted:
-            table = scene.materials()
-            index = {m: i for i, m in enumerate(table)}
-            to_id = np.array([index[m] for m in geo.materials], dtype=np.int32)
-            out["material_id"] = plane(to_id[row], -1, np.int32)
-    if "object_id" in wanted:
-        out["object_id"] = plane(obj, -1, np.int32)
-    return out
-
-
-def _back_facing(view_pos: np.ndarray, tri: np.ndarray, projection: str) -> np.ndarray:
-    """Whether each triangle is seen from its back: clockwise in the window, as GL decides,
-    told in eye space (the eye at the origin; an orthographic one looking down -z)."""
-    p = view_pos[tri].astype(np.float64)
-    n = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
-    if projection == "ortho":
-        return n[:, 2] < 0.0
-    return np.einsum("nc,nc->n", n, p[:, 0]) > 0.0
+    out = {"linear_depth": plane("linear_depth", np.float32),
+           "normals": plane("normals", np.float32, 3), "albedo": plane("albedo", np.float32, 3),
+           "object_id": plane("object_id", np.int32),
+           "material_id": plane("material_id", np.int32)}
+    rows = geo.materials
+    row_diffuse = np.array([m.diffuse for m in rows], dtype=np.float32).reshape(-1, 3)
+    index = {m: i for i, m in enumerate(scene.materials())}
+    row_id = np.array([index[m] for m in rows], dtype=np.int32)
+    # view_from_world is rigid (a look-at): its rotation's transpose is its inverse
+    world_from_view = np.ascontiguousarray(view_from_world[:3, :3].T, dtype=np.float64)
+    fill_passes(target.face_id, target.bary, geo.faces, geo.vertices.view_pos,
+                geo.vertices.view_nrm, geo.face_obj, geo.obj_mat, row_diffuse, row_id,
+                world_from_view, shading in ("flat", "constant"), bool(two_side),
+                scene.camera.projection == "ortho", out["linear_depth"], out["normals"],
+                out["albedo"], out["object_id"], out["material_id"])
+    return {k: v for k, v in out.items() if k in wanted}
