@@ -284,3 +284,22 @@ def test_the_passes_kernel_equals_its_numpy_twin(seed, flat, two_side, ortho):
                 row_id, q, flat, two_side, ortho, empty, np.empty((0, 0, 3), np.float32),
                 np.empty((0, 0, 3), np.float32), ids, np.empty((0, 0), np.int32))
     assert np.array_equal(ids, ref["object_id"])
+
+
+@pytest.mark.filterwarnings("ignore::phong.errors.PhongWarning")
+def test_passes_of_an_empty_scene_say_nothing_was_drawn():
+    img = phong.render(Scene(), 8, 6, passes=PASSES)
+    assert (img.object_id == -1).all() and (img.material_id == -1).all()
+    assert (img.mask == 0).all() and (img.linear_depth == 0).all() and (img.normals == 0).all()
+    assert phong.render(Scene(), 8, 6, passes=None).passes == ("depth",)
+
+
+def test_the_memory_check_counts_the_passes(monkeypatch):
+    from phong.errors import ResourceError
+    from phong.raster import request
+
+    need = request.estimate_bytes(0, 0, 4000, 4000)
+    monkeypatch.setattr(request, "available_bytes", lambda: need + 1000)
+    request.check_memory(0, 0, 4000, 4000)
+    with pytest.raises(ResourceError, match="GiB"):
+        request.check_memory(0, 0, 4000, 4000, ("normals",))

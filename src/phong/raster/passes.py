@@ -37,7 +37,10 @@ ID_PASSES = ("object_id", "material_id")
 
 
 def check_passes(passes) -> tuple[str, ...]:
-    """The requested pass names as a tuple (a single name may be given as a string)."""
+    """The requested pass names as a tuple (a single name may be given as a string; None
+    is none)."""
+    if passes is None:
+        return ()
     if isinstance(passes, str):
         passes = (passes,)
     try:

@@ -124,7 +124,7 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     bg = check_options(background, cull, clamp, progress)
     passes = check_passes(passes)
     check_memory(scene.triangle_count(), sum(o.mesh.positions.shape[0] for o in scene.objects),
-                 width, height)
+                 width, height, passes)
     _warn_unsupported(scene)
     _warn_empty(scene)
     first = _jit.first_use()

@@ -88,9 +88,18 @@ def check_options(background, cull, clamp, progress) -> np.ndarray:
     return np.broadcast_to(bg.astype(np.float32), (3,)).copy()
 
 
-def check_memory(n_faces: int, n_vertices: int, width: int, height: int) -> None:
+# bytes per pixel of each pass's plane; any point-sampled pass adds the visibility buffer's 20
+PASS_BYTES = {"depth": 0, "mask": 4, "linear_depth": 4, "normals": 12, "albedo": 12,
+              "object_id": 4, "material_id": 4}
+
+
+def check_memory(n_faces: int, n_vertices: int, width: int, height: int,
+                 passes: tuple[str, ...] = ()) -> None:
     """Raise ResourceError when a render would need more memory than is free."""
-    need = estimate_bytes(n_faces, n_vertices, width, height)
+    per_pixel = sum(PASS_BYTES[p] for p in passes)
+    if any(p not in ("depth", "mask") for p in passes):
+        per_pixel += 20
+    need = estimate_bytes(n_faces, n_vertices, width, height) + width * height * per_pixel
     have = available_bytes()
     if need > have:
         raise ResourceError(f"a {width}x{height} render of {n_faces} triangles needs about "
