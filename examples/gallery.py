@@ -37,12 +37,33 @@ def side_by_side(images: list[np.ndarray], labels: list[str]) -> Image.Image:
     return strip
 
 
+def passes_strip(scene: phong.Scene, size: int = 256) -> Image.Image:
+    """The colour and each render pass of `scene`, shown as pictures: linear depth as grey
+    (near light), world normals as (n + 1) / 2, albedo, object ids in a palette, the mask."""
+    img = phong.render(scene, size, size, samples=4,
+                       passes=("linear_depth", "normals", "albedo", "object_id", "mask"))
+    drawn = img.object_id >= 0
+    z = img.linear_depth
+    lo, hi = (z[drawn].min(), z[drawn].max()) if drawn.any() else (0.0, 1.0)
+    depth = np.where(drawn, 1.0 - (z - lo) / max(hi - lo, 1e-9), 0.0)
+    palette = np.array([[0.9, 0.6, 0.2], [0.3, 0.6, 0.9], [0.5, 0.8, 0.4], [0.8, 0.4, 0.7]])
+    ids = np.where(drawn[..., None], palette[img.object_id % len(palette)], 0.0)
+    pictures = [img.to_uint8(), depth[..., None].repeat(3, -1),
+                np.where(drawn[..., None], (img.normals + 1.0) / 2.0, 0.0), img.albedo, ids,
+                img.mask[..., None].repeat(3, -1)]
+    as8 = [p if p.dtype == np.uint8 else np.floor(np.clip(p, 0, 1) * 255 + 0.5).astype(np.uint8)
+           for p in pictures]
+    return side_by_side(as8, ["rgb", "linear_depth", "normals", "albedo", "object_id", "mask"])
+
+
 def main() -> None:
     OUT.mkdir(parents=True, exist_ok=True)
     scene = phong.load_scene(ROOT / "examples" / "sphere.toml")
     models = list(phong.SHADING_MODELS)
     imgs = [phong.render(scene, 256, 256, shading=m, samples=4).to_uint8() for m in models]
     save(side_by_side(imgs, models), "sphere_shading.png")
+    teapot = phong.load_scene(ROOT / "examples" / "teapot.toml")
+    save(passes_strip(teapot), "passes.png")
     for name in ("teapot", "three_lights", "spot", "bunny"):
         try:
             s = phong.load_scene(ROOT / "examples" / f"{name}.toml")
