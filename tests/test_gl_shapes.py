@@ -25,6 +25,14 @@ import pytest
 
 from phong.gl import shapes as S
 from phong.gl.glu.shapes import glu_cylinder, glu_disk, glu_partial_disk, glu_sphere
+from phong.gl.glut.polyhedra import (
+    glut_solid_dodecahedron,
+    glut_solid_icosahedron,
+    glut_solid_octahedron,
+    glut_solid_rhombic_dodecahedron,
+    glut_solid_sierpinski_sponge,
+    glut_solid_tetrahedron,
+)
 from phong.gl.glut.shapes import (
     glut_solid_cone,
     glut_solid_cube,
@@ -34,9 +42,13 @@ from phong.gl.glut.shapes import (
     glut_solid_torus,
 )
 
+POLYHEDRA = {f.__name__: f for f in (glut_solid_tetrahedron, glut_solid_octahedron,
+                                      glut_solid_icosahedron, glut_solid_dodecahedron,
+                                      glut_solid_rhombic_dodecahedron)}
 SHAPES = {f.__name__: f for f in (glu_sphere, glu_cylinder, glu_disk, glu_partial_disk,
                                    glut_solid_sphere, glut_solid_cube, glut_solid_torus,
-                                   glut_solid_cone, glut_solid_cylinder, glut_solid_teapot)}
+                                   glut_solid_cone, glut_solid_cylinder, glut_solid_teapot,
+                                   glut_solid_sierpinski_sponge, *POLYHEDRA.values())}
 TRI, STRIP, FAN = S.GL_TRIANGLES, S.GL_TRIANGLE_STRIP, S.GL_TRIANGLE_FAN
 QUADS, QSTRIP, POLY = S.GL_QUADS, S.GL_QUAD_STRIP, S.GL_POLYGON
 
@@ -291,6 +303,117 @@ def test_glut_invalid_arguments_draw_nothing():
     assert glut_solid_torus(0.2, 1.0, 1, 5) == [] and glut_solid_cone(1, 1, 5, 0) == []
 
 
+# (faces, triangles, circumradius, the lengths of the faces' normals) of freeglut's polyhedra:
+# its icosahedron's normals are unnormalised cross products, its rhombic dodecahedron's slanted
+# faces have (sqrt(1/8), sqrt(1/8), 1/2)
+POLYHEDRON_SIZES = {
+    "glut_solid_tetrahedron": (4, 4, 1.0, [1.0] * 4),
+    "glut_solid_octahedron": (8, 8, 1.0, [1.0] * 8),
+    "glut_solid_icosahedron": (20, 20, 1.0, [0.9574541] * 20),
+    "glut_solid_dodecahedron": (12, 36, 3 ** 0.5, [1.0] * 12),
+    "glut_solid_rhombic_dodecahedron": (12, 24, 1.0, [0.5 ** 0.5] * 4 + [1.0] * 4
+                                        + [0.5 ** 0.5] * 4)}
+
+
+@pytest.mark.parametrize("name", list(POLYHEDRA))
+def test_glut_polyhedron_stream(name):
+    nfaces, ntri, radius, lengths = POLYHEDRON_SIZES[name]
+    prims = POLYHEDRA[name]()
+    assert len(prims) == 1 and prims[0].mode == TRI and len(prims[0]) == 3 * ntri
+    pos, nrm = triangles(prims)
+    assert_closed(pos)
+    assert np.isclose(np.linalg.norm(pos, axis=2).max(), radius, atol=1e-6)
+    assert np.all(nrm == nrm[:, :1])                                   # flat: one per face
+    per_face = ntri // nfaces
+    length = np.linalg.norm(nrm[::per_face, 0], axis=1)
+    assert np.allclose(length, lengths, atol=1e-6), length
+    g, real = face_normals(pos)
+    assert real.all()
+    # each normal is its face's outward geometric normal: the faces wind counter-clockwise
+    gn = g / np.linalg.norm(g, axis=1, keepdims=True)
+    assert np.allclose(gn, nrm[:, 0] / np.linalg.norm(nrm[:, 0], axis=1, keepdims=True),
+                       atol=1e-6)
+    assert np.all(np.einsum("ij,ij->i", gn, pos.mean(axis=1)) > 0)
+    assert len(np.unique(np.round(nrm[:, 0], 6), axis=0)) == nfaces
+    # a face's triangles are consecutive, in freeglut's face order
+    assert np.all(nrm[::per_face, 0].repeat(per_face, axis=0) == nrm[:, 0])
+
+
+def test_glut_tetrahedron_face_order():
+    pos, nrm = triangles(glut_solid_tetrahedron())
+    assert np.array_equal(nrm[0, 0], np.float32([-1.0, 0.0, 0.0]))     # opposite (1, 0, 0)
+    # normals are minus the vertex each face leaves out
+    verts = np.unique(pos.reshape(-1, 3), axis=0)
+    for tri, n in zip(pos, nrm[:, 0], strict=True):
+        out = [v for v in verts if not np.any(np.all(np.isclose(tri, v), axis=1))]
+        assert len(out) == 1 and np.allclose(n, -out[0], atol=1e-6)
+
+
+def test_glut_sponge_stream():
+    offset, scale = np.array([0.5, -0.25, 2.0]), 1.5
+    for levels in range(4):
+        prims = glut_solid_sierpinski_sponge(levels, offset, scale)
+        assert len(prims) == 1 and prims[0].mode == TRI and len(prims[0]) == 12 * 4 ** levels
+        pos, nrm = triangles(prims)
+        tet_pos, tet_nrm = triangles(glut_solid_tetrahedron())
+        assert np.array_equal(nrm, np.tile(tet_nrm, (4 ** levels, 1, 1)))
+        # 4^levels copies of the tetrahedron scaled by 2^-levels: same winding, outward
+        small = tet_pos * scale / 2 ** levels
+        moved = pos.reshape(4 ** levels, 4, 3, 3) - small[None]
+        assert np.allclose(moved, moved[:, :1, :1], atol=1e-5)
+        # the outer corners are the scaled tetrahedron's
+        assert np.allclose(pos.reshape(-1, 3).min(0), (offset + scale * tet_pos.reshape(-1, 3)
+                                                       .min(0)), atol=1e-5)
+        assert np.isclose(np.linalg.norm(pos - offset, axis=2).max(), scale, atol=1e-5)
+    assert glut_solid_sierpinski_sponge(-1, offset, scale) == []
+    assert glut_solid_sierpinski_sponge(16, offset, scale) == []
+
+
+def test_glut_sponge_depth_first():
+    # level 1: the copy towards vertex i comes i-th, as freeglut's recursion writes it
+    tet_pos, _ = triangles(glut_solid_tetrahedron())
+    corners = np.unique(tet_pos.reshape(-1, 3), axis=0)
+    pos, _ = triangles(glut_solid_sierpinski_sponge(1, (0, 0, 0), 2.0))
+    centres = pos.reshape(4, 12, 3).mean(axis=1)
+    table = np.array([[1, 0, 0], [-1 / 3, 0.942809041582, 0], [-1 / 3, -0.471404520791,
+                      0.816496580928], [-1 / 3, -0.471404520791, -0.816496580928]])
+    assert np.allclose(centres, table, atol=1e-6) and len(corners) == 4
+
+
+def test_glut_polyhedra_commands():
+    import warnings
+
+    from phong import gl
+    from phong.errors import ResourceError
+
+    gl.Context(32, 32)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")                  # the solids draw: no warning
+        for name in ("Tetrahedron", "Octahedron", "Icosahedron", "Dodecahedron",
+                     "RhombicDodecahedron"):
+            getattr(gl, "glutSolid" + name)()
+        gl.glutSolidSierpinskiSponge(2, (0.0, 0.0, 0.0), 1.0)
+        gl.glutSolidSierpinskiSponge(2, np.zeros(4), 1.0)       # reads the first three
+        gl.glutSolidSierpinskiSponge(-3, (0.0, 0.0, 0.0), 1.0)  # nothing, as freeglut
+        gl.glutSolidSierpinskiSponge(16, (0.0, 0.0, 0.0), 1.0)  # its count wraps to 0
+        gl.glutSolidSierpinskiSponge(2**31 - 1, (0.0, 0.0, 0.0), 1.0)
+        gl.glutSolidSierpinskiSponge(2, (float("nan"), 0.0, 1e300), 1e300)
+    assert gl.glGetError() == gl.GL_NO_ERROR
+    for bad in ((0.0, 0.0), None, "abc", [[0.0], ["x"]]):
+        with pytest.raises(gl.GLArgumentError):
+            gl.glutSolidSierpinskiSponge(1, bad, 1.0)
+    with pytest.raises(gl.GLArgumentError):
+        gl.glutSolidSierpinskiSponge(1.5, (0.0, 0.0, 0.0), 1.0)
+    with pytest.raises(gl.GLArgumentError):
+        gl.glutSolidSierpinskiSponge(1, (0.0, 0.0, 0.0), "big")
+    with pytest.raises(ResourceError):                  # 12 * 4^15 vertices: refused
+        gl.glutSolidSierpinskiSponge(15, (0.0, 0.0, 0.0), 1.0)
+    with pytest.warns(Warning, match="lines"):
+        gl.glutWireTetrahedron()
+    with pytest.warns(Warning, match="lines"):
+        gl.glutWireSierpinskiSponge(1, (0.0, 0.0, 0.0), 1.0)
+
+
 # -- against Mesa's libGLU and freeglut through OSMesa ------------------------------------------
 
 REFERENCE = r'''
@@ -342,7 +465,11 @@ if ctypes.util.find_library("glut"):
         d, i = ctypes.c_double, ctypes.c_int
         for fn, args in [("glutSolidSphere", [d, i, i]), ("glutSolidCube", [d]),
                          ("glutSolidTorus", [d, d, i, i]), ("glutSolidCone", [d, d, i, i]),
-                         ("glutSolidCylinder", [d, d, i, i]), ("glutSolidTeapot", [d])]:
+                         ("glutSolidCylinder", [d, d, i, i]), ("glutSolidTeapot", [d]),
+                         ("glutSolidTetrahedron", []), ("glutSolidOctahedron", []),
+                         ("glutSolidIcosahedron", []), ("glutSolidDodecahedron", []),
+                         ("glutSolidRhombicDodecahedron", []),
+                         ("glutSolidSierpinskiSponge", [i, ctypes.POINTER(d), d])]:
             getattr(glut, fn).argtypes = args
             getattr(glut, fn).restype = None
     else:
@@ -375,8 +502,10 @@ def draw(case):
         GLU.gluQuadricOrientation(q, ENUM[case.get("orientation", "outside")])
         GLU_FN[kind](q, *args)
         GLU.gluDeleteQuadric(q)
+    elif kind == "glut_solid_sierpinski_sponge":                # offset: a double[3]
+        glut.glutSolidSierpinskiSponge(args[0], (ctypes.c_double * 3)(*args[1]), args[2])
     elif kind.startswith("glut_"):
-        getattr(glut, "glutSolid" + kind.split("_")[2].title())(*args)
+        getattr(glut, "glutSolid" + "".join(w.title() for w in kind.split("_")[2:]))(*args)
     else:                                                        # "begin": mode, n
         mode, n = args
         GL.glBegin(mode)
@@ -469,6 +598,18 @@ CASES = {
     "glut_solid_teapot": dict(kind="glut_solid_teapot", args=[1.0]),
     # freeglut keeps the teapot normals of its first call; a second size re-uses them
     "glut_solid_teapot-second-size": dict(kind="glut_solid_teapot", args=[2.5], exact=False),
+    **{k: dict(kind=k, args=[]) for k in POLYHEDRA},
+    "glut_solid_sierpinski_sponge": dict(kind="glut_solid_sierpinski_sponge",
+                                         args=[0, [0.0, 0.0, 0.0], 1.0]),
+    "glut_solid_sierpinski_sponge-offset": dict(kind="glut_solid_sierpinski_sponge",
+                                                args=[1, [0.3, -1.1, 1 / 3], 1.7]),
+    "glut_solid_sierpinski_sponge-4": dict(kind="glut_solid_sierpinski_sponge",
+                                           args=[4, [-0.7, 0.1, 2.3], 2.9]),
+    # the 4^16 tetrahedra wrap freeglut's 32-bit count to 0: nothing is drawn
+    "glut_solid_sierpinski_sponge-16": dict(kind="glut_solid_sierpinski_sponge",
+                                            args=[16, [0.0, 0.0, 0.0], 1.0]),
+    "glut_solid_sierpinski_sponge-negative": dict(kind="glut_solid_sierpinski_sponge",
+                                                  args=[-1, [0.0, 0.0, 0.0], 1.0]),
 }
 MODES = {"triangles": (TRI, 9), "triangle_strip": (STRIP, 9), "triangle_fan": (FAN, 9),
          "quads": (QUADS, 8), "quad_strip": (QSTRIP, 10), "polygon": (POLY, 9)}

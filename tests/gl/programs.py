@@ -436,6 +436,68 @@ def glut_solids(g):
     g.glPopMatrix()
 
 
+def _glut_polyhedra(g, shade, draws, distance):
+    """freeglut's flat-normalled polyhedra, rotated, lit by a positional light with a local
+    viewer (so that a face's vertices light differently: GL_SMOOTH blends them, GL_FLAT takes
+    the last) and a coloured directional one, back faces culled (a reversed winding shows).
+    GL_FLAT shows each solid's other side (turned half round an axis square to the line of
+    sight): between them the two programs see most faces; those edge-on to both are left to
+    the vertex-for-vertex comparison with freeglut in tests/test_gl_shapes.py."""
+    setup_view(g, eye=(0.0, 0.5, distance), width=240)
+    g.glShadeModel(shade)
+    g.glEnable(g.GL_CULL_FACE)
+    g.glEnable(g.GL_LIGHTING)
+    g.glLightModeli(g.GL_LIGHT_MODEL_LOCAL_VIEWER, g.GL_TRUE)
+    for light, position, diffuse in ((g.GL_LIGHT0, (2.0, 3.0, 3.0, 1.0), (0.9, 0.9, 0.8, 1)),
+                                     (g.GL_LIGHT1, (-1.0, -0.5, 0.8, 0.0), (0.2, 0.3, 0.6, 1))):
+        g.glEnable(light)
+        g.glLightfv(light, g.GL_POSITION, position)
+        g.glLightfv(light, g.GL_DIFFUSE, diffuse)
+        g.glLightfv(light, g.GL_SPECULAR, diffuse)
+    material(g, diffuse=(0.8, 0.5, 0.3, 1), specular=(0.7, 0.7, 0.7, 1), shininess=12)
+    for k, (x, draw) in enumerate(draws):
+        g.glPushMatrix()
+        g.glTranslatef(x, 0.0, 0.0)
+        if shade == g.GL_FLAT:      # the eye is at (-x, 0.5, distance) from the solid
+            g.glRotatef(180.0, distance, 0.0, x)
+        g.glRotatef(35.0 + 40.0 * k, 1.0, 0.6, 0.2)
+        draw()
+        g.glPopMatrix()
+
+
+def _platonic(g, shade):
+    _glut_polyhedra(g, shade, ((-2.4, g.glutSolidTetrahedron), (0.0, g.glutSolidOctahedron),
+                               (2.4, g.glutSolidIcosahedron)), 4.6)
+
+
+def _polyhedra(g, shade):
+    def sponge():
+        g.glutSolidSierpinskiSponge(3, (0.0, 0.1, 0.0), 1.7)
+
+    _glut_polyhedra(g, shade, ((-3.3, g.glutSolidDodecahedron),
+                               (0.0, g.glutSolidRhombicDodecahedron), (3.2, sponge)), 6.6)
+
+
+@program(240, H)
+def glut_platonic_smooth(g):
+    _platonic(g, g.GL_SMOOTH)
+
+
+@program(240, H)
+def glut_platonic_flat(g):
+    _platonic(g, g.GL_FLAT)
+
+
+@program(240, H)
+def glut_polyhedra_smooth(g):
+    _polyhedra(g, g.GL_SMOOTH)
+
+
+@program(240, H)
+def glut_polyhedra_flat(g):
+    _polyhedra(g, g.GL_FLAT)
+
+
 @program()
 def depth_func_cull_front_face(g):
     setup_view(g)

@@ -155,6 +155,19 @@ DOCS: dict[str, str] = {
     "glutSolidTorus": "draw a solid torus (freeglut's geometry)",
     "glutSolidCylinder": "draw a solid cylinder (freeglut's geometry)",
     "glutSolidTeapot": "draw the solid Utah teapot (freeglut's geometry)",
+    "glutSolidTetrahedron": "draw a solid regular tetrahedron of circumradius 1, flat "
+                            "(freeglut's geometry)",
+    "glutSolidOctahedron": "draw a solid regular octahedron of circumradius 1, flat "
+                           "(freeglut's geometry)",
+    "glutSolidIcosahedron": "draw a solid regular icosahedron of circumradius 1, flat "
+                            "(freeglut's geometry)",
+    "glutSolidDodecahedron": "draw a solid regular dodecahedron of circumradius sqrt(3), "
+                             "flat (freeglut's geometry)",
+    "glutSolidRhombicDodecahedron": "draw a solid rhombic dodecahedron between z = -1 and "
+                                    "1, flat (freeglut's geometry)",
+    "glutSolidSierpinskiSponge": "draw 4^num_levels tetrahedra of a Sierpinski "
+                                 "tetrahedron about offset, circumradius scale, flat "
+                                 "(freeglut's geometry)",
 }
 
 

@@ -1,16 +1,22 @@
-"""GLUT's solid shapes, drawn with freeglut's geometry (`phong.gl.glut.shapes`); the wire
-shapes (lines) and the Platonic solids are accepted, drawn nothing, and warn."""
+"""GLUT's solid shapes, drawn with freeglut's geometry (`phong.gl.glut.shapes`, the polyhedra
+in `phong.gl.glut.polyhedra`); the wire shapes (lines) are accepted, drawn nothing, and
+warn."""
 
 from __future__ import annotations
 
 import inspect
 import re
 
+import numpy as np
+
 from phong.errors import InputError
-from phong.gl.api.command import command, warn_once
+from phong.gl.api.command import command, int32, warn_once
+from phong.gl.api.geometry import client_memory
 from phong.gl.api.signatures import C_SIGNATURES
-from phong.gl.glut import shapes
-from phong.gl.shapes import draw_shape
+from phong.gl.context import GLArgumentError
+from phong.gl.glut import polyhedra, shapes
+from phong.gl.shapes import SHAPE_BYTES_PER_VERTEX, draw_shape
+from phong.raster.request import SMALL_BYTES, require_memory
 
 
 def _refuse_negative(call: str, slices, stacks, least: int) -> None:
@@ -59,6 +65,50 @@ def glutSolidCylinder(ctx, radius, height, slices, stacks):
                float(radius), float(height), int(slices), int(stacks))
 
 
+@command
+def glutSolidTetrahedron(ctx):
+    draw_shape(ctx, "glutSolidTetrahedron", (), polyhedra.glut_solid_tetrahedron)
+
+
+@command
+def glutSolidOctahedron(ctx):
+    draw_shape(ctx, "glutSolidOctahedron", (), polyhedra.glut_solid_octahedron)
+
+
+@command
+def glutSolidIcosahedron(ctx):
+    draw_shape(ctx, "glutSolidIcosahedron", (), polyhedra.glut_solid_icosahedron)
+
+
+@command
+def glutSolidDodecahedron(ctx):
+    draw_shape(ctx, "glutSolidDodecahedron", (), polyhedra.glut_solid_dodecahedron)
+
+
+@command
+def glutSolidRhombicDodecahedron(ctx):
+    draw_shape(ctx, "glutSolidRhombicDodecahedron", (),
+               polyhedra.glut_solid_rhombic_dodecahedron)
+
+
+@command
+def glutSolidSierpinskiSponge(ctx, num_levels, offset, scale):
+    """offset: 3 numbers (freeglut reads a double[3]; fewer is a GLArgumentError, where C
+    would read past them). freeglut draws 12 * 4^num_levels vertices: a count that would not
+    fit in memory is a ResourceError (freeglut ends the program, "Failed to allocate memory"),
+    and 16 levels or more draw nothing, as freeglut's wrapped count does."""
+    name = "glutSolidSierpinskiSponge"
+    levels = int32(num_levels)
+    where = client_memory(offset, np.float64, name, "offset")
+    if where.size < 3:
+        raise GLArgumentError(f"{name}: offset holds {where.size} numbers; expected 3")
+    n = polyhedra.sponge_vertex_count(levels)
+    require_memory(n * SHAPE_BYTES_PER_VERTEX, f"{name}({levels}) ({n} vertices)",
+                   floor=SMALL_BYTES)
+    draw_shape(ctx, name, (), polyhedra.glut_solid_sierpinski_sponge, levels,
+               where[:3].astype(np.float64), float(scale))
+
+
 def _undrawn_solid(name: str, lost: str):
     params = C_SIGNATURES[name][0]
 
@@ -75,9 +125,6 @@ def _undrawn_solid(name: str, lost: str):
 
 
 _WIRE = "wireframe solids are lines, which phong.gl does not rasterize; nothing is drawn"
-_SOLID = "this solid is not implemented by phong.gl; nothing is drawn"
 for _name in C_SIGNATURES:
     if _name.startswith("glutWire"):
         globals()[_name] = _undrawn_solid(_name, _WIRE)
-    elif _name.startswith("glutSolid") and _name not in globals():
-        globals()[_name] = _undrawn_solid(_name, _SOLID)
