@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 
 import phong
-from phong import Camera, InputError, LightModel, Material, Object, Scene
-from phong.scene.shapes import cube, sphere, teapot
+from phong import Camera, InputError, Light, LightModel, Material, Object, Scene
+from phong.scene.shapes import cube, plane, sphere, teapot
 
 # (K, width, height): fx != fy, principal points off centre, odd and even sizes
 LENSES = [
@@ -248,31 +248,39 @@ def ndc_of(cam: Camera, pts, aspect: float) -> np.ndarray:
     return clip[:, :3] / clip[:, 3:]
 
 
-def sphere_points(center, r, n=4000) -> np.ndarray:
-    d = np.random.default_rng(0).normal(size=(n, 3))
-    return np.asarray(center) + r * d / np.linalg.norm(d, axis=1, keepdims=True)
+def box_corners(lo, hi, scale=1.0) -> np.ndarray:
+    lo, hi = np.asarray(lo, dtype=float), np.asarray(hi, dtype=float)
+    c = (lo + hi) / 2
+    pts = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                    for z in (lo[2], hi[2])])
+    return c + (pts - c) * scale
 
 
 @pytest.mark.parametrize("aspect", [0.5, 1.0, 2.0])
-@pytest.mark.parametrize("direction", [(0, 0, 1), (1, 1, 1), (-2, 0.5, -1)])
-def test_framing_fits_the_bounding_sphere_to_the_tighter_fov(aspect, direction):
+@pytest.mark.parametrize("direction", [(0, 0, 1), (1, 1, 1), (-2, 0.5, -1), (0, 1, 0)])
+@pytest.mark.parametrize("margin", [1.0, 1.2])
+def test_framing_fits_the_box_to_the_frustum(aspect, direction, margin):
     lo, hi = np.array([-1.0, -0.5, 2.0]), np.array([3.0, 1.0, 2.5])
-    margin = 1.05
     cam = Camera.framing(np.array([lo, hi]), direction=direction, fov_y=40.0, aspect=aspect,
                          margin=margin)
-    c, r = (lo + hi) / 2, np.linalg.norm(hi - lo) / 2
-    ndc = ndc_of(cam, sphere_points(c, r), aspect)
-    assert np.abs(ndc).max() < 1.0  # all inside, depth included
-    # the limiting fov: the sphere of radius r·margin is tangent to its planes
-    half = math.radians(20.0)
-    half = min(half, math.atan(aspect * math.tan(half)))
-    expect = math.tan(math.asin(math.sin(half) / margin)) / math.tan(half)
-    reach = np.abs(ndc[:, :2]).max(axis=0).max()
-    assert reach == pytest.approx(expect, abs=2e-3)
-    d = np.array(cam.eye) - c
+    ndc = ndc_of(cam, box_corners(lo, hi), aspect)
+    assert np.abs(ndc).max() <= 1.0 + 1e-9  # every corner inside, depth included
+    # the box scaled by the margin touches the frustum: as tight as the corners allow
+    touching = ndc_of(cam, box_corners(lo, hi, margin), aspect)
+    assert np.abs(touching[:, :2]).max() == pytest.approx(1.0, abs=1e-9)
+    assert np.abs(ndc[:, :2]).max() <= 1.0 / margin + 1e-9
+    d = np.array(cam.eye) - (lo + hi) / 2
     np.testing.assert_allclose(d / np.linalg.norm(d), np.array(direction) / np.linalg.norm(
         direction), atol=1e-12)
-    assert 0.0 < cam.near < cam.far and cam.far / cam.near < 100.0
+    assert 0.0 < cam.near < cam.far and cam.far / cam.near < 1000.0
+
+
+def test_framing_a_plane_from_above_fills_the_picture():
+    plane_scene = Scene(objects=[Object(plane(4.0))], lights=[Light()])
+    cam = Camera.framing(plane_scene, direction=(0, 1, 0), margin=1.0)
+    assert cam.up == (0.0, 0.0, -1.0)  # a top view: -z up, the +z side at the bottom
+    img = phong.render(plane_scene.replace(camera=cam), 32, 32, passes=("mask",))
+    assert (img.mask == 1.0).all()
 
 
 def test_framing_takes_meshes_objects_scenes_and_trimeshes():
@@ -292,10 +300,9 @@ def test_framing_ortho():
     for aspect in (0.5, 2.0):
         cam = Camera.framing(box, direction=(1, 0, 0), aspect=aspect, projection="ortho")
         assert cam.projection == "ortho"
-        ndc = ndc_of(cam, sphere_points(box.mean(axis=0), np.linalg.norm(box[1] - box[0]) / 2),
-                     aspect)
+        ndc = ndc_of(cam, box_corners(*box), aspect)
         assert np.abs(ndc).max() < 1.0
-        assert np.abs(ndc[:, :2]).max() == pytest.approx(1 / 1.05, abs=2e-3)
+        assert np.abs(ndc[:, :2]).max() == pytest.approx(1 / 1.05, abs=1e-9)
 
 
 UNIT = np.array([[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]])
@@ -310,7 +317,6 @@ UNIT = np.array([[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]])
     (UNIT, {"margin": 0.9}, "margin"),
     (UNIT, {"aspect": 0.0}, "aspect"),
     (UNIT, {"projection": "fisheye"}, "projection"),
-    (UNIT, {"direction": (0, 1, 0)}, "up"),
 ])
 def test_framing_errors(bounds, kw, fragment):
     with pytest.raises(InputError, match=fragment):

@@ -140,3 +140,16 @@ def test_an_inferred_light_survives_replace_and_pickle():
     directional = Light().replace(type="point")  # its direction was never given
     assert directional.type == "point"
     assert pickle.loads(pickle.dumps(point)) == point
+
+
+def test_a_light_changes_type_by_replace_and_comes_back_from_its_fields():
+    import json
+
+    point = Light(position=(1, 1, 1))
+    sun = point.replace(type="directional", direction=(0, 1, 0))  # the position is dropped
+    assert sun.type == "directional" and sun == Light(direction=(0, 1, 0))
+    spot = Light(type="spot", position=(0, 0, 0), spot_cutoff=30)
+    assert spot.replace(type="point") == Light(position=(0, 0, 0))
+    for light in (Light(direction=(1, 2, 3)), point, spot, Light(space="view")):
+        fields = json.loads(json.dumps(dataclasses.asdict(light)))
+        assert Light(**fields) == light  # a default value of another type's key is no conflict

@@ -68,8 +68,8 @@ def test_load_mesh_errors_name_the_file(tmp_path):
 
 def test_trimesh_round_trip_is_vertex_for_vertex():
     tm = trimesh.creation.icosphere(subdivisions=2)
-    tm.vertex_normals  # noqa: B018 (computed and cached: from_trimesh keeps those it holds)
-    mesh = phong.Mesh.from_trimesh(tm)
+    assert phong.Mesh.from_trimesh(tm).normals is None  # phong computes them, with creases
+    mesh = phong.Mesh.from_trimesh(tm, normals=True)  # trimesh's
     assert np.array_equal(mesh.positions, tm.vertices.astype(np.float32))
     assert np.array_equal(mesh.faces, tm.faces)
     np.testing.assert_allclose(mesh.normals, tm.vertex_normals, atol=1e-6)
@@ -85,6 +85,13 @@ def test_trimesh_without_normals_and_with_uvs():
     box = trimesh.creation.box()
     mesh = phong.Mesh.from_trimesh(box)
     assert mesh.normals is None and mesh.faces.shape == (12, 3)
+    box.vertex_normals  # noqa: B018 (trimesh caches them: nothing changes for phong)
+    assert phong.Mesh.from_trimesh(box).normals is None
+    ico = trimesh.creation.icosphere(1)
+    ico.vertex_normals  # noqa: B018
+    ico.vertices[:, 0] *= -1  # an edit after the cache: trimesh recomputes, so does phong
+    np.testing.assert_allclose(phong.Mesh.from_trimesh(ico, normals=True).normals,
+                               ico.vertex_normals, atol=1e-6)
     spot_like = phong.load_mesh(DATA / "cube.obj")[0].mesh
     assert spot_like.uvs is not None
     tm = spot_like.to_trimesh()
@@ -115,3 +122,21 @@ def test_repr_of_meshes_and_objects_is_one_line():
     obj = phong.load_mesh(DATA / "cube.obj")[0]
     assert "\n" not in repr(obj) and "\n" not in repr(obj.mesh)
     assert repr(obj.mesh).startswith("Mesh(") and "triangles" in repr(obj.mesh)
+
+
+def test_trimesh_colours_are_not_kept_and_say_so():
+    box = trimesh.creation.box()
+    box.visual.vertex_colors = [255, 0, 0, 255]
+    with pytest.warns(phong.errors.PhongWarning, match="colours are not kept"):
+        phong.Mesh.from_trimesh(box)
+    with pytest.raises(InputError, match="normals"):
+        phong.Mesh.from_trimesh(box, normals="yes")
+
+
+def test_a_ply_with_vertex_colours_says_they_are_not_kept(tmp_path):
+    box = trimesh.creation.box()
+    box.visual.vertex_colors = [255, 0, 0, 255]
+    box.export(tmp_path / "red.ply")
+    with pytest.warns(phong.errors.PhongWarning, match="colours are not kept"):
+        objs = phong.load_mesh(tmp_path / "red.ply")
+    assert objs[0].mesh.faces.shape == (12, 3)

@@ -260,6 +260,7 @@ def test_the_passes_kernel_equals_its_numpy_twin(seed, flat, two_side, ortho):
     faces[0] = (1, 1, 2)  # degenerate: zero face normal
     face_obj = rng.integers(0, 3, size=n_face).astype(np.int32)
     obj_mat = rng.integers(0, 4, size=(3, 2)).astype(np.int32)
+    obj_mirror = np.array([False, True, False])
     row_diffuse = rng.random((4, 3)).astype(np.float32)
     row_id = np.array([0, 1, 0, 2], dtype=np.int32)
     face_id = rng.integers(-1, n_face, size=(h, w)).astype(np.int32)
@@ -270,19 +271,20 @@ def test_the_passes_kernel_equals_its_numpy_twin(seed, flat, two_side, ortho):
            "normals": np.empty((h, w, 3), np.float32),
            "albedo": np.empty((h, w, 3), np.float32),
            "object_id": np.empty((h, w), np.int32), "material_id": np.empty((h, w), np.int32)}
-    fill_passes(face_id, bary, faces, view_pos, view_nrm, face_obj, obj_mat, row_diffuse,
-                row_id, q, flat, two_side, ortho, out["linear_depth"], out["normals"],
-                out["albedo"], out["object_id"], out["material_id"])
-    ref = twin(face_id, bary, faces, view_pos, view_nrm, face_obj, obj_mat, row_diffuse,
-               row_id, q, flat, two_side, ortho)
+    fill_passes(face_id, bary, faces, view_pos, view_nrm, face_obj, obj_mat, obj_mirror,
+                row_diffuse, row_id, q, flat, two_side, ortho, out["linear_depth"],
+                out["normals"], out["albedo"], out["object_id"], out["material_id"])
+    ref = twin(face_id, bary, faces, view_pos, view_nrm, face_obj, obj_mat, obj_mirror,
+               row_diffuse, row_id, q, flat, two_side, ortho)
     for name in out:
         np.testing.assert_allclose(out[name], ref[name], atol=1e-6, err_msg=name)
     # a pass not wanted is an empty array, left alone
     empty = np.empty((0, 0), np.float32)
     ids = np.empty((h, w), np.int32)
-    fill_passes(face_id, bary, faces, view_pos, view_nrm, face_obj, obj_mat, row_diffuse,
-                row_id, q, flat, two_side, ortho, empty, np.empty((0, 0, 3), np.float32),
-                np.empty((0, 0, 3), np.float32), ids, np.empty((0, 0), np.int32))
+    fill_passes(face_id, bary, faces, view_pos, view_nrm, face_obj, obj_mat, obj_mirror,
+                row_diffuse, row_id, q, flat, two_side, ortho, empty,
+                np.empty((0, 0, 3), np.float32), np.empty((0, 0, 3), np.float32), ids,
+                np.empty((0, 0), np.int32))
     assert np.array_equal(ids, ref["object_id"])
 
 
@@ -303,3 +305,32 @@ def test_the_memory_check_counts_the_passes(monkeypatch):
     request.check_memory(0, 0, 4000, 4000)
     with pytest.raises(ResourceError, match="GiB"):
         request.check_memory(0, 0, 4000, 4000, ("normals",))
+
+
+@pytest.mark.parametrize("scale", [(-1, 1, 1), (1, -1, 0.5)])
+def test_a_mirrored_object_keeps_its_normals_outward_in_every_shading_model(scale):
+    """A mirroring transform reverses the winding; flat shading's face normal is turned
+    back out, as the normal matrix turns the vertex normals Gouraud and Phong use."""
+    cam = Camera(eye=(0.0, 0.0, 4.0))
+    mesh = sphere(slices=48, stacks=24)
+    light = Light(type="point", position=(0.0, 0.0, 4.0), space="world")
+    plain = Scene(camera=cam, lights=[light], objects=[Object(mesh)])
+    mirrored = plain.replace(objects=[Object(mesh, transform=phong.transform_matrix(
+        scale=scale))])
+    for shading in ("flat", "gouraud", "phong"):
+        a = phong.render(plain, W, H, shading=shading, passes=("normals", "object_id"))
+        b = phong.render(mirrored, W, H, shading=shading, passes=("normals", "object_id"))
+        hit = b.object_id >= 0
+        towards_eye = b.normals[hit] @ np.array([0.0, 0.0, 1.0])
+        assert (towards_eye > 0).mean() > 0.99, shading
+        centre = (H // 2, W // 2)
+        np.testing.assert_allclose(b.rgb[centre], a.rgb[centre], atol=0.05)
+
+
+def test_all_names_every_pass_in_python_and_on_the_command_line():
+    from phong.apps.cli import _pass_names
+
+    scene = _two_spheres_and_a_shared_material()
+    assert phong.render(scene, 8, 6, passes="all").passes == PASSES
+    assert _pass_names("all,mask") == PASSES
+    assert _pass_names("mask, object_id") == ("mask", "object_id")

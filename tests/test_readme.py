@@ -3,7 +3,6 @@ script (in a scratch folder beside a link to examples/), on a fork-based pool to
 
 from __future__ import annotations
 
-import os
 import re
 import subprocess
 import sys
@@ -26,11 +25,15 @@ def test_from_python_runs_as_written(tmp_path):
     for needed in ("load_mesh", "from_intrinsics", "passes=", "Pool(", "from_trimesh",
                    "framing", 'space="view"'):
         assert needed in script, needed
-    (tmp_path / "readme.py").write_text(script + "\nprint('ran', len(images))\n")
+    # every picture shows something: the scene in view, each pool view drawn
+    checks = ("\nassert (img.object_id >= 0).mean() > 0.05, 'the calibrated camera sees nothing'"
+              "\nassert all((im > 0).any() for im in images), 'a pool view drew nothing'"
+              "\nprint('ran', len(images))\n")
+    (tmp_path / "readme.py").write_text(script + checks)
     (tmp_path / "examples").symlink_to(ROOT / "examples")
-    env = dict(os.environ, PYTHONWARNINGS="ignore")
-    run = subprocess.run([sys.executable, "readme.py"], cwd=tmp_path, capture_output=True,
-                         text=True, timeout=600, env=env)
+    # a PhongWarning (nothing in view, something not drawn) fails the README
+    run = subprocess.run([sys.executable, "-W", "error::phong.errors.PhongWarning", "readme.py"],
+                         cwd=tmp_path, capture_output=True, text=True, timeout=600)
     assert run.returncode == 0, run.stderr[-3000:]
     assert "ran 16" in run.stdout
     for name in ("out.png", "sphere.png", "closer.png", "ids.png", "framed.png"):

@@ -7,8 +7,9 @@ from __future__ import annotations
 import numpy as np
 
 
-def passes(face_id, bary, faces, view_pos, view_nrm, face_obj, obj_mat, row_diffuse, row_id,
-           world_from_view, flat: bool, two_side: bool, ortho: bool) -> dict[str, np.ndarray]:
+def passes(face_id, bary, faces, view_pos, view_nrm, face_obj, obj_mat, obj_mirror, row_diffuse,
+           row_id, world_from_view, flat: bool, two_side: bool,
+           ortho: bool) -> dict[str, np.ndarray]:
     height, width = face_id.shape
     hit = face_id >= 0
     face = face_id[hit]
@@ -22,8 +23,8 @@ def passes(face_id, bary, faces, view_pos, view_nrm, face_obj, obj_mat, row_diff
         return a
 
     geo = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
-    if flat:
-        n = geo
+    if flat:  # the winding's normal, negated where the object's transform mirrors
+        n = np.where(obj_mirror[face_obj[face]][:, None], -geo, geo)
     else:
         n = np.einsum("nkc,nk->nc", view_nrm[tri].astype(np.float64), b)
     length = np.linalg.norm(n, axis=1)[:, None]

@@ -6,7 +6,8 @@ given as a (0, 0[, 3]) array and costs one test per pixel):
 
     linear_depth  -z_eye = -(b0·z0 + b1·z1 + b2·z2), the view-space depth interpolated
     normals       world_from_view · normalize(b0·n0 + b1·n1 + b2·n2), or · the face normal
-                  normalize((p1 - p0) x (p2 - p0)) for flat shading; zero where undefined
+                  normalize((p1 - p0) x (p2 - p0)) for flat shading (negated for an object
+                  whose transform mirrors); zero where undefined
     albedo        the diffuse colour of the material row lighting the pixel
     object_id     the face's object;  material_id: the row's material id
 
@@ -25,11 +26,12 @@ from phong._jit import kernel, prange
 
 
 @kernel(parallel=True)
-def fill_passes(face_id, bary, faces, view_pos, view_nrm, face_obj, obj_mat, row_diffuse,
-                row_id, world_from_view, flat, two_side, ortho, linear_depth, normals, albedo,
-                object_id, material_id):
+def fill_passes(face_id, bary, faces, view_pos, view_nrm, face_obj, obj_mat, obj_mirror,
+                row_diffuse, row_id, world_from_view, flat, two_side, ortho, linear_depth,
+                normals, albedo, object_id, material_id):
     """face_id (H, W) int32, -1 where empty; bary (H, W, 3) float32; faces (F, 3) int32;
     view_pos, view_nrm (V, 3) float32; face_obj (F,) int32; obj_mat (O, 2) int32 rows;
+    obj_mirror (O,) bool, the face normal negated (a mirroring transform);
     row_diffuse (M, 3) float32 and row_id (M,) int32 per row; world_from_view (3, 3) float64.
     Outputs (H, W[, 3]) float32 / int32, or empty when not wanted."""
     height, width = face_id.shape
@@ -80,6 +82,8 @@ def fill_passes(face_id, bary, faces, view_pos, view_nrm, face_obj, obj_mat, row
             if want_n:
                 if flat:
                     nx, ny, nz = gx, gy, gz
+                    if obj_mirror[o]:
+                        nx, ny, nz = -gx, -gy, -gz
                 else:
                     nx = (b0 * view_nrm[i0, 0] + b1 * view_nrm[i1, 0]) + b2 * view_nrm[i2, 0]
                     ny = (b0 * view_nrm[i0, 1] + b1 * view_nrm[i1, 1]) + b2 * view_nrm[i2, 1]

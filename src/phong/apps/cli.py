@@ -117,11 +117,9 @@ class _Progress:
 
 
 def _pass_names(text: str) -> tuple[str, ...]:
-    from phong.raster.passes import PASSES, check_passes
+    from phong.raster.passes import check_passes
 
     names = [n.strip() for n in text.split(",") if n.strip()]
-    if names == ["all"]:
-        return PASSES
     try:
         return check_passes(names)
     except InputError as e:

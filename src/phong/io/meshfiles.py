@@ -27,13 +27,14 @@ The raw factors (and an embedded base colour image, a PIL image, since
 from __future__ import annotations
 
 import os
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from phong.errors import InputError
+from phong.errors import InputError, PhongWarning
 from phong.io.meshchecks import check_file
 from phong.scene.materials import Material
 from phong.scene.mesh import Mesh, float32_positions
@@ -121,6 +122,10 @@ def _load_with_trimesh(path: Path, ext: str) -> list[MeshPart]:
                               f'node "{node}"'))
     elif isinstance(loaded, trimesh.Trimesh):
         items.append((path.stem, loaded, None, None))
+    if any(getattr(getattr(g, "visual", None), "kind", None) in ("vertex", "face")
+           for _, g, _, _ in items):
+        warnings.warn(f"{src}: its vertex or face colours are not kept (phong's meshes have "
+                      "none; the material's colours are drawn)", PhongWarning, stacklevel=4)
     parts = []
     for name, geometry, placement, where in items:
         mesh = _part_mesh(geometry, placement, merge=ext == ".stl", src=src, where=where)

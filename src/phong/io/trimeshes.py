@@ -1,25 +1,28 @@
 """`phong.Mesh` to and from `trimesh.Trimesh`, vertex for vertex.
 
-A Trimesh's vertices, faces, vertex normals (only those it holds already: ones a file gave
-or a user set, not those trimesh would compute) and UV coordinates become a Mesh's, with
-the Mesh's checks; a `trimesh.Scene` is flattened with its node transforms first.
+A Trimesh's vertices, faces and UV coordinates become a Mesh's, with the Mesh's checks, and
+its vertex normals when asked for (trimesh's `vertex_normals`: the file's, or computed by
+trimesh, smooth across every edge); without them phong computes normals that keep creases.
+A `trimesh.Scene` is flattened with its node transforms first. Colours are not kept.
 """
 
 from __future__ import annotations
 
+import warnings
 from typing import Any
 
 import numpy as np
 
-from phong.errors import InputError
+from phong.errors import InputError, PhongWarning
 from phong.scene.mesh import Mesh
 
 
-def from_trimesh(tm: Any) -> Mesh:
+def from_trimesh(tm: Any, normals: bool = False) -> Mesh:
     """A Mesh of `tm` (a trimesh.Trimesh, or a trimesh.Scene flattened in world space).
 
     Vertex i and face j of `tm` are vertex i and face j of the Mesh (nothing merged or
-    dropped); normals are kept where `tm` holds them already, else computed on use.
+    dropped). normals : take `tm.vertex_normals`; False (the default): none, computed on
+    use with the object's crease angle.
     """
     import trimesh
 
@@ -33,17 +36,21 @@ def from_trimesh(tm: Any) -> Mesh:
         raise InputError(f"tm is {type(tm).__name__}; expected a trimesh.Trimesh or "
                          "trimesh.Scene (a point cloud or path has no triangles)",
                          where="argument tm")
+    if not isinstance(normals, bool | np.bool_):
+        raise InputError(f"normals = {normals!r}; expected True or False",
+                         where="argument normals")
     positions = np.asarray(tm.vertices)
-    normals = None
-    cached = tm._cache.cache.get("vertex_normals") if hasattr(tm, "_cache") else None
-    if cached is not None and np.shape(cached) == positions.shape:
-        normals = np.asarray(cached)
-    uvs = None
+    kept = np.asarray(tm.vertex_normals) if normals and len(tm.faces) else None
     visual: Any = getattr(tm, "visual", None)
+    if getattr(visual, "kind", None) in ("vertex", "face"):
+        warnings.warn("Mesh.from_trimesh: the trimesh's vertex or face colours are not kept "
+                      "(phong's meshes have none; give the Object a Material)", PhongWarning,
+                      stacklevel=3)
+    uvs = None
     if getattr(visual, "kind", None) == "texture" and getattr(visual, "uv", None) is not None:
         uv = np.asarray(visual.uv)
         uvs = uv if uv.shape == (positions.shape[0], 2) else None
-    return Mesh(positions=positions, faces=np.asarray(tm.faces), normals=normals, uvs=uvs)
+    return Mesh(positions=positions, faces=np.asarray(tm.faces), normals=kept, uvs=uvs)
 
 
 def to_trimesh(mesh: Mesh) -> Any:

@@ -37,8 +37,8 @@ ID_PASSES = ("object_id", "material_id")
 
 
 def check_passes(passes) -> tuple[str, ...]:
-    """The requested pass names as a tuple (a single name may be given as a string; None
-    is none)."""
+    """The requested pass names as a tuple, each once (a single name may be given as a
+    string; "all" is every pass; None is none)."""
     if passes is None:
         return ()
     if isinstance(passes, str):
@@ -48,9 +48,12 @@ def check_passes(passes) -> tuple[str, ...]:
     except TypeError:
         raise InputError(f"passes = {passes!r}; expected a sequence of names from "
                          f"{', '.join(PASSES)}", where="argument passes") from None
+    if "all" in names:
+        names = PASSES + tuple(n for n in names if n != "all")
     for name in names:
         if name not in PASSES:
-            raise InputError(f"unknown pass {name!r}; expected names from {', '.join(PASSES)}",
+            raise InputError(f"unknown pass {name!r}; expected names from {', '.join(PASSES)}"
+                             " (or all)",
                              where="argument passes")
     return tuple(dict.fromkeys(names))
 
@@ -84,7 +87,8 @@ def compute_passes(names: tuple[str, ...], scene: Scene, geo: FrameGeometry, sha
     # view_from_world is rigid (a look-at): its rotation's transpose is its inverse
     world_from_view = np.ascontiguousarray(view_from_world[:3, :3].T, dtype=np.float64)
     fill_passes(target.face_id, target.bary, geo.faces, geo.vertices.view_pos,
-                geo.vertices.view_nrm, geo.face_obj, geo.obj_mat, row_diffuse, row_id,
+                geo.vertices.view_nrm, geo.face_obj, geo.obj_mat, geo.obj_mirror, row_diffuse,
+                row_id,
                 world_from_view, shading in ("flat", "constant"), bool(two_side),
                 scene.camera.projection == "ortho", out["linear_depth"], out["normals"],
                 out["albedo"], out["object_id"], out["material_id"])

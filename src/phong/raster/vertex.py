@@ -25,6 +25,9 @@ class FrameGeometry:
         each face and vertex; obj_mat : (O, 2) int32 front/back rows of `materials`
     materials : the scene's materials in row order (`phong.lighting.layout.pack_materials`)
     obj_centre : (O, 3) float64 view-space centre of each object
+    obj_mirror : (O,) bool, whether the object's view_from_object mirrors (det < 0): its
+        triangles' winding is reversed in view space, so a face normal from the winding
+        points inward and is negated (the normal matrix keeps vertex normals outward)
     """
 
     vertices: VertexOutput
@@ -34,6 +37,7 @@ class FrameGeometry:
     obj_mat: np.ndarray
     materials: list
     obj_centre: np.ndarray
+    obj_mirror: np.ndarray
 
 
 def inverse_upper3(m: np.ndarray) -> np.ndarray:
@@ -127,7 +131,7 @@ def vertex_stage(scene: Scene, view_from_world: np.ndarray,
     faces = scratch("geo.faces", (n_faces, 3), np.int32)
     face_obj = scratch("geo.face_obj", n_faces, np.int32)
     vert_obj = scratch("geo.vert_obj", n_vertices, np.int32)
-    obj_mat, centre = [], []
+    obj_mat, centre, mirror = [], [], []
     base = fbase = 0
     for i, (obj, mesh) in enumerate(zip(scene.objects, meshes, strict=True)):
         m = view_from_world @ obj.transform
@@ -141,12 +145,13 @@ def vertex_stage(scene: Scene, view_from_world: np.ndarray,
         face_obj[fbase:fbase + nf] = i
         vert_obj[base:base + n] = i
         obj_mat.append((mat_row(obj.material), mat_row(obj.back_material or obj.material)))
+        mirror.append(bool(np.linalg.det(m[:3, :3]) < 0.0))
         centre.append(out.view_pos[base:base + n].mean(axis=0, dtype=np.float64) if n
                       else np.zeros(3))
         base += n
         fbase += nf
     if not scene.objects:
-        obj_mat, centre = [(0, 0)], [np.zeros(3)]
+        obj_mat, centre, mirror = [(0, 0)], [np.zeros(3)], [False]
     return FrameGeometry(
         vertices=out,
         faces=faces,
@@ -155,4 +160,5 @@ def vertex_stage(scene: Scene, view_from_world: np.ndarray,
         obj_mat=np.asarray(obj_mat, dtype=np.int32).reshape(-1, 2),
         materials=materials,
         obj_centre=np.asarray(centre, dtype=np.float64).reshape(-1, 3),
+        obj_mirror=np.asarray(mirror, dtype=bool),
     )

@@ -229,8 +229,9 @@ class Camera(Replaceable):
         with y down).
 
         Rendered at width x height it projects a world point onto the pixel K·[R|t] gives
-        (u right, v down, integer pixel centres); at another size with the same ratio, K
-        scales with it. K is normalised by K[2, 2]; fx, fy > 0; skew is refused.
+        (u right, v down, integer pixel centres); rendered at s·width x s·height its K is
+        `intrinsics(s·width, s·height)`: fx, fy and cx + 1/2, cy + 1/2 times s. K is
+        normalised by K[2, 2]; fx, fy > 0; skew is refused.
 
         Notes
         -----
@@ -271,10 +272,12 @@ class Camera(Replaceable):
         bounds : (2, 3) min and max corners, a Mesh, an Object (its transform applied), a
             Scene (all objects) or anything with `.bounds` (a trimesh), world space
         direction : from the bounds' centre towards the eye
-        margin : >= 1, the bounding sphere's radius is scaled by it before fitting
+        up : the image's up; along `direction` (a top view), -z from above (+z from below)
+        margin : >= 1, the box is scaled by it about its centre before fitting
 
-        The bounding sphere of the box fits both the vertical and the horizontal field of
-        view (ortho: the view height); near and far enclose it.
+        The camera looks at the box's centre from `direction`, as close as the eight
+        corners allow: each fits the vertical and the horizontal field of view (ortho: the
+        view height and width), so the box touches the frustum, and near and far enclose it.
         """
         lo, hi = _bounds_of(bounds)
         d = np.asarray(vector3("direction", direction), dtype=np.float64)
@@ -282,26 +285,43 @@ class Camera(Replaceable):
             raise InputError("direction [0, 0, 0]; expected a non-zero vector",
                              where="argument direction")
         d /= np.linalg.norm(d)
+        u = np.asarray(vector3("up", up), dtype=np.float64)
+        if not np.linalg.norm(np.cross(d, u)) > 1e-9 * np.linalg.norm(u):
+            # seen along `up` (a top view): the image's up is -z from above, +z from below
+            # (the default camera's side at the bottom), else y
+            u = np.array([0.0, 0.0, -np.sign(d[1])]) if abs(d[1]) > 0.5 else \
+                np.array([0.0, 1.0, 0.0])
         aspect = number("aspect", aspect, lo=0.0, lo_open=True)
-        r = 0.5 * float(np.linalg.norm(hi - lo)) * number("margin", margin, lo=1.0)
+        m = number("margin", margin, lo=1.0)
+        center = 0.5 * (lo + hi)
+        r = 0.5 * float(np.linalg.norm(hi - lo)) * m
         if not r > 0.0:
             raise InputError("bounds are a single point; expected an extent to frame",
                              where="argument bounds")
-        center = 0.5 * (lo + hi)
+        right = np.cross(-d, u)
+        right /= np.linalg.norm(right)
+        image_up = np.cross(right, -d)
+        corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1])
+                            for z in (lo[2], hi[2])])
+        q = (corners - center) * m
+        x, y, z = np.abs(q @ right), np.abs(q @ image_up), q @ d  # z: towards the eye
+        up3 = (float(u[0]), float(u[1]), float(u[2]))
         if projection == "ortho":
             dist = 2.0 * r
-            return cls.look_at(center + dist * d, center, up, projection="ortho",
-                               height=2.0 * r * max(1.0, 1.0 / aspect),
+            return cls.look_at(center + dist * d, center, up3, projection="ortho",
+                               height=2.0 * max(float(y.max()), float(x.max()) / aspect),
                                near=dist - 1.01 * r, far=dist + 1.01 * r)
         if projection != "perspective":
             raise InputError(f"projection {projection!r}; expected 'perspective' or 'ortho'",
                              where="argument projection")
         fov_y = number("fov_y", fov_y, lo=0.0, lo_open=True, hi=179.9)
-        half_y = math.radians(fov_y) / 2.0
-        half_x = math.atan(aspect * math.tan(half_y))
-        dist = r / math.sin(min(half_y, half_x))
-        return cls.look_at(center + dist * d, center, up, fov_y=fov_y,
-                           near=0.99 * (dist - r), far=1.01 * (dist + r))
+        tan_y = math.tan(math.radians(fov_y) / 2.0)
+        tan_x = aspect * tan_y
+        # corner k is inside when |x_k| <= (dist - z_k)·tan_x and |y_k| <= (dist - z_k)·tan_y
+        dist = float(max((z + x / tan_x).max(), (z + y / tan_y).max(), z.max() + 0.01 * r))
+        return cls.look_at(center + dist * d, center, up3, fov_y=fov_y,
+                           near=0.99 * (dist - float(z.max())),
+                           far=1.01 * (dist - float(z.min())))
 
     def view_from_world(self) -> np.ndarray:
         """The view matrix (4x4 float64, world to eye space), as gluLookAt(eye, target, up)."""

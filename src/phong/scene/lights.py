@@ -10,7 +10,9 @@ scene files alike; only `phong.gl` gives GL_LIGHT1..7 GL's black.
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -62,8 +64,7 @@ class Light(Replaceable):
     space: str = "world"
 
     def __post_init__(self) -> None:
-        self._infer_type()
-        if self.type not in LIGHT_TYPES:
+        if self.type != "" and self.type not in LIGHT_TYPES:
             raise InputError(f"light type {self.type!r}; expected one of {', '.join(LIGHT_TYPES)}",
                              where="key type")
         if self.space not in LIGHT_SPACES:
@@ -89,6 +90,7 @@ class Light(Replaceable):
             object.__setattr__(self, "spot_exponent",
                                number("spot_exponent", self.spot_exponent, lo=0.0, hi=128.0))
         object.__setattr__(self, "shadows", flag("shadows", self.shadows))
+        self._infer_type()
         if self.type == "directional" and not any(self.direction):
             raise InputError("direction [0, 0, 0]; expected a non-zero vector",
                              where="key direction")
@@ -97,21 +99,21 @@ class Light(Replaceable):
                              where="key spot_direction")
 
     def _infer_type(self) -> None:
-        """The type from the keys given, when left out; refuse keys of another type."""
-        spot_keys = [k for k in ("spot_direction", "spot_cutoff", "spot_exponent")
-                     if _given(getattr(self, k))]
+        """The type from the keys given, when left out; refuse keys of another type given
+        values other than their defaults (so that a light's full field list, as
+        `dataclasses.asdict` writes it, makes the same light again)."""
+        spot = ("spot_direction", "spot_cutoff", "spot_exponent")
         kind = self.type
         if kind == "":
-            kind = ("spot" if spot_keys else "point" if _given(self.position)
-                    else "directional")
+            kind = ("spot" if any(_given(getattr(self, k)) for k in spot)
+                    else "point" if _given(self.position) else "directional")
             object.__setattr__(self, "type", kind)
-        if kind not in LIGHT_TYPES:
-            return  # refused by the caller's check, with the choices
-        if kind == "directional" and _given(self.position):
+        spot_keys = [k for k in spot if self._conflicts(k)]
+        if kind == "directional" and self._conflicts("position"):
             raise InputError("a directional light has a direction (towards the light), not a "
                              "position; expected direction = [x, y, z] or type = \"point\"",
                              where="key position")
-        if kind != "directional" and _given(self.direction):
+        if kind != "directional" and self._conflicts("direction"):
             raise InputError(f"a {kind} light has a position, not a direction; expected "
                              "position = [x, y, z] or type = \"directional\"",
                              where="key direction")
@@ -120,11 +122,31 @@ class Light(Replaceable):
                              "expected type = \"spot\" or no spot keys",
                              where=f"key {spot_keys[0]}")
 
+    def _conflicts(self, key: str) -> bool:
+        """Whether `key` was given a value other than its default."""
+        return _given(getattr(self, key)) and getattr(self, key) != _DEFAULTS[key]
+
+    def replace(self, **changes: Any) -> Light:
+        """A copy with `changes` applied and checked; a new type drops the keys of the old
+        one not given again (a point light's position when it becomes directional)."""
+        kind = changes.get("type", self.type)
+        if kind != self.type:
+            for key, kinds in _KEYS_OF_TYPES.items():
+                if kind not in kinds and key not in changes:
+                    changes[key] = _DEFAULTS[key]
+        return super().replace(**changes)
+
     def position4(self) -> np.ndarray:
         """GL's homogeneous position: (direction, 0) or (position, 1), in `space`."""
         if self.type == "directional":
             return np.array([*self.direction, 0.0])
         return np.array([*self.position, 1.0])
+
+
+_DEFAULTS = {f.name: f.default for f in dataclasses.fields(Light)}
+# which type each type-specific key belongs to ("spot" uses position as a point light does)
+_KEYS_OF_TYPES = {"position": {"point", "spot"}, "direction": {"directional"},
+                  "spot_direction": {"spot"}, "spot_cutoff": {"spot"}, "spot_exponent": {"spot"}}
 
 
 @dataclass(frozen=True)

@@ -74,12 +74,13 @@ class Mesh:
                 f"{', ' + ' and '.join(extra) if extra else ''})")
 
     @classmethod
-    def from_trimesh(cls, tm: trimesh.Trimesh | trimesh.Scene) -> Mesh:
+    def from_trimesh(cls, tm: trimesh.Trimesh | trimesh.Scene, normals: bool = False) -> Mesh:
         """The Mesh of a trimesh.Trimesh (or a flattened trimesh.Scene), vertex for vertex:
-        its vertices, faces, the vertex normals it holds and its UVs (`phong.io.trimeshes`)."""
+        its vertices, faces and UVs, and `tm.vertex_normals` when `normals` (else phong
+        computes normals that keep creases) (`phong.io.trimeshes`)."""
         from phong.io.trimeshes import from_trimesh
 
-        return from_trimesh(tm)
+        return from_trimesh(tm, normals)
 
     def to_trimesh(self) -> trimesh.Trimesh:
         """This mesh as a trimesh.Trimesh (vertices and faces in order, process=False),

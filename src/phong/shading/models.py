@@ -1,7 +1,8 @@
 """Shading models, by name: where the illumination equation is evaluated.
 
 constant : once per object (at its centre, normal facing the viewer): no depth cues
-flat     : once per triangle, at its centroid with its face normal
+flat     : once per triangle, at its centroid with its face normal (the winding's, negated
+           for an object whose transform mirrors, as the normal matrix turns vertex normals)
 gouraud  : once per vertex; colour interpolated across the triangle (GL_SMOOTH)
 phong    : per pixel (sample), from the interpolated, renormalised normal and position
 
@@ -95,7 +96,10 @@ def _flat(geo: FrameGeometry, lit: FrameLighting) -> FaceColors:
     f, pos = geo.faces, geo.vertices.view_pos
     p = pos.astype(np.float64)  # the centroid's sum overflows float32 from ~1e38
     points = ((p[f[:, 0]] + p[f[:, 1]] + p[f[:, 2]]) / 3.0).astype(np.float32)
-    colors = _light(points, face_normals(pos, f), geo.face_obj, geo, lit)
+    normals = face_normals(pos, f)
+    if geo.obj_mirror.any():  # a mirroring transform reverses the winding: point outward again
+        normals[geo.obj_mirror[geo.face_obj]] *= -1.0
+    colors = _light(points, normals, geo.face_obj, geo, lit)
     return FaceColors(key=np.arange(f.shape[0], dtype=np.int32), colors=colors)
 
 
