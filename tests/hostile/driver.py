@@ -335,4 +335,8 @@ def main(target: str, examples: int, seed_value: int) -> None:
 
 
 if __name__ == "__main__":
+    if sys.argv[1] == "gl_all":  # every phong.gl function, not random programs: gl_all.py
+        import gl_all
+
+        sys.exit(gl_all.main(int(sys.argv[2]), int(sys.argv[3]), (sys.argv[4:] or [None])[0]))
     main(sys.argv[1], int(sys.argv[2]), int(sys.argv[3]))

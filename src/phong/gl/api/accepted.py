@@ -8,7 +8,7 @@ PhongWarning says so.
 from __future__ import annotations
 
 from phong.gl import constants as C
-from phong.gl.api.command import _bad_enum, command, warn_once
+from phong.gl.api.command import _bad_enum, command, real, warn_once
 
 GL_LINE, GL_POINT, GL_FILL = int(C.GL_LINE), int(C.GL_POINT), int(C.GL_FILL)
 GL_PACK_ALIGNMENT, GL_UNPACK_ALIGNMENT = int(C.GL_PACK_ALIGNMENT), int(C.GL_UNPACK_ALIGNMENT)
@@ -33,12 +33,14 @@ glEdgeFlagv = _ignored("glEdgeFlagv", True)
 
 @command
 def glLineWidth(ctx, width):
+    width = real(width)
     if width <= 0:
         ctx.error(C.GL_INVALID_VALUE, "glLineWidth", f"width {width} <= 0")
 
 
 @command
 def glPointSize(ctx, size):
+    size = real(size)
     if size <= 0:
         ctx.error(C.GL_INVALID_VALUE, "glPointSize", f"size {size} <= 0")
 

@@ -30,9 +30,10 @@ def glDrawRangeElements(ctx, mode, start, end, count, type, indices):
     glDrawElements.gl_impl(ctx, mode, count, type, indices)
 
 
-def _counts(value, call: str, what: str) -> np.ndarray:
-    """A GLint/GLsizei array argument as int64 (integers only, as ctypes' GLint arrays)."""
-    a = client_memory(value, np.int32, call, what)
+def _counts(value, call: str, what: str, drawcount) -> np.ndarray:
+    """The first drawcount numbers of a GLint/GLsizei array argument as int64 (integers
+    only, as ctypes' GLint arrays)."""
+    a = client_memory(value, np.int32, call, what, max(int32(drawcount), 0))
     if a.dtype.kind not in "iub":
         raise GLArgumentError(f"{call}: {what} holds {a.dtype} numbers; expected integers")
     with np.errstate(all="ignore"):
@@ -42,8 +43,8 @@ def _counts(value, call: str, what: str) -> np.ndarray:
 @command(listable=False)
 def glMultiDrawArrays(ctx, mode, first, count, drawcount):
     """glDrawArrays(mode, first[i], count[i]) for i < drawcount."""
-    firsts = _counts(first, "glMultiDrawArrays", "first")
-    counts = _counts(count, "glMultiDrawArrays", "count")
+    firsts = _counts(first, "glMultiDrawArrays", "first", drawcount)
+    counts = _counts(count, "glMultiDrawArrays", "count", drawcount)
     if int(drawcount) < 0:
         return ctx.error(C.GL_INVALID_VALUE, "glMultiDrawArrays", f"drawcount {drawcount} < 0")
     for i in range(min(int(drawcount), firsts.size, counts.size)):
@@ -53,7 +54,7 @@ def glMultiDrawArrays(ctx, mode, first, count, drawcount):
 @command(listable=False)
 def glMultiDrawElements(ctx, mode, count, type, indices, drawcount):
     """glDrawElements(mode, count[i], type, indices[i]) for i < drawcount."""
-    counts = _counts(count, "glMultiDrawElements", "count")
+    counts = _counts(count, "glMultiDrawElements", "count", drawcount)
     if not isinstance(indices, (list, tuple)):
         raise GLArgumentError("glMultiDrawElements: indices is not a sequence of index arrays")
     if int(drawcount) < 0:

@@ -42,7 +42,8 @@ CAP_GROUPS = {
 
 
 def _stack(ctx, name: str) -> list:
-    return ctx.other.setdefault(name, [])
+    """The attribute stack `name`, made on the first push (a pop of none changes nothing)."""
+    return ctx.other.get(name, [])
 
 
 @command
@@ -55,6 +56,7 @@ def glPushAttrib(ctx, mask):
     caps = {c for bit, group in CAP_GROUPS.items() if int(mask) & bit for c in group}
     stack.append(({f: copy.deepcopy(getattr(ctx, f)) for f in fields},
                   {c: c in ctx.enabled for c in caps}))
+    ctx.other["attrib stack"] = stack
 
 
 @command
@@ -82,6 +84,7 @@ def glPushClientAttrib(ctx, mask):
     if int(mask) & int(C.GL_CLIENT_VERTEX_ARRAY_BIT):
         saved["arrays"] = {k: copy.copy(a) for k, a in ctx.arrays.items()}
     stack.append(saved)
+    ctx.other["client attrib stack"] = stack
 
 
 @command(listable=False)

@@ -69,14 +69,34 @@ def int32(v) -> int:
     return (int(v) + 2**31) % 2**32 - 2**31
 
 
-def _floats(values, n: int | None = None) -> np.ndarray:
-    a = np.asarray(values, dtype=np.float64).reshape(-1)
-    return a if n is None else a[:n]
+def leading(values, n: int) -> np.ndarray:
+    """The first n numbers (or fewer, if it holds fewer) of a checked pointer argument, flat,
+    as float64. Only those are converted, as C reads a pointer only as far as the command
+    needs: a broadcast or strided view of billions of numbers costs nothing."""
+    if isinstance(values, np.ndarray):
+        if values.dtype.kind not in "biuf":  # complex, strings, objects: not GL's numbers
+            raise TypeError(f"{values.dtype} data; expected real numbers")
+        if values.size > n:
+            values = values.reshape(-1)[:n] if values.flags.c_contiguous else values.flat[:n]
+        return np.asarray(values, dtype=np.float64).reshape(-1)
+    return np.asarray(values, dtype=np.float64).reshape(-1)[:n]
+
+
+def real(v) -> float:
+    """A checked GLfloat argument as a Python float (a one-element array, a NumPy scalar or
+    an __index__ type is accepted as ctypes accepts it)."""
+    return float(np.asarray(v).reshape(-1)[0]) if isinstance(v, np.ndarray) else float(v)
+
+
+def _floats(values, n: int = 16) -> np.ndarray:
+    """A parameter vector (glLightfv's params): its first n numbers, at most 16 by default
+    (the most any GL 1.x parameter holds)."""
+    return leading(values, n)
 
 
 def _matrix(m) -> np.ndarray:
     """A GL matrix argument (16 values, column-major) as a 4x4 math matrix."""
-    return np.asarray(m, dtype=np.float64).reshape(-1)[:16].reshape(4, 4).T.copy()
+    return leading(m, 16).reshape(4, 4).T.copy()
 
 
 def _bad_enum(ctx: Context, call: str, what: str, value) -> None:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from phong.gl import constants as C
-from phong.gl.api.command import _bad_enum, command, int32
+from phong.gl.api.command import _bad_enum, command, int32, real
 from phong.raster.request import SMALL_BYTES, require_memory
 
 
@@ -22,7 +22,7 @@ def glClearColor(ctx, red, green, blue, alpha):
 
 @command
 def glClearDepth(ctx, depth):
-    ctx.clear_depth = float(clamp01(depth))
+    ctx.clear_depth = float(clamp01(real(depth)))
 
 
 glClearDepthf = glClearDepth

@@ -15,7 +15,7 @@ import numpy as np
 
 from phong.errors import PhongWarning
 from phong.gl import constants as C
-from phong.gl.api.command import _bad_enum, command
+from phong.gl.api.command import _bad_enum, command, leading
 from phong.gl.api.signatures import checker
 from phong.gl.assembly import OTHER_MODES, TRIANGLE_MODES
 from phong.gl.context import GLArgumentError
@@ -164,7 +164,7 @@ def _vertex_command(name: str, size: int, vector: bool):
         return _fast_vertex(name, size)
 
     def f(ctx, v):
-        _vertex(ctx, *(float(x) for x in np.asarray(v, dtype=np.float64).reshape(-1)[:size]))
+        _vertex(ctx, *(float(x) for x in leading(v, size)))
     f.__name__ = name
     return command(f, listable=False, in_begin=True)
 
@@ -200,7 +200,7 @@ glNormal3d = glNormal3f
 
 @command(in_begin=True)
 def glNormal3fv(ctx, v):
-    ctx.current_normal = tuple(float(x) for x in np.asarray(v, dtype=np.float64).reshape(-1)[:3])
+    ctx.current_normal = tuple(float(x) for x in leading(v, 3))
 
 
 glNormal3dv = glNormal3fv
@@ -212,7 +212,7 @@ def _signed_normal(name: str, bits: int, vector: bool):
     a = 2.0 / (2.0**bits - 1.0)
 
     def f(ctx, *v):
-        values = np.asarray(v[0] if vector else v, dtype=np.float64).reshape(-1)[:3]
+        values = leading(v[0] if vector else v, 3)
         ctx.current_normal = tuple(float(x) * a + a / 2 for x in values)
 
     f.__name__ = name
@@ -236,7 +236,7 @@ def _set_color(ctx, rgba) -> None:
 def _color_command(name: str, size: int, scale: float, vector: bool, bias: float = 0.0):
     """glColor{3,4}{type}[v]: channel = c·scale + bias (GL 2.1 table 2.9)."""
     def from_array(ctx, v):
-        c = [float(x) * scale + bias for x in np.asarray(v).reshape(-1)[:size]]
+        c = [float(x) * scale + bias for x in leading(v, size)]
         _set_color(ctx, (*c, 1.0) if size == 3 else c)
 
     def from_values(ctx, *v):
@@ -318,7 +318,7 @@ def _pointer(ctx, which, size, type_, stride, pointer, call, sizes) -> None:
         return _bad_enum(ctx, call, "type", type_)
     if size not in sizes or stride < 0:
         return ctx.error(C.GL_INVALID_VALUE, call, f"size {size} or stride {stride}")
-    client_memory(pointer, TYPES[int(type_)], call, "pointer")  # numbers, or GLArgumentError
+    client_memory(pointer, TYPES[int(type_)], call, "pointer", 1)  # numbers, or GLArgumentError
     a = ctx.arrays[int(which)]
     a.size, a.type, a.stride, a.data = int(size), int(type_), int(stride), pointer
 
@@ -338,10 +338,14 @@ def glColorPointer(ctx, size, type, stride, pointer):
     _pointer(ctx, C.GL_COLOR_ARRAY, size, type, stride, pointer, "glColorPointer", (3, 4))
 
 
-def client_memory(data, dtype, call: str, what: str) -> np.ndarray:
+def client_memory(data, dtype, call: str, what: str, limit: int | None = None) -> np.ndarray:
     """Client memory as a flat array, as the C side reads it: a bytes-like object is
     reinterpreted as `dtype`; an array, a typed buffer (array.array, ctypes) or a sequence
-    keeps its numbers (PyOpenGL converts them to the declared type at the call)."""
+    keeps its numbers (PyOpenGL converts them to the declared type at the call).
+
+    limit : the most numbers the caller reads; an array is flattened no further (a broadcast
+        or strided view of billions of numbers costs what is read, as C's pointer does)
+    """
     if isinstance(data, (bytes, bytearray)):
         size = np.dtype(dtype).itemsize
         return np.frombuffer(data, dtype=dtype, count=len(data) // size)
@@ -352,6 +356,8 @@ def client_memory(data, dtype, call: str, what: str) -> np.ndarray:
     if a.dtype.kind not in "biuf":
         raise GLArgumentError(f"{call}: {what} is {type(data).__name__} data of "
                               f"{a.dtype}; expected numbers")
+    if limit is not None and a.size > limit and not a.flags.c_contiguous:
+        return a.flat[:max(int(limit), 0)]
     return a.reshape(-1)
 
 
@@ -360,12 +366,15 @@ def _resolve(a, count: int, call: str = "draw") -> np.ndarray:
     client memory at draw time, so later edits to the array are seen). Float arrays come
     back without a copy where their layout allows."""
     dtype = np.dtype(TYPES[a.type])
-    raw = client_memory(a.data, dtype, call, "a bound array")
+    packed = a.stride in (0, a.size * dtype.itemsize)
+    read = count * a.size if packed else -(-((count - 1) * a.stride + a.size * dtype.itemsize)
+                                          // dtype.itemsize)  # the numbers C reads
+    raw = client_memory(a.data, dtype, call, "a bound array", max(read, 0))
     if raw.dtype != dtype:
         with np.errstate(all="ignore"):  # as C converts: out of range gives inf or wraps
             raw = raw.astype(dtype)
     raw = np.ascontiguousarray(raw)
-    if a.stride in (0, a.size * dtype.itemsize):
+    if packed:
         out = raw.reshape(-1)[:count * a.size].reshape(-1, a.size)
     else:
         buf = raw.view(np.uint8).reshape(-1)
@@ -447,7 +456,7 @@ def glDrawElements(ctx, mode, count, type, indices):
         return _bad_enum(ctx, "glDrawElements", "type", type)
     if count < 0:
         return ctx.error(C.GL_INVALID_VALUE, "glDrawElements", f"count {count} < 0")
-    raw = client_memory(indices, TYPES[int(type)], "glDrawElements", "indices")
+    raw = client_memory(indices, TYPES[int(type)], "glDrawElements", "indices", int(count))
     if raw.dtype.kind not in "iub":
         raise GLArgumentError(f"glDrawElements: indices are {raw.dtype} numbers; expected "
                               "integers")
@@ -480,7 +489,7 @@ glRectd = glRecti = glRects = glRectf
 
 @command
 def glRectfv(ctx, v1, v2):
-    a, b = np.asarray(v1).reshape(-1), np.asarray(v2).reshape(-1)
+    a, b = leading(v1, 2), leading(v2, 2)
     _rect(ctx, a[0], a[1], b[0], b[1])
 
 

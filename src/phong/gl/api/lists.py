@@ -115,7 +115,7 @@ def glCallLists(ctx, n, type, lists):  # the C form; the public glCallLists is b
     if kind is None:
         return _bad_enum(ctx, "glCallLists", "type", type)
     dtype, width = kind
-    raw = client_memory(lists, dtype, "glCallLists", "lists")
+    raw = client_memory(lists, dtype, "glCallLists", "lists", count * width)
     if raw.size < count * width:
         return ctx.error(C.GL_INVALID_OPERATION, "glCallLists",
                          f"lists holds {raw.size // width} names; n is {count}")

@@ -12,7 +12,7 @@ import numpy as np
 
 from phong._kernels.matrix import mul4, mul_rotate, mul_scale, mul_translate
 from phong.gl import constants as C
-from phong.gl.api.command import _bad_enum, _matrix, command
+from phong.gl.api.command import _bad_enum, _matrix, command, leading
 
 MODES = (int(C.GL_MODELVIEW), int(C.GL_PROJECTION), int(C.GL_TEXTURE))
 
@@ -134,7 +134,7 @@ def glOrtho(ctx, left, right, bottom, top, near, far):
 @command
 def glLoadTransposeMatrixf(ctx, m):
     """glLoadMatrixf of the transpose: m is given row-major (GL 1.3)."""
-    ctx.matrix = np.asarray(m, dtype=np.float64).reshape(-1)[:16].reshape(4, 4).copy()
+    ctx.matrix = leading(m, 16).reshape(4, 4).copy()
 
 
 glLoadTransposeMatrixd = glLoadTransposeMatrixf
@@ -143,7 +143,7 @@ glLoadTransposeMatrixd = glLoadTransposeMatrixf
 @command
 def glMultTransposeMatrixf(ctx, m):
     """glMultMatrixf of the transpose: m is given row-major (GL 1.3)."""
-    multiply(ctx, np.asarray(m, dtype=np.float64).reshape(-1)[:16].reshape(4, 4))
+    multiply(ctx, leading(m, 16).reshape(4, 4))
 
 
 glMultTransposeMatrixd = glMultTransposeMatrixf

@@ -67,12 +67,15 @@ SIGNATURES: dict[str, str] = {
     "glutSolidCone": "ffii", "glutSolidCube": "f", "glutSolidSphere": "fii",
     "glutSolidTeapot": "f", "glutSolidTorus": "ffii", "glutSolidCylinder": "ffii",
     "glNormal3bv": "v3", "glNormal3sv": "v3", "glNormal3iv": "v3",
-    "gluProject": "fff|***", "gluUnProject": "fff|***", "gluUnProject4": "ffff|*****",
-    "gluPickMatrix": "ffff|*", "gluPartialDisk": "qffiiff", "gluQuadricTexture": "qi",
+    "gluProject": "fff|***", "gluUnProject": "fff|***",
+"gluPartialDisk": "qffiiff", "gluQuadricTexture": "qi",
     "gluGetString": "i", "gluCheckExtension": "**", "glDrawRangeElements": "iiiiip",
-    "glMultiDrawArrays": "ppi", "glMultiDrawElements": "ipi*i", "glArrayElement": "i",
+    "glMultiDrawArrays": "ippi", "glMultiDrawElements": "ipi*i", "glArrayElement": "i",
     "glInterleavedArrays": "iip", "glGetPointerv": "i|*", "glPushAttrib": "i",
     "glPopAttrib": "", "glPushClientAttrib": "i", "glPopClientAttrib": "",
+    "glGetLightiv": "ii", "glGetMaterialiv": "ii", "gluQuadricCallback": "q|**",
+    "glLoadTransposeMatrixf": "v16", "glMultTransposeMatrixf": "v16",
+    "gluPickMatrix": "ffff|v4", "gluUnProject4": "ffff|***ff",
 }
 for _n in (1, 2, 3, 4):  # glTexCoord{1234}{fdis}[v], glVertex{234}{fdis}v, glColor{34}*
     for _t in "fdis":
@@ -105,7 +108,11 @@ _FAST = {"i": (GLenum, bool, np.int32, np.int64, np.uint32), "f": _REALS, "p": (
 def _is_integer(a) -> bool:
     if isinstance(a, (str, bytes)) or not hasattr(type(a), "__index__"):
         return False
-    return -2**63 <= operator.index(a) < 2**64  # a C integer of at most 64 bits
+    try:
+        i = operator.index(a)
+    except TypeError:  # an array of more than one number (ndarray has __index__)
+        return False
+    return -2**63 <= i < 2**64  # a C integer of at most 64 bits
 
 
 def _is_real(a) -> bool:
@@ -130,8 +137,8 @@ def _size(a) -> int:
         return -1
     try:
         v = np.asarray(a)
-    except (TypeError, ValueError, OverflowError):
-        return -1
+    except (TypeError, ValueError, OverflowError, MemoryError):  # MemoryError: a sequence
+        return -1  # whose len() is larger than memory
     return v.size if v.dtype.kind in "biuf" else -1
 
 
@@ -207,7 +214,8 @@ def checker(name: str, params: list[str]):
                                           f"{'s' * (size != 1)}; expected at least {least[i]}")
             elif test(a):
                 continue
-            shown = repr(a) if len(repr(a)) <= 40 else repr(a)[:37] + "..."
+            shown = " ".join(repr(a).split())  # an array's repr is on several lines
+            shown = shown if len(shown) <= 40 else shown[:37] + "..."
             raise GLArgumentError(f"{name}: {names[i]} is {shown} ({type(a).__name__}); "
                                   f"expected {EXPECTED[kinds[i]]}")
 

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from phong.gl.api.command import command
+from phong.gl.api.command import command, leading
 from phong.gl.api.matrices import multiply
 from phong.gl.context import GLArgumentError
 
@@ -19,8 +19,8 @@ from phong.gl.context import GLArgumentError
 def _numbers(value, n: int, call: str, what: str) -> np.ndarray:
     """At least n numbers from `value`, as float64, or GLArgumentError (ctypes' refusal)."""
     try:
-        a = np.asarray(value, dtype=np.float64).reshape(-1)
-    except (TypeError, ValueError, OverflowError):
+        a = leading(value, n)
+    except (TypeError, ValueError, OverflowError, MemoryError):  # a len() past memory
         a = np.zeros(0)
     if a.size < n:
         raise GLArgumentError(f"{call}: {what} is {value!r:.40}; expected {n} numbers")

@@ -109,6 +109,7 @@ def gluQuadricTexture(ctx, quad, texture):
     quad.texture = bool(texture)
 
 
+@checked
 def gluQuadricCallback(quadric, which=None, function=None):
     """gluQuadricCallback(quadric, which, function): set the quadric's error callback
     (GLU_ERROR); kept, never called: phong.gl's quadrics raise or warn instead."""
