@@ -348,3 +348,40 @@ def test_help_shows_gls_signature_without_the_context(name, shown):
     import inspect
 
     assert str(inspect.signature(getattr(gl, name))) == shown
+
+
+def test_a_display_list_keeps_the_values_its_pointers_held_when_compiled():
+    """GL copies a pointer argument when it compiles the call: editing the caller's arrays
+    after glEndList changes nothing the list does (lights, materials, matrices, vertices)."""
+
+    def program(g):
+        pos = np.array([0.0, 0.0, 1.0, 0.0], dtype=np.float32)
+        diffuse = [0.9, 0.2, 0.1, 1.0]
+        matrix = np.eye(4, dtype=np.float64)
+        normal = [0.0, 0.0, 1.0]
+        g.glEnable(g.GL_LIGHTING)
+        g.glEnable(g.GL_LIGHT0)
+        g.glNewList(1, g.GL_COMPILE)
+        g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, pos)
+        g.glMaterialfv(g.GL_FRONT_AND_BACK, g.GL_DIFFUSE, diffuse)
+        g.glLoadMatrixd(matrix)
+        g.glBegin(g.GL_QUADS)
+        g.glNormal3fv(normal)
+        for x, y in ((-0.8, -0.8), (0.8, -0.8), (0.8, 0.8), (-0.8, 0.8)):
+            g.glVertex3fv([x, y, 0.0])
+        g.glEnd()
+        g.glEndList()
+        pos[:] = (0.0, 0.0, -1.0, 0.0)  # would light the back: black
+        diffuse[0] = 0.0
+        matrix[0, 0] = 0.1
+        normal[2] = -1.0
+        g.glClear(g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT)
+        g.glCallList(1)
+        g.glFinish()
+        data = g.glReadPixels(0, 0, 32, 24, g.GL_RGB, g.GL_UNSIGNED_BYTE)
+        raw = np.frombuffer(data, np.uint8) if isinstance(data, bytes) else np.asarray(data)
+        return raw.astype(np.uint8).reshape(24, 32, 3)
+
+    mesa, ours = on_both(program)
+    assert mesa[12, 16, 0] > 150 and mesa[12, 3].any()  # compiled values: lit red, wide
+    assert np.abs(mesa.astype(int) - ours.astype(int)).max() <= 1

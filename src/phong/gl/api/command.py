@@ -16,7 +16,7 @@ import numpy as np
 
 from phong.errors import PhongWarning
 from phong.gl import constants as C
-from phong.gl.api.signatures import checker, positional
+from phong.gl.api.signatures import checker, pointers, positional
 from phong.gl.context import Context, current
 
 MAX_LIST_NESTING = 64
@@ -36,13 +36,17 @@ def command(fn=None, *, listable: bool = True, in_begin: bool = False):
         check = checker(name, positional(f, skip=1))
         if check is None:
             raise TypeError(f"{name} has no signature in phong.gl.api.signatures")
+        copied = pointers(name) if listable else ()
 
         @functools.wraps(f)
         def call(*args):
             check(args)
             ctx = current()
             if listable and ctx.compiling is not None:
-                ctx.lists[ctx.compiling[0]].append((f, args))
+                # GL reads a pointer when it compiles the call: later edits of the caller's
+                # array do not reach the list
+                ctx.lists[ctx.compiling[0]].append((f, _snapshot(args, copied) if copied
+                                                    else args))
                 if ctx.compiling[1] == int(C.GL_COMPILE):
                     return None
             if ctx.begin_mode is not None and not in_begin:
@@ -57,6 +61,25 @@ def command(fn=None, *, listable: bool = True, in_begin: bool = False):
         return call
 
     return wrap(fn) if fn is not None else wrap
+
+
+def _snapshot(args: tuple, copied: tuple[tuple[int, int], ...]) -> tuple:
+    """`args` with each pointer argument replaced by a copy of the numbers the command
+    reads (at most n of them, in their own type), as a display list keeps them."""
+    out = list(args)
+    for i, n in copied:
+        if i >= len(out):
+            continue
+        a = out[i]
+        if type(a) is tuple and all(type(x) in (int, float) for x in a):
+            continue  # immutable already
+        try:
+            v = a if isinstance(a, np.ndarray) else np.asarray(a)
+        except (TypeError, ValueError, OverflowError, MemoryError):
+            continue  # refused when the list runs, as by the call itself
+        flat = v.reshape(-1) if v.flags.c_contiguous else v.flat
+        out[i] = np.array(flat[:n]) if v.size > n else np.array(v)
+    return tuple(out)
 
 
 def uint32(v) -> int:

@@ -175,6 +175,22 @@ def positional(f, skip: int = 0) -> list[str]:
     return [p.name for p in inspect.signature(f).parameters.values() if p.kind in kinds][skip:]
 
 
+def pointers(name: str) -> tuple[tuple[int, int], ...]:
+    """(index, numbers the command reads at most) of each `v` argument of `name`: what a
+    display list copies when it compiles the call (vN: N; v: up to LIST_POINTER_LIMIT)."""
+    sig = SIGNATURES.get(name)
+    if sig is None and name in C_SIGNATURES:
+        sig = C_SIGNATURES[name][1]
+    tokens = _TOKEN.findall((sig or "").replace("|", ""))
+    return tuple((i, int(n) if n else LIST_POINTER_LIMIT)
+                 for i, (k, n) in enumerate(tokens) if k == "v")
+
+
+# the most numbers a `v` argument without a size is read to, where a list copies it (GL 1.x's
+# longest are a 4x4 matrix and a 32x32 polygon stipple)
+LIST_POINTER_LIMIT = 4096
+
+
 def checker(name: str, params: list[str]):
     """check(args) for the command `name` with parameter names `params`, raising
     GLArgumentError for a wrong count or type; None for a command with no signature."""
