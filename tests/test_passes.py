@@ -334,3 +334,28 @@ def test_all_names_every_pass_in_python_and_on_the_command_line():
     assert phong.render(scene, 8, 6, passes="all").passes == PASSES
     assert _pass_names("all,mask") == PASSES
     assert _pass_names("mask, object_id") == ("mask", "object_id")
+
+
+def test_any_passes_argument_is_a_list_of_names_or_a_clear_error():
+    from hypothesis import given, settings
+    from hypothesis import strategies as st
+
+    from phong.raster.passes import check_passes
+
+    anything = st.one_of(st.none(), st.integers(), st.floats(), st.text(max_size=12),
+                         st.binary(max_size=4), st.sampled_from(PASSES + ("all",)))
+
+    @settings(max_examples=300, deadline=None)
+    @given(st.one_of(anything, st.lists(anything, max_size=5),
+                     st.tuples(anything, anything), st.dictionaries(st.text(max_size=3),
+                                                                    anything, max_size=2)))
+    def run(value):
+        try:
+            names = check_passes(value)
+        except InputError as e:
+            assert e.where == "argument passes" and "expected" in e.message
+            return
+        assert isinstance(names, tuple) and set(names) <= set(PASSES)
+        assert len(names) == len(set(names))
+
+    run()
