@@ -19,8 +19,14 @@ import numpy as np
 import pytest
 
 from phong import gl
-from phong.errors import PhongError
+from phong.errors import PhongError, PhongWarning, ResourceError
 from phong.gl import GLArgumentError, context
+from phong.gl.glut import windows
+from phong.raster import request
+
+# the calls under test include undrawn commands, which warn once per context by design
+pytestmark = pytest.mark.filterwarnings(
+    "ignore:.*not implemented by phong.gl:phong.errors.PhongWarning")
 
 HOSTILE = Path(__file__).resolve().parent / "hostile"
 DRIVER = HOSTILE / "driver.py"
@@ -29,21 +35,16 @@ REGRESSIONS = ["glEnable", "glLightfv", "glLoadMatrixf", "glLoadTransposeMatrixf
                "glMultTransposeMatrixd", "glVertex3fv", "glNormal3bv", "glColor4ubv",
                "glRectfv", "glMultiDrawArrays", "glGetLightiv", "glGetMaterialiv",
                "gluPickMatrix", "gluUnProject4", "gluProject", "gluQuadricCallback",
-               "glPopAttrib", "glPopClientAttrib", "glLineWidth", "glPointSize"]
+               "glPopAttrib", "glPopClientAttrib", "glLineWidth", "glPointSize",
+               "glDeleteTextures", "glDeleteBuffers", "glDeleteQueries", "glGenTextures",
+               "glGenBuffers", "glGenQueries", "glutDestroyWindow", "glutSolidSierpinskiSponge",
+               "glutWireSierpinskiSponge", "glCallLists", "glInterleavedArrays", "gluDisk",
+               "gluPartialDisk"]
 
 
-# defects the sweep found in files another change owns (undrawn.py, glut/): the full sweep
-# reports them; the CI sample leaves them out until they are fixed
-KNOWN = {
-    "glDeleteTextures": "int() of each name unchecked: TypeError/ValueError/OverflowError "
-                        "from undrawn.py; a broadcast array of 2^33 names hangs",
-    "glDeleteBuffers": "as glDeleteTextures", "glDeleteQueries": "as glDeleteTextures",
-    "glGenTextures": "n not wrapped to GLsizei: 4294967295 allocates 16 GiB (MemoryError)",
-    "glGenBuffers": "as glGenTextures", "glGenQueries": "as glGenTextures",
-    "glutDestroyWindow": "int(window) unchecked: TypeError/ValueError/OverflowError",
-    "glutSolidSierpinskiSponge": "a bad offset is refused after the state changed",
-    "glutWireSierpinskiSponge": "as glutSolidSierpinskiSponge",
-}
+# defects the sweep found that are not fixed yet: the full sweep reports them; the CI sample
+# leaves them out until they are fixed
+KNOWN: dict[str, str] = {}
 
 
 def _sample() -> list[str]:
@@ -253,3 +254,242 @@ def test_unproject_refuses_a_matrix_of_complex_or_text_without_a_numpy_warning(m
         warnings.simplefilter("error")
         with pytest.raises(GLArgumentError, match="gluUnProject4: model is"):
             gl.gluUnProject4(0.0, 0.0, 0.5, 1.0, matrix, None, None)
+
+
+# ------------------------------------------------- names, windows, sponges, lists, disks
+def _state(ctx) -> dict:
+    return {k: repr(v) for k, v in vars(ctx).items() if k not in ("warned", "error_flag")}
+
+
+@pytest.mark.parametrize("call", ["glDeleteTextures", "glDeleteBuffers", "glDeleteQueries"])
+@pytest.mark.parametrize("names", [None, [None], ["a"], np.array(["1"]), 1j, [1j],
+                                   np.ones(2, np.complex64), np.zeros(2, "M8[s]"), object(),
+                                   _LongSequence(), [[1, 2], [3]]])
+def test_deleting_names_that_are_not_numbers_is_refused_before_anything_changes(call, names):
+    ctx = gl.Context(4, 4)
+    gen = getattr(gl, call.replace("Delete", "Gen"))
+    gen(3)
+    gl.glNewList(1, gl.GL_COMPILE_AND_EXECUTE)
+    before = _state(ctx)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no NumPy warning (ComplexWarning, casts) either
+        warnings.simplefilter("ignore", PhongWarning)
+        with pytest.raises(GLArgumentError, match=call):
+            getattr(gl, call)(names)
+        with pytest.raises(GLArgumentError, match=call):
+            getattr(gl, call)(1, names)
+    assert _state(ctx) == before  # nothing deleted, nothing compiled
+
+
+NAME_CALLS = {"Textures": ("glGenTextures", "glDeleteTextures", "glIsTexture"),
+              "Buffers": ("glGenBuffers", "glDeleteBuffers", "glIsBuffer"),
+              "Queries": ("glGenQueries", "glDeleteQueries", "glIsQuery")}
+
+
+@pytest.mark.parametrize("kind", list(NAME_CALLS))
+def test_deleting_names_reads_n_glsizei_then_n_gluints(kind, monkeypatch):
+    ctx = gl.Context(4, 4)
+    gen, delete, is_ = (getattr(gl, c) for c in NAME_CALLS[kind])
+    gen(6)
+    delete([2.9, float("inf"), float("nan"), -1e300])  # 2.9 is name 2; the rest are none
+    assert [int(is_(k)) for k in range(1, 8)] == [1, 0, 1, 1, 1, 1, 0]
+    delete(1, np.array([3, 4], np.uint8))  # only the first n
+    assert int(is_(3)) == 0 and int(is_(4)) == 1
+    t = time.perf_counter()
+    delete(np.broadcast_to(np.uint32(4), (2**33,)))  # its size wraps to n = 0: nothing
+    delete(2**20, np.broadcast_to(np.uint32(5), (2**33,)))  # the first 2^20 only
+    assert time.perf_counter() - t < 1.0 and int(is_(4)) == 1 and int(is_(5)) == 0
+    before = _state(ctx)
+    delete(-1, [4])
+    assert gl.glGetError() == gl.GL_INVALID_VALUE and _state(ctx) == before
+    with pytest.raises(GLArgumentError, match="holds 1 names; n is 2"):
+        delete(2, [4])
+    with pytest.raises(GLArgumentError, match="n is 1.5"):
+        delete(1.5, [4])
+    monkeypatch.setattr(request, "available_bytes", lambda: 1 << 30)
+    with pytest.raises(ResourceError, match=r"\(2147483647\) needs about 64.0 GiB"):
+        delete(2**31 - 1, np.broadcast_to(np.uint32(4), (2**33,)))
+    assert _state(ctx) == before and int(is_(4)) == 1
+    delete(np.uint32(4))
+    assert int(is_(4)) == 0
+
+
+@pytest.mark.parametrize("call", ["glDeleteTextures", "glGenTextures", "glIsTexture"])
+def test_name_commands_are_executed_not_compiled(call):
+    """GL 2.1 §5.4: glGen*, glDelete*, glIs* run at once inside glNewList."""
+    ctx = gl.Context(4, 4)
+    gl.glNewList(1, gl.GL_COMPILE)
+    getattr(gl, call)(1)
+    gl.glEndList()
+    assert ctx.lists[1] == []
+
+
+@pytest.mark.parametrize("kind", list(NAME_CALLS))
+def test_generating_names_wraps_n_to_a_glsizei_and_keeps_names_as_blocks(kind, monkeypatch):
+    ctx = gl.Context(4, 4)
+    call = NAME_CALLS[kind][0]
+    gen, delete = getattr(gl, call), getattr(gl, NAME_CALLS[kind][1])
+    assert gen(4294967295) is None and gl.glGetError() == gl.GL_INVALID_VALUE  # n is -1
+    t = time.perf_counter()
+    names = gen(2**24)
+    assert time.perf_counter() - t < 1.0
+    assert names.dtype == np.uint32 and names[0] == 1 and names[-1] == 2**24
+    assert ctx.other[kind].starts.size == 1  # one block, not a set of 2^24 names
+    delete(np.arange(1, 2**20, 2))  # every odd name of the first 2^20
+    assert ctx.other[kind].starts.size == 2**19  # [2, 3), [4, 5), ..., [2^20, 2^24 + 1)
+    assert int(gen(1)) == 2**24 + 1  # past the largest name made, as Mesa
+    monkeypatch.setattr(request, "available_bytes", lambda: 1 << 30)
+    before = _state(ctx)
+    with pytest.raises(ResourceError, match=rf"{call}\(2147483647\) needs about 8.0 GiB"):
+        gen(2**31 - 1)
+    assert _state(ctx) == before
+
+
+def test_generating_names_when_none_are_left_is_gl_out_of_memory():
+    """Past the largest name, then the first gap that holds n names, as Mesa's
+    _mesa_HashFindFreeKeyBlock; none: GL_OUT_OF_MEMORY, nothing changed."""
+    ctx = gl.Context(4, 4)
+    gl.glGenTextures(5)
+    names = ctx.other["Textures"]
+    names.add(100, 2**32 - 2 - 3 - 100)  # in use up to 3 before the last name
+    assert list(gl.glGenTextures(50)[[0, -1]]) == [6, 55]
+    before = _state(ctx)
+    assert gl.glGenTextures(45) is None
+    assert gl.glGetError() == gl.GL_OUT_OF_MEMORY and _state(ctx) == before
+    assert list(gl.glGenTextures(44)[[0, -1]]) == [56, 99]
+
+
+@pytest.fixture
+def glut_windows():
+    saved = context._current
+    yield
+    for wid in list(windows.STATE.windows):
+        gl.glutDestroyWindow(wid)
+    context._current = saved
+
+
+@pytest.mark.parametrize("bad", [1j, "1", "1.0", b"\x01", [1], [], {},
+                                 np.array([1, 2]), float("inf"), 1.5, object(), 2**70])
+def test_destroy_window_refuses_what_is_no_window_id(bad, glut_windows):
+    wid = gl.glutCreateWindow(b"w")
+    with pytest.raises(GLArgumentError, match="glutDestroyWindow: window is"):
+        gl.glutDestroyWindow(bad)
+    assert gl.glutGetWindow() == wid and wid in windows.STATE.windows
+
+
+def test_destroying_the_current_window_leaves_no_current_context(glut_windows):
+    """freeglut's fgAddToWindowDestroyList: the current window becomes none (glutGetWindow()
+    is 0) and its context is no longer current, so GL calls say there is none."""
+    first = gl.glutCreateWindow(b"first")
+    second = gl.glutCreateWindow(b"second")
+    child = gl.glutCreateSubWindow(second, 0, 0, 8, 8)
+    gl.glutSetWindow(first)
+    gl.glutDestroyWindow(second)  # another window: the current one stays, its children go
+    assert gl.glutGetWindow() == first and gl.current() is windows.STATE.windows[first].ctx
+    assert second not in windows.STATE.windows and child not in windows.STATE.windows
+    gl.glutDestroyWindow(2**32 + first)  # wrapped to the int ctypes passes: the first window
+    assert gl.glutGetWindow() == 0 and not windows.STATE.windows
+    with pytest.raises(PhongError, match="no current phong.gl context"):
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
+    with pytest.raises(PhongError, match="no current phong.gl context"):
+        gl.glutSolidCube(1.0)
+    gl.glutDestroyWindow(first)  # no such window any more: ignored, as freeglut does
+
+
+@pytest.mark.parametrize("call", ["glutSolidSierpinskiSponge", "glutWireSierpinskiSponge"])
+@pytest.mark.parametrize("offset", ["abc", b"\x00\x01\x02", [1.0, 2.0], np.array([]), None,
+                                    _LongSequence(), np.ones(3, np.complex64)])
+def test_a_bad_sponge_offset_is_refused_before_anything_changes(call, offset):
+    ctx = gl.Context(4, 4)
+    for mode in (gl.GL_COMPILE, gl.GL_COMPILE_AND_EXECUTE):
+        gl.glNewList(1, mode)
+        before = _state(ctx)
+        with pytest.raises(GLArgumentError, match=f"{call}: offset"):
+            getattr(gl, call)(1, offset, 1.0)
+        assert _state(ctx) == before
+        gl.glEndList()
+
+
+def test_a_compiled_sponge_keeps_the_offset_it_was_given():
+    ctx = gl.Context(4, 4)
+    offset = [0.0, 0.0, 0.0]
+    gl.glNewList(1, gl.GL_COMPILE)
+    gl.glutSolidSierpinskiSponge(0, offset, 1.0)
+    gl.glEndList()
+    offset[0] = 5.0
+    assert list(ctx.lists[1][0][1][1]) == [0.0, 0.0, 0.0]
+
+
+def test_call_lists_of_billions_of_names_that_are_no_lists_is_quick():
+    gl.Context(4, 4, strict=True)
+    gl.glNewList(3, gl.GL_COMPILE)
+    gl.glColor3f(1.0, 0.0, 0.0)
+    gl.glEndList()
+    t = time.perf_counter()
+    gl.glCallLists(np.broadcast_to(np.uint32(3), (2**33,)))  # its size wraps to 0: nothing
+    gl.glCallLists(np.broadcast_to(np.uint32(9), (2**22, 3)))  # 3 * 2^22 names, no list
+    gl.glDeleteLists(3, 1)
+    gl.glCallLists(np.broadcast_to(np.uint32(3), (2**31 - 1,)))  # no lists: nothing to read
+    assert time.perf_counter() - t < 3.0
+    assert gl.glGetFloatv(gl.GL_CURRENT_COLOR)[1] == 1.0
+
+
+def test_call_lists_too_large_for_memory_is_refused(monkeypatch):
+    gl.Context(4, 4)
+    gl.glNewList(3, gl.GL_COMPILE)
+    gl.glColor3f(1.0, 0.0, 0.0)
+    gl.glEndList()
+    monkeypatch.setattr(request, "available_bytes", lambda: 1 << 30)
+    with pytest.raises(ResourceError, match=r"glCallLists\(2147483647\) needs about"):
+        gl.glCallLists(np.broadcast_to(np.uint32(3), (2**31 - 1,)))
+    assert gl.glGetFloatv(gl.GL_CURRENT_COLOR)[1] == 1.0
+
+
+def test_call_lists_reads_the_base_once_as_mesa():
+    """Mesa 22's _mesa_CallLists adds the base it read before the first list ran."""
+    gl.Context(4, 4)
+    for name, body in ((1, lambda: gl.glListBase(10)), (2, lambda: gl.glColor3f(1, 0, 0)),
+                       (12, lambda: gl.glColor3f(0, 1, 0))):
+        gl.glNewList(name, gl.GL_COMPILE)
+        body()
+        gl.glEndList()
+    gl.glCallLists(np.array([1, 2], np.uint32))
+    assert list(gl.glGetFloatv(gl.GL_CURRENT_COLOR)) == [1.0, 0.0, 0.0, 1.0]
+    gl.glCallLists([2])  # the next call adds the new base: list 12
+    assert list(gl.glGetFloatv(gl.GL_CURRENT_COLOR)) == [0.0, 1.0, 0.0, 1.0]
+
+
+def test_interleaved_arrays_keep_a_view_of_the_pointer():
+    gl.Context(8, 8, strict=True)
+    block = np.zeros((2**24, 6), np.float32)  # GL_C3F_V3F: 384 MiB, not copied
+    t = time.perf_counter()
+    gl.glInterleavedArrays(gl.GL_C3F_V3F, 0, block)
+    assert time.perf_counter() - t < 0.05
+    block[:3] = [[1, 0, 0, -1, -1, 0], [1, 0, 0, 3, -1, 0], [1, 0, 0, -1, 3, 0]]
+    gl.glDrawArrays(gl.GL_TRIANGLES, 0, 3)  # drawn from the edited block, as GL reads it
+    pixels = np.frombuffer(gl.glReadPixels(0, 0, 8, 8, gl.GL_RGB, gl.GL_UNSIGNED_BYTE), np.uint8)
+    assert (pixels.reshape(-1, 3) == (255, 0, 0)).all()
+
+
+def test_interleaved_arrays_copy_a_strided_pointer_only_if_it_fits(monkeypatch):
+    gl.Context(4, 4)
+    monkeypatch.setattr(request, "available_bytes", lambda: 1 << 30)
+    before = _state(gl.current())
+    with pytest.raises(ResourceError, match="glInterleavedArrays"):
+        gl.glInterleavedArrays(gl.GL_V3F, 0, GIANT)
+    assert _state(gl.current()) == before
+    gl.glInterleavedArrays(gl.GL_V3F, 0, np.arange(18.0, dtype=np.float32)[::2])
+    assert gl.glGetPointerv(gl.GL_VERTEX_ARRAY_POINTER)[1] == 2.0
+
+
+@pytest.mark.parametrize("call", [lambda q: gl.gluDisk(q, 0.0, 1.0, 2, 10**5),
+                                  lambda q: gl.gluPartialDisk(q, 0.5, 1.0, 3, 10**5, 0, 90)])
+def test_a_disk_of_many_loops_is_drawn_in_one_submission(call):
+    """One draw call per loop took ~120 us a loop (12 s for 10^5 loops)."""
+    gl.Context(8, 8, strict=True)
+    q = gl.gluNewQuadric()
+    gl.gluDisk(q, 0.0, 1.0, 2, 3)  # compiled once
+    t = time.perf_counter()
+    call(q)
+    gl.glFinish()
+    assert time.perf_counter() - t < 4.0

@@ -19,6 +19,7 @@ import importlib.util
 import json
 import subprocess
 import sys
+import time
 
 import numpy as np
 import pytest
@@ -184,8 +185,8 @@ def test_glu_cylinder_stream(normals, orientation):
 def test_glu_disk_stream(inner, orientation):
     outer, slices, loops = 2.0, 10, 3
     prims = glu_disk(inner, outer, slices, loops, orientation=orientation)
-    nstrips = loops - 1 if inner == 0.0 else loops
-    modes = ([FAN] if inner == 0.0 else []) + [QSTRIP] * nstrips
+    # the loops' quad strips come as one GL_TRIANGLES call (see test_glu_disk_strips_...)
+    modes = ([FAN] if inner == 0.0 else []) + [TRI]
     assert [p.mode for p in prims] == modes
     pos, nrm = triangles(prims)
     assert np.all(pos[..., 2] == 0.0)
@@ -199,10 +200,69 @@ def test_glu_disk_stream(inner, orientation):
 
 def test_glu_partial_disk_sweep():
     prims = glu_partial_disk(0.5, 1.0, 6, 1, 0.0, 90.0)
-    p = prims[0].positions
-    assert np.allclose(p[0], (0.0, 1.0, 0.0)) and np.allclose(p[-1], (0.5, 0.0, 0.0), atol=1e-7)
+    p = prims[0].positions      # the strip's triangles: (s2, s0, s3), (s0, s1, s3), ...
+    assert np.allclose(p[1], (0.0, 1.0, 0.0)) and np.allclose(p[-1], (0.5, 0.0, 0.0), atol=1e-7)
     neg = glu_partial_disk(0.5, 1.0, 6, 1, 90.0, -90.0)         # same sweep, from 0 to 90
     assert np.array_equal(neg[0].positions, p)
+
+
+def _disk_strips(inner, outer, slices, loops, start, sweep, outside):
+    """The slow twin of glu_partial_disk's strips: quad.c's loop, one GL_QUAD_STRIP of
+    float32 positions per loop (innermost loop a fan when inner == 0, left out here)."""
+    f = np.float32
+    if sweep < -360.0 or sweep > 360.0:
+        sweep = 360.0
+    if sweep < 0:
+        start, sweep = start + sweep, -sweep
+    delta = f(outer - inner)
+    offset = float(f(start / 180.0 * np.pi))
+    ang = [f(offset + ((np.pi * sweep) / 180.0) * i / slices) for i in range(slices + 1)]
+    sc = np.array([np.sin(float(a)) for a in ang], f)
+    cc = np.array([np.cos(float(a)) for a in ang], f)
+    if sweep == 360.0:
+        sc[slices], cc[slices] = sc[0], cc[0]
+    strips = []
+    for j in range(loops - 1 if inner == 0.0 else loops):
+        rlow = f(outer - float(delta * (f(j) / f(loops))))
+        rhigh = f(outer - float(delta * (f(j + 1) / f(loops))))
+        low = np.stack([rlow * sc, rlow * cc, np.zeros_like(sc)], 1)
+        high = np.stack([rhigh * sc, rhigh * cc, np.zeros_like(sc)], 1)
+        first, second = (low, high) if outside else (high, low)
+        strip = np.empty((2 * (slices + 1), 3), f)
+        strip[0::2], strip[1::2] = first, second
+        strips.append(S.DrawCall(QSTRIP, strip.astype(np.float64), None))
+    return strips
+
+
+@pytest.mark.parametrize("inner,outer,slices,loops,start,sweep", [
+    (0.0, 2.0, 13, 3, 0.0, 360.0), (0.5, 2.0, 9, 4, 30.0, 135.0), (0.0, 1.0, 2, 7, 10.0, -90.0),
+    (0.3, 0.3, 5, 2, 0.0, 400.0), (0.25, 1.0, 239, 1, -45.0, 359.0), (0.0, 1.5, 5, 1, 0, 360)])
+@pytest.mark.parametrize("orientation", ["outside", "inside"])
+def test_glu_disk_strips_draw_as_one_triangle_list_of_the_same_triangles(
+        inner, outer, slices, loops, start, sweep, orientation):
+    """Every loop's quad strip, triangulated as GL draws it, is in the one GL_TRIANGLES call,
+    bit for bit, in order, each triangle's vertex order and provoking vertex (last) kept."""
+    prims = glu_partial_disk(inner, outer, slices, loops, start, sweep, normals="none",
+                             orientation=orientation)
+    twin = _disk_strips(inner, outer, slices, loops, start, sweep, orientation == "outside")
+    got = [p for p in prims if p.mode == TRI]
+    assert len(got) == (1 if twin else 0) and len(prims) == len(got) + (inner == 0.0)
+    if twin:
+        assert np.array_equal(triangles(got)[0], triangles(twin)[0])
+
+
+def test_glu_disk_of_many_loops_is_one_submission():
+    """One draw call per loop took ~120 us a loop (24 s for these); one submission ~2 s."""
+    from phong import gl
+
+    gl.Context(16, 16, strict=True)
+    q = gl.gluNewQuadric()
+    gl.gluDisk(q, 0.0, 1.0, 2, 10)  # compiled once
+    t = time.perf_counter()
+    gl.gluDisk(q, 0.0, 1.0, 2, 10**5)
+    gl.gluPartialDisk(q, 0.5, 1.0, 3, 10**5, 0.0, 90.0)
+    gl.glFinish()
+    assert time.perf_counter() - t < 8.0
 
 
 def test_glu_invalid_arguments_draw_nothing():

@@ -20,6 +20,7 @@ from phong.gl.api.geometry import (
     glVertexPointer,
 )
 from phong.gl.context import GLArgumentError
+from phong.raster.request import SMALL_BYTES, require_memory
 
 
 @command(listable=False)
@@ -108,8 +109,9 @@ _INTERLEAVED = {int(getattr(C, k)): v for k, v in INTERLEAVED.items()}
 
 @command(listable=False)
 def glInterleavedArrays(ctx, format, stride, pointer):
-    """Bind and enable the vertex, normal and colour arrays of one interleaved block (read
-    when this is called: later edits of `pointer` are not seen, unlike glVertexPointer's)."""
+    """Bind and enable the vertex, normal and colour arrays of one interleaved block: each a
+    view of `pointer`'s bytes at its offset, read at draw time as glVertexPointer's array is
+    (later edits of `pointer` are seen, and a draw reads only the vertices it draws)."""
     if int(format) not in _INTERLEAVED:
         return _bad_enum(ctx, "glInterleavedArrays", "format", format)
     if int(stride) < 0:
@@ -118,21 +120,52 @@ def glInterleavedArrays(ctx, format, stride, pointer):
     csize = (1 if ubyte else colors * _F) if colors else 0
     size = tex * _F + csize + normal * 3 * _F + vsize * _F
     stride = int(stride) or size
-    raw = np.ascontiguousarray(client_memory(pointer, np.float32, "glInterleavedArrays",
-                                             "pointer"))
-    buf = raw.tobytes()
+    block = _block_bytes(pointer)
     offset = tex * _F
     for array, on in ((C.GL_COLOR_ARRAY, colors), (C.GL_NORMAL_ARRAY, normal)):
         ctx.arrays[int(array)].enabled = bool(on)
     ctx.arrays[int(C.GL_VERTEX_ARRAY)].enabled = True
     if colors:
         glColorPointer.gl_impl(ctx, colors, C.GL_UNSIGNED_BYTE if ubyte else C.GL_FLOAT,
-                               stride, buf[offset:])
+                               stride, _at(block, offset, np.uint8 if ubyte else np.float32))
         offset += csize
     if normal:
-        glNormalPointer.gl_impl(ctx, C.GL_FLOAT, stride, buf[offset:])
+        glNormalPointer.gl_impl(ctx, C.GL_FLOAT, stride, _at(block, offset, np.float32))
         offset += 3 * _F
-    glVertexPointer.gl_impl(ctx, vsize, C.GL_FLOAT, stride, buf[offset:])
+    glVertexPointer.gl_impl(ctx, vsize, C.GL_FLOAT, stride, _at(block, offset, np.float32))
+
+
+def _block_bytes(pointer) -> np.ndarray:
+    """The interleaved block as (n,) uint8: a view of the pointer's memory (bytes, an array,
+    any buffer), as C is given its address. PyOpenGL passes an array that is not contiguous
+    (a strided or broadcast view) as a contiguous copy: that copy is made here, refused
+    (ResourceError) before it is allocated when it would not fit in memory."""
+    if isinstance(pointer, (bytes, bytearray)):
+        return np.frombuffer(pointer, np.uint8)
+    if isinstance(pointer, np.ndarray):
+        a = pointer
+        if a.dtype.kind not in "biuf":
+            raise GLArgumentError(f"glInterleavedArrays: pointer is {a.dtype} data; expected "
+                                  "numbers")
+        if not a.flags.c_contiguous:
+            require_memory(a.size * a.itemsize, f"glInterleavedArrays (a contiguous copy of "
+                           f"{a.size} numbers)", floor=SMALL_BYTES)
+            a = np.ascontiguousarray(a)
+    else:
+        try:
+            a = np.ascontiguousarray(client_memory(pointer, np.float32, "glInterleavedArrays",
+                                                   "pointer"))
+        except MemoryError:  # a sequence whose len() is larger than memory
+            raise GLArgumentError(f"glInterleavedArrays: pointer is {type(pointer).__name__}, "
+                                  "longer than memory") from None
+    return a.reshape(-1).view(np.uint8)
+
+
+def _at(block: np.ndarray, offset: int, dtype) -> np.ndarray:
+    """The block's bytes from `offset` as `dtype` numbers, a view (whole numbers only)."""
+    part = block[offset:]
+    size = np.dtype(dtype).itemsize
+    return part[:part.size // size * size].view(dtype)
 
 
 _POINTERS = {int(C.GL_VERTEX_ARRAY_POINTER): int(C.GL_VERTEX_ARRAY),

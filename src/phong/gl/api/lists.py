@@ -13,7 +13,11 @@ import numpy as np
 from phong.gl import constants as C
 from phong.gl.api.command import MAX_LIST_NESTING, _bad_enum, command, int32, uint32
 from phong.gl.api.geometry import client_memory
+from phong.gl.context import GLArgumentError
+from phong.raster.request import SMALL_BYTES, require_memory
 
+# bytes per name glCallLists reads: the pointer's number, its type's, its int64 and key
+CALL_BYTES_PER_NAME = 32
 MAX_KEY = 2**32 - 2  # Mesa's hash: ~0 - 1; its search for a free block stops before it
 # glCallLists' types (GL 2.1 §5.4): how the names are read from client memory
 CALL_TYPES = {int(C.GL_BYTE): (np.int8, 1), int(C.GL_UNSIGNED_BYTE): (np.uint8, 1),
@@ -105,7 +109,13 @@ def glCallLists(ctx, n, type, lists):  # the C form; the public glCallLists is b
     """Call n lists, their names read from `lists` as `type` (GL_2_BYTES: big-endian pairs
     of unsigned bytes, ...) plus glListBase's offset, as Mesa's translate_id reads them.
     Fewer than n names given: GL_INVALID_OPERATION, nothing called (C would read past the
-    array)."""
+    array).
+
+    The base is read once, before the first list runs, as Mesa's _mesa_CallLists (dlist.c)
+    reads it: a called list's glListBase sets the base of the next glCallLists. GL calls
+    every name; those that are no list (or an empty one) do nothing, so they are dropped at
+    once, vectorised: a broadcast array of two billion names that are not lists costs what
+    reading them costs. Names that would not fit in memory are a ResourceError first."""
     count = int32(n)
     if count < 0:
         return ctx.error(C.GL_INVALID_VALUE, "glCallLists", f"n {count} < 0")
@@ -115,22 +125,41 @@ def glCallLists(ctx, n, type, lists):  # the C form; the public glCallLists is b
     if kind is None:
         return _bad_enum(ctx, "glCallLists", "type", type)
     dtype, width = kind
-    raw = client_memory(lists, dtype, "glCallLists", "lists", count * width)
-    if raw.size < count * width:
+    live = np.fromiter((k for k, v in ctx.lists.items() if v), np.int64)
+    if live.size == 0 and isinstance(lists, np.ndarray) and lists.dtype.kind in "biuf":
+        held = lists.size  # nothing to call: the array's size is all GL's check needs
+    else:
+        require_memory(count * width * CALL_BYTES_PER_NAME, f"glCallLists({count})",
+                       floor=SMALL_BYTES)
+        try:
+            raw = client_memory(lists, dtype, "glCallLists", "lists", count * width)
+        except MemoryError:  # a sequence whose len() is larger than memory
+            raise _longer_than_memory(lists) from None
+        held = raw.size
+    if held < count * width:
         return ctx.error(C.GL_INVALID_OPERATION, "glCallLists",
-                         f"lists holds {raw.size // width} names; n is {count}")
+                         f"lists holds {held // width} names; n is {count}")
+    if live.size == 0:
+        return
     with np.errstate(all="ignore"):
-        values = raw[:count * width].astype(dtype)
+        values = raw[:count * width].astype(dtype, copy=False)
         if width > 1:
             digits = values.astype(np.int64).reshape(count, width)
             names = digits @ (256 ** np.arange(width - 1, -1, -1, dtype=np.int64))
         elif values.dtype.kind == "f":  # (GLint) of a float truncates; nan or inf: none
             values = values.astype(np.float64)
             names = np.trunc(values[np.isfinite(values) & (np.abs(values) < 2.0**31)])
+            names = names.astype(np.int64)
         else:
             names = values
-    for k in names.astype(np.int64).tolist():
-        _call_list(ctx, uint32(ctx.list_base + k))
+        # base + name in GLuint arithmetic (modulo 2^32), as C adds them
+        keys = names.astype(np.uint32) + np.uint32(ctx.list_base)
+    for k in keys[np.isin(keys, live.astype(np.uint32))].tolist():
+        _call_list(ctx, k)
+
+
+def _longer_than_memory(lists) -> GLArgumentError:
+    return GLArgumentError(f"glCallLists: lists is {type(lists).__name__}, longer than memory")
 
 
 _call_lists = glCallLists
@@ -138,16 +167,19 @@ _call_lists = glCallLists
 
 def glCallLists(*args):  # type: ignore[no-redef]  # noqa: F811 (PyOpenGL's forms, over C's)
     """glCallLists(n, type, lists), or PyOpenGL's glCallLists(lists): bytes are
-    GL_UNSIGNED_BYTE names, anything else an array of GLuint names."""
+    GL_UNSIGNED_BYTE names, anything else an array of GLuint names, as many as it holds
+    (wrapped to a GLsizei, as PyOpenGL passes its size through ctypes)."""
     if len(args) != 1:
         return _call_lists(*args)
     lists = args[0]
     if isinstance(lists, (bytes, bytearray)):
         return _call_lists(len(lists), C.GL_UNSIGNED_BYTE, lists)
-    names = client_memory(lists, np.uint32, "glCallLists", "lists")
-    with np.errstate(all="ignore"):
-        names = names.astype(np.uint32)
-    return _call_lists(names.size, C.GL_UNSIGNED_INT, names)
+    if not isinstance(lists, np.ndarray):
+        try:
+            lists = client_memory(lists, np.uint32, "glCallLists", "lists")
+        except MemoryError:  # a sequence whose len() is larger than memory
+            raise _longer_than_memory(lists) from None
+    return _call_lists(int32(lists.size), C.GL_UNSIGNED_INT, lists)
 
 
 glCallLists.gl_impl = _call_lists.gl_impl

@@ -14,14 +14,16 @@ from __future__ import annotations
 
 import inspect
 import re
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from phong.gl import constants as C
-from phong.gl.api.command import _bad_enum, command, warn_once
+from phong.gl.api.command import _bad_enum, command, int32, uint32, warn_once
 from phong.gl.api.geometry import client_memory
-from phong.gl.api.signatures import C_SIGNATURES
+from phong.gl.api.signatures import C_SIGNATURES, _is_integer
 from phong.gl.context import GLArgumentError
+from phong.raster.request import SMALL_BYTES, require_memory
 
 _TEX = "textures are not applied by phong.gl; surfaces keep their untextured colour"
 _PIXELS = "pixel rectangles are not drawn by phong.gl; the framebuffer is unchanged"
@@ -142,6 +144,13 @@ ENUMS: list[tuple[str, str, tuple[int, ...]]] = [
 ]
 
 
+# executed at once, never compiled into a display list (GL 2.1 §5.4): queries, names, client
+# state, buffer objects, selection and feedback; and GLU's queries and constructors
+IMMEDIATE = re.compile(r"glGet|glIs|glGen|glDelete|glAreTexturesResident|glRenderMode"
+                       r"|glSelectBuffer|glFeedbackBuffer|gl(Bind|Map|Unmap)Buffer"
+                       r"|glBuffer(Sub)?Data|gl\w+Pointer$|glClientActiveTexture|gluGet|gluNew")
+
+
 def _group(name: str) -> tuple[str, str | None, bool] | None:
     for pattern, does, lost, in_begin in GROUPS:
         if re.match(pattern, name):
@@ -156,17 +165,131 @@ def _enums(name: str) -> tuple[str, tuple[int, ...]] | None:
     return None
 
 
-def _names(ctx, kind: str, n) -> object:
-    """glGen{Textures,Buffers,Queries}(n): n unused names, one as an int (PyOpenGL's)."""
-    count = int(n)
+MAX_NAME = 2**32 - 2  # as glGenLists' (lists.MAX_KEY): Mesa's hash keys stop before ~0
+# bytes per name while glGen returns them (a GLuint) or glDelete reads them (the pointer's
+# number, its GLuint as int64, the sort that finds each name's block)
+GEN_BYTES_PER_NAME = 4
+DELETE_BYTES_PER_NAME = 32
+
+
+@dataclass
+class ObjectNames:
+    """The texture, buffer or query names glGen* made and glDelete* has not deleted.
+
+    starts, ends : (B,) int64, the sorted, disjoint [first, end) blocks of names in use
+    top : the largest name ever made; new names come past it while there is room, as Mesa's
+        _mesa_HashFindFreeKeyBlock finds them, so making or deleting two billion names costs
+        a few numbers, not a set of two billion
+    """
+
+    starts: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
+    ends: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
+    top: int = 0
+
+    def __contains__(self, name: int) -> bool:
+        i = int(np.searchsorted(self.starts, name, side="right")) - 1
+        return i >= 0 and name < int(self.ends[i])
+
+    def free_block(self, count: int) -> int:
+        """The first of `count` unused consecutive names (count >= 1), 0 if there is none."""
+        if MAX_NAME - count > self.top:
+            return self.top + 1
+        lo = np.concatenate([[1], self.ends])  # the gaps between the blocks in use
+        hi = np.concatenate([self.starts, [MAX_NAME]])
+        fits = np.flatnonzero(hi - lo >= count)
+        return int(lo[fits[0]]) if fits.size else 0
+
+    def add(self, first: int, count: int) -> None:
+        i = int(np.searchsorted(self.starts, first))
+        starts = np.insert(self.starts, i, first)
+        ends = np.insert(self.ends, i, first + count)
+        apart = starts[1:] != ends[:-1]  # merge blocks that touch
+        self.starts = starts[np.concatenate([[True], apart])]
+        self.ends = ends[np.concatenate([apart, [True]])]
+        self.top = max(self.top, first + count - 1)
+
+    def remove(self, names: np.ndarray) -> None:
+        """Delete `names` (int64 GLuints; unused names and 0 are ignored, as GL does)."""
+        doomed = np.sort(names)  # unique by sorting: NumPy 2's hashing unique is slower
+        doomed = doomed[np.concatenate([[True], doomed[1:] != doomed[:-1]])]
+        block = np.searchsorted(self.starts, doomed, side="right") - 1
+        inside = (block >= 0) & (doomed < self.ends[np.maximum(block, 0)])
+        doomed = doomed[inside]
+        if doomed.size == 0:
+            return
+        # a deleted name p in [a, b) leaves [a, p) and [p + 1, b): the blocks' starts and the
+        # p + 1, sorted, pair with their ends and the p, sorted; empty blocks are dropped
+        starts = np.sort(np.concatenate([self.starts, doomed + 1]))
+        ends = np.sort(np.concatenate([self.ends, doomed]))
+        kept = starts < ends
+        self.starts, self.ends = starts[kept], ends[kept]
+
+
+def _object_names(ctx, kind: str) -> ObjectNames:
+    return ctx.other.setdefault(kind, ObjectNames())
+
+
+def _gen(ctx, kind: str, n) -> object:
+    """glGen{Textures,Buffers,Queries}(n): n unused names, one as an int (PyOpenGL's).
+
+    n is a GLsizei (wrapped to 32 bits, as ctypes passes it); more names than memory holds is
+    a ResourceError before anything changes, as glReadPixels refuses a rectangle (GL would
+    record GL_OUT_OF_MEMORY); no block of n unused names left is GL_OUT_OF_MEMORY, as Mesa
+    records it."""
+    call = f"glGen{kind}"
+    count = int32(n)
     if count < 0:
-        ctx.error(C.GL_INVALID_VALUE, f"glGen{kind}", f"n {count} < 0")
-        return None
-    used = ctx.other.setdefault(kind, set())
-    first = max(used, default=0) + 1
-    names = np.arange(first, first + count, dtype=np.uint32)
-    used.update(int(k) for k in names)
-    return names[0] if count == 1 else names
+        return ctx.error(C.GL_INVALID_VALUE, call, f"n {count} < 0")
+    require_memory(count * GEN_BYTES_PER_NAME, f"{call}({count})", floor=SMALL_BYTES)
+    names = _object_names(ctx, kind)
+    first = names.free_block(count) if count else 0
+    if count and not first:
+        return ctx.error(C.GL_OUT_OF_MEMORY, call, f"no {count} consecutive unused names left")
+    if count:
+        names.add(first, count)
+    made = np.arange(first, first + count, dtype=np.uint32)
+    return made[0] if count == 1 else made
+
+
+def _delete(ctx, kind: str, args: tuple) -> None:
+    """glDelete{Textures,Buffers,Queries}(n, names), or PyOpenGL's (names), n then their size.
+
+    As GL's C signature reads them: n a GLsizei (n < 0: GL_INVALID_VALUE), then the first n
+    GLuints of the pointer, no further (a broadcast view of billions of names costs what is
+    read; in the one-argument form its size wraps to a GLsizei, as ctypes passes it). Names
+    that are not numbers, or fewer than n of them, are a GLArgumentError before anything
+    changes."""
+    call = f"glDelete{kind}"
+    what = {"Textures": "textures", "Buffers": "buffers", "Queries": "ids"}[kind]
+    data = args[-1]
+    if len(args) > 1 and not _is_integer(args[0]):
+        raise GLArgumentError(f"{call}: n is {args[0]!r:.40} ({type(args[0]).__name__}); "
+                              "expected an integer (GLsizei)")
+    if not isinstance(data, (bytes, bytearray, np.ndarray)):
+        try:  # a sequence, a typed buffer, a number: PyOpenGL makes a GLuint array of it
+            data = np.asarray(data)
+        except (TypeError, ValueError, OverflowError, MemoryError):
+            raise GLArgumentError(f"{call}: {what} is {type(args[-1]).__name__}; expected "
+                                  "names (GLuint)") from None
+    size = len(data) // 4 if isinstance(data, (bytes, bytearray)) else data.size
+    if isinstance(data, np.ndarray) and data.dtype.kind not in "biuf":
+        raise GLArgumentError(f"{call}: {what} is {type(args[-1]).__name__} data of "
+                              f"{data.dtype}; expected names (GLuint)")
+    count = int32(args[0] if len(args) > 1 else size)
+    if count < 0:
+        return ctx.error(C.GL_INVALID_VALUE, call, f"n {count} < 0")
+    if size < count:
+        raise GLArgumentError(f"{call}: {what} holds {size} names; n is {count}")
+    names = ctx.other.get(kind)
+    if count == 0 or names is None or names.starts.size == 0:
+        return None  # no name is in use: there is nothing to read
+    require_memory(count * DELETE_BYTES_PER_NAME, f"{call}({count})", floor=SMALL_BYTES)
+    raw = client_memory(data, np.uint32, call, what, count)[:count]
+    with np.errstate(all="ignore"):
+        if raw.dtype.kind == "f":  # (GLuint) of a float truncates; nan, inf or huge: none
+            raw = np.trunc(raw[np.isfinite(raw) & (np.abs(raw) < 2.0**63)])
+        names.remove(raw.astype(np.int64) & 0xFFFFFFFF)
+    return None
 
 
 def _result(ctx, name: str, args: tuple):
@@ -174,15 +297,12 @@ def _result(ctx, name: str, args: tuple):
     kind = re.sub(r"^gl(Gen|Delete|Is|Bind)", "", name)
     kind = {"Texture": "Textures", "Buffer": "Buffers", "Query": "Queries"}.get(kind, kind)
     if name.startswith("glGen") and kind in ("Textures", "Buffers", "Queries"):
-        return _names(ctx, kind, args[0])
-    if name.startswith("glIs"):
-        used = ctx.other.get(kind, set())
-        return C.GL_TRUE if int(args[0]) in used else C.GL_FALSE
+        return _gen(ctx, kind, args[0])
+    if name.startswith("glIs") and kind in ("Textures", "Buffers", "Queries"):
+        used = ctx.other.get(kind)
+        return C.GL_TRUE if used is not None and uint32(args[0]) in used else C.GL_FALSE
     if name.startswith("glDelete") and kind in ("Textures", "Buffers", "Queries"):
-        doomed = args[-1] if len(args) > 1 else args[0]
-        ctx.other.get(kind, set()).difference_update(
-            int(k) for k in np.asarray(doomed).reshape(-1))
-        return None
+        return _delete(ctx, kind, args)
     if name == "glClipPlane":
         eq = np.asarray(client_memory(args[1], np.float64, name, "equation"), np.float64)
         if eq.size < 4:
@@ -239,8 +359,7 @@ def _make(name: str) -> object:
     f.__signature__ = inspect.Signature(  # type: ignore[attr-defined]
         [inspect.Parameter(p, inspect.Parameter.POSITIONAL_OR_KEYWORD)
          for p in ["ctx", *params]])
-    queries = name.startswith(("glGet", "glIs", "glGen", "glRenderMode", "gluGet", "gluNew"))
-    return command(f, listable=not queries, in_begin=in_begin)
+    return command(f, listable=not IMMEDIATE.match(name), in_begin=in_begin)
 
 
 FUNCTIONS = {n: _make(n) for n in C_SIGNATURES if _group(n) is not None}

@@ -17,7 +17,19 @@ import math
 
 import numpy as np
 
-from phong.gl.shapes import _F, _PI, GL_QUAD_STRIP, GL_TRIANGLE_FAN, DrawCall, _prim, _xyz
+from phong.gl.shapes import (
+    _F,
+    _PI,
+    GL_QUAD_STRIP,
+    GL_TRIANGLE_FAN,
+    GL_TRIANGLES,
+    SHAPE_BYTES_PER_VERTEX,
+    DrawCall,
+    _prim,
+    _xyz,
+    triangulate,
+)
+from phong.raster.request import SMALL_BYTES, require_memory
 
 __all__ = ["glu_sphere", "glu_cylinder", "glu_disk", "glu_partial_disk"]
 
@@ -243,10 +255,17 @@ def glu_cylinder(base, top, height, slices, stacks, normals="smooth", orientatio
 def glu_partial_disk(inner, outer, slices, loops, start, sweep, normals="smooth",
                      orientation="outside", current_normal=(0.0, 0.0, 1.0)) -> list[DrawCall]:
     """``gluPartialDisk(quad, inner, outer, slices, loops, start, sweep)`` in the z = 0 plane:
-    if ``inner == 0`` a ``GL_TRIANGLE_FAN`` around the centre for the innermost loop, then one
-    ``GL_QUAD_STRIP`` per loop from the outer edge inwards. Angles are in degrees clockwise
+    if ``inner == 0`` a ``GL_TRIANGLE_FAN`` around the centre for the innermost loop, then the
+    ``GL_QUAD_STRIP`` of each loop from the outer edge inwards. Angles are in degrees clockwise
     from +y (GLU's ``x = r sin``, ``y = r cos``). The normal (0, 0, +-1) is set once before the
     first vertex. Port of ``gluPartialDisk`` in quad.c.
+
+    The strips come as one ``GL_TRIANGLES`` call: the triangles GL makes of each strip
+    (`phong.gl.shapes.triangulate`), strip after strip, each with its vertex order and its
+    provoking vertex (last), so they draw pixel for pixel as the strips do, in one submission
+    however many loops there are (``quad.c`` makes one ``glBegin`` per loop). Their vertices
+    are computed for all loops at once, with quad.c's float32 roundings. A disk whose
+    triangles' vertices would not fit in memory is a ResourceError.
     """
     kind = _normals_kind(normals)
     outside = _outside(orientation)
@@ -270,31 +289,38 @@ def glu_partial_disk(inner, outer, slices, loops, start, sweep, normals="smooth"
     if sweep == 360.0:
         sc[slices], cc[slices] = sc[0], cc[0]
 
+    strips = loops - 1 if inner == 0.0 else loops
+    faces = triangulate(GL_QUAD_STRIP, 2 * (slices + 1))        # (2 slices, 3), the same each
+    require_memory(strips * faces.size * SHAPE_BYTES_PER_VERTEX,
+                   f"gluPartialDisk({slices}, {loops}) ({strips * faces.size} vertices)",
+                   floor=SMALL_BYTES)
     rec = _Immediate(kind != "none", current_normal)
     first_normal = _xyz(0.0, 0.0, 1.0 if outside else -1.0)
     floops = _F(loops)
 
     def emit(mode, pos):
         nrm = _nan_rows(len(pos))
-        if not rec.prims:
+        if not rec.prims and len(pos):
             nrm[0] = first_normal             # glNormal3f once, before everything
         rec.emit(mode, pos, nrm)
 
+    # each loop's radius, rows j = 0 .. loops: outer - delta * (j / loops), as quad.c rounds it
+    # (the quotient and product in float, the difference in double, stored in a float)
+    frac = np.arange(loops + 1).astype(_F) / floops
+    radius = (outer - (delta * frac).astype(np.float64)).astype(_F)
     if inner == 0.0:
-        finish = loops - 1
-        rlow = _F(outer - float(delta * (_F(loops - 1) / floops)))
+        rlow = radius[loops - 1]
         order = np.arange(slices, -1, -1) if outside else np.arange(slices + 1)
         emit(GL_TRIANGLE_FAN, np.concatenate([_xyz(0.0, 0.0, 0.0),
                                               _xyz(rlow * sc[order], rlow * cc[order], 0.0)]))
-    else:
-        finish = loops
-    for j in range(finish):
-        rlow = _F(outer - float(delta * (_F(j) / floops)))
-        rhigh = _F(outer - float(delta * (_F(j + 1) / floops)))
-        low = _xyz(rlow * sc, rlow * cc, 0.0)
+    if strips:
+        rlow, rhigh = radius[:strips, None], radius[1:strips + 1, None]
+        low = _xyz(rlow * sc, rlow * cc, 0.0)                  # (strips, slices + 1, 3)
         high = _xyz(rhigh * sc, rhigh * cc, 0.0)
         first, second = (low, high) if outside else (high, low)
-        emit(GL_QUAD_STRIP, _interleave(first, second))
+        pairs = np.empty((strips, 2 * (slices + 1), 3), dtype=_F)
+        pairs[:, 0::2], pairs[:, 1::2] = first, second         # each loop's quad strip
+        emit(GL_TRIANGLES, pairs[:, faces].reshape(-1, 3))
     return rec.prims
 
 

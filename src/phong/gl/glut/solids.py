@@ -4,6 +4,7 @@ warn."""
 
 from __future__ import annotations
 
+import functools
 import inspect
 import re
 
@@ -99,14 +100,44 @@ def glutSolidSierpinskiSponge(ctx, num_levels, offset, scale):
     and 16 levels or more draw nothing, as freeglut's wrapped count does."""
     name = "glutSolidSierpinskiSponge"
     levels = int32(num_levels)
-    where = client_memory(offset, np.float64, name, "offset")
-    if where.size < 3:
-        raise GLArgumentError(f"{name}: offset holds {where.size} numbers; expected 3")
+    where = _sponge_offset(name, offset)
     n = polyhedra.sponge_vertex_count(levels)
     require_memory(n * SHAPE_BYTES_PER_VERTEX, f"{name}({levels}) ({n} vertices)",
                    floor=SMALL_BYTES)
-    draw_shape(ctx, name, (), polyhedra.glut_solid_sierpinski_sponge, levels,
-               where[:3].astype(np.float64), float(scale))
+    draw_shape(ctx, name, (), polyhedra.glut_solid_sierpinski_sponge, levels, where,
+               float(scale))
+
+
+def _sponge_offset(name: str, offset) -> np.ndarray:
+    """The sponge's offset, a double[3] in C: its first 3 numbers as float64, copied (a
+    display list keeps the values of the call); a GLArgumentError if it holds fewer."""
+    try:
+        where = client_memory(offset, np.float64, name, "offset", 3)
+    except MemoryError:  # a sequence whose len() is larger than memory
+        raise GLArgumentError(f"{name}: offset is {type(offset).__name__}, longer than "
+                              "memory; expected 3 numbers") from None
+    if where.size < 3:
+        raise GLArgumentError(f"{name}: offset holds {where.size} numbers; expected 3")
+    with np.errstate(all="ignore"):  # as C converts: out of range gives inf
+        return where[:3].astype(np.float64)
+
+
+def _offset_first(sponge):
+    """The public sponge command: its offset checked and copied before the command runs, so
+    that a bad one is refused before anything changes (compiled into a list, drawn, warned)."""
+    name = sponge.__name__
+
+    @functools.wraps(sponge)
+    def call(*args):
+        if len(args) == 3:  # another count: the command's checker says so
+            args = (args[0], _sponge_offset(name, args[1]), args[2])
+        return sponge(*args)
+
+    call.gl_impl = sponge.gl_impl
+    return call
+
+
+glutSolidSierpinskiSponge = _offset_first(glutSolidSierpinskiSponge)
 
 
 def _undrawn_solid(name: str, lost: str):
@@ -128,3 +159,4 @@ _WIRE = "wireframe solids are lines, which phong.gl does not rasterize; nothing 
 for _name in C_SIGNATURES:
     if _name.startswith("glutWire"):
         globals()[_name] = _undrawn_solid(_name, _WIRE)
+glutWireSierpinskiSponge = _offset_first(globals()["glutWireSierpinskiSponge"])

@@ -23,7 +23,10 @@ from dataclasses import dataclass, field
 
 from phong.errors import PhongWarning
 from phong.gl import constants as C
-from phong.gl.api.signatures import C_SIGNATURES, checker
+from phong.gl import context
+from phong.gl.api.command import int32
+from phong.gl.api.signatures import C_SIGNATURES, _is_integer, checker
+from phong.gl.context import GLArgumentError
 
 _WARNED: set[str] = set()
 
@@ -34,6 +37,7 @@ class Window:
     title: str
     callbacks: dict = field(default_factory=dict)
     data: object = None
+    parent: int = 0  # the window a subwindow was made in, 0 for a top-level window
 
 
 @dataclass
@@ -109,12 +113,11 @@ def glutInitWindowPosition(x, y):
     STATE.init_position = (int(x), int(y))
 
 
-def _create_window(title, size: tuple[int, int]) -> int:
-    from phong.gl.context import Context
-
-    ctx = Context(max(size[0], 1), max(size[1], 1))
+def _create_window(title, size: tuple[int, int], parent: int = 0) -> int:
+    ctx = context.Context(max(size[0], 1), max(size[1], 1))
     wid = max(STATE.windows, default=0) + 1
-    STATE.windows[wid] = Window(ctx, title.decode() if isinstance(title, bytes) else str(title))
+    STATE.windows[wid] = Window(ctx, title.decode() if isinstance(title, bytes) else str(title),
+                                parent=parent)
     STATE.window = wid
     return wid
 
@@ -129,15 +132,33 @@ def glutCreateWindow(title):
        "subwindows are separate offscreen framebuffers; they are not composed into their "
        "parent")
 def glutCreateSubWindow(window, x, y, width, height):
-    return _create_window("subwindow", (int(width), int(height)))
+    parent = int32(window)
+    return _create_window("subwindow", (int(width), int(height)),
+                          parent if parent in STATE.windows else 0)
 
 
 def glutDestroyWindow(window=None):
-    """glutDestroyWindow(window): destroy a window (its context is dropped)."""
-    wid = STATE.window if window is None else int(window)
-    STATE.windows.pop(wid, None)
+    """glutDestroyWindow(window): destroy a window and its subwindows (their contexts are
+    dropped); an id that is no window is ignored, as freeglut ignores it.
+
+    As freeglut's fgAddToWindowDestroyList and fgDestroyWindow: a destroyed current window
+    leaves no current window (glutGetWindow() is 0) and no current GL context, so GL calls
+    then raise "no current phong.gl context" rather than draw into a dropped framebuffer;
+    destroying another window leaves the current one current."""
+    if window is not None and not _is_integer(window):
+        raise GLArgumentError(f"glutDestroyWindow: window is {window!r:.40} "
+                              f"({type(window).__name__}); expected an integer (a window id)")
+    wid = STATE.window if window is None else int32(window)
+    w = STATE.windows.get(wid)
+    if w is None:
+        return
+    for child in [k for k, c in STATE.windows.items() if c.parent == wid]:
+        glutDestroyWindow(child)
+    del STATE.windows[wid]
     if STATE.window == wid:
         STATE.window = 0
+    if context._current is w.ctx:
+        context._current = None
 
 
 @_glut("the current window's id, 0 if none")
@@ -156,6 +177,8 @@ def glutSetWindow(window):
 # --------------------------------------------------------------------------- the loop
 def _draw_all() -> None:
     for wid, w in list(STATE.windows.items()):
+        if wid not in STATE.windows:  # destroyed by an earlier window's callback
+            continue
         glutSetWindow(wid)
         ctx = w.ctx
         reshape, display = w.callbacks.get("glutReshapeFunc"), w.callbacks.get("glutDisplayFunc")
