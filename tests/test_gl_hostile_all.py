@@ -377,6 +377,7 @@ def test_destroy_window_refuses_what_is_no_window_id(bad, glut_windows):
     assert gl.glutGetWindow() == wid and wid in windows.STATE.windows
 
 
+@pytest.mark.filterwarnings("ignore:glutCreateSubWindow")
 def test_destroying_the_current_window_leaves_no_current_context(glut_windows):
     """freeglut's fgAddToWindowDestroyList: the current window becomes none (glutGetWindow()
     is 0) and its context is no longer current, so GL calls say there is none."""
