@@ -65,11 +65,7 @@ def main() -> None:
     teapot = phong.load_scene(ROOT / "examples" / "teapot.toml")
     save(passes_strip(teapot), "passes.png")
     for name in ("teapot", "three_lights", "spot", "bunny"):
-        try:
-            s = phong.load_scene(ROOT / "examples" / f"{name}.toml")
-        except phong.InputError as e:  # the bunny needs ../shared/models
-            print(f"skipped {name}: {e}")
-            continue
+        s = phong.load_scene(ROOT / "examples" / f"{name}.toml")
         save(Image.fromarray(phong.render(s).to_uint8()), f"{name}.png")
 
 

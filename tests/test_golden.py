@@ -18,7 +18,6 @@ import phong
 ROOT = Path(__file__).resolve().parent.parent
 GOLDEN = ROOT / "tests" / "data" / "golden"
 OUTPUT = ROOT / "tests" / "output"
-MODELS = ROOT.parent / "shared" / "models"
 
 CASES = [
     ("teapot", "phong", 4), ("sphere", "constant", 1), ("sphere", "flat", 1),
@@ -35,8 +34,6 @@ OUTLIERS = 0.001
 @pytest.mark.parametrize("example,shading,samples", CASES,
                          ids=[f"{e}_{s}" for e, s, _ in CASES])
 def test_example_matches_reference(example, shading, samples, update_golden):
-    if example == "bunny" and not (MODELS / "stanford-bunny.obj").exists():
-        pytest.skip("the bunny example needs ../shared/models/stanford-bunny.obj")
     scene = phong.load_scene(ROOT / "examples" / f"{example}.toml")
     w = 200
     h = round(w * scene.settings.height / scene.settings.width)

@@ -140,3 +140,45 @@ def test_a_ply_with_vertex_colours_says_they_are_not_kept(tmp_path):
     with pytest.warns(phong.errors.PhongWarning, match="colours are not kept"):
         objs = phong.load_mesh(tmp_path / "red.ply")
     assert objs[0].mesh.faces.shape == (12, 3)
+
+
+def _gzip(path, data: bytes):
+    import gzip
+
+    with gzip.open(path, "wb") as f:
+        f.write(data)
+    return path
+
+
+def test_gzip_compressed_meshes_read_as_the_plain_file(tmp_path):
+    import tempfile
+
+    plain = DATA / "quad_normals.ply"
+    gz = _gzip(tmp_path / "quad.ply.gz", plain.read_bytes())
+    before = set(Path(tempfile.gettempdir()).glob("phong-mesh-*"))
+    a, b = phong.load_mesh(plain)[0].mesh, phong.load_mesh(gz)[0].mesh
+    assert np.array_equal(a.positions, b.positions) and np.array_equal(a.faces, b.faces)
+    assert np.array_equal(a.normals, b.normals)
+    assert set(Path(tempfile.gettempdir()).glob("phong-mesh-*")) == before  # no debris
+    (tmp_path / "s.toml").write_text('[[objects]]\nmesh = "quad.ply.gz"\n')
+    assert phong.load_scene(tmp_path / "s.toml").objects[0].mesh.faces.shape == a.faces.shape
+
+
+def test_bad_gzip_meshes_are_named_with_the_reason(tmp_path):
+    data = (DATA / "tetra.off").read_bytes()
+    whole = _gzip(tmp_path / "t.off.gz", data).read_bytes()
+    (tmp_path / "cut.off.gz").write_bytes(whole[: len(whole) // 2])
+    with pytest.raises(InputError, match="cut off") as e:
+        phong.load_mesh(tmp_path / "cut.off.gz")
+    assert e.value.source == str(tmp_path / "cut.off.gz")
+    (tmp_path / "plain.off.gz").write_bytes(data)
+    with pytest.raises(InputError, match="not valid gzip"):
+        phong.load_mesh(tmp_path / "plain.off.gz")
+    _gzip(tmp_path / "broken.off.gz", b"OFF\n3 1 0\n0 0 0\n1 0 0\n")
+    with pytest.raises(InputError) as e:
+        phong.load_mesh(tmp_path / "broken.off.gz")
+    assert e.value.source == str(tmp_path / "broken.off.gz")
+    assert "phong-mesh-" not in str(e.value)
+    _gzip(tmp_path / "m.obj.gz", (DATA / "cube.obj").read_bytes())
+    with pytest.raises(InputError, match="keep those uncompressed"):
+        phong.load_mesh(tmp_path / "m.obj.gz")

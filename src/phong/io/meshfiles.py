@@ -35,6 +35,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from phong.errors import InputError, PhongWarning
+from phong.io.compressed import inner_extension, read_gzip
 from phong.io.meshchecks import check_file
 from phong.scene.materials import Material
 from phong.scene.mesh import Mesh, float32_positions
@@ -64,7 +65,8 @@ def load_mesh_file(path: str | os.PathLike) -> list[MeshPart]:
 
     Parameters
     ----------
-    path : a .obj (with its .mtl files), .ply, .stl, .off, .glb or .gltf file.
+    path : a .obj (with its .mtl files), .ply, .stl, .off, .glb or .gltf file, or a
+        gzip-compressed .ply.gz, .stl.gz, .off.gz or .glb.gz (`phong.io.compressed`).
 
     Returns
     -------
@@ -80,7 +82,9 @@ def load_mesh_file(path: str | os.PathLike) -> list[MeshPart]:
     p = Path(os.fspath(path))
     src = str(p)
     ext = p.suffix.lower()
-    if ext not in SUPPORTED_EXTENSIONS:
+    if ext == ".gz":
+        inner_extension(p)  # before the file is opened: the name says what it holds
+    elif ext not in SUPPORTED_EXTENSIONS:
         raise InputError(
             f'unsupported mesh file extension "{p.suffix}"; expected one of '
             + ", ".join(SUPPORTED_EXTENSIONS),
@@ -95,6 +99,8 @@ def load_mesh_file(path: str | os.PathLike) -> list[MeshPart]:
                          "file", source=src)
     if not os.access(p, os.R_OK):
         raise InputError("cannot read file: permission denied", source=src)
+    if ext == ".gz":
+        return read_gzip(p, load_mesh_file)
     if ext == ".obj":
         from phong.io.obj import read_obj
 

@@ -17,6 +17,7 @@ import tomllib
 from pathlib import Path
 
 from phong.errors import InputError, ResourceError
+from phong.io.compressed import COMPRESSED_EXTENSIONS
 from phong.io.scenefile_camera import CAMERA_KEYS as CAMERA_KEYS
 from phong.io.scenefile_camera import read_camera
 from phong.io.scenefile_lights import LIGHT_KEYS as LIGHT_KEYS
@@ -234,10 +235,12 @@ def _objects(r: TableReader, base: Path, materials: dict[str, Material],
     if not p.is_file():
         r.fail(f"{mesh_name!r} is not a file (looked at {p.resolve()}); expected a mesh file",
                "mesh")
-    if p.suffix.lower() not in MESH_EXTENSIONS:
+    if p.suffix.lower() not in MESH_EXTENSIONS and not (
+            p.suffix.lower() == ".gz" and Path(p.stem).suffix.lower() in COMPRESSED_EXTENSIONS):
         ext = repr(p.suffix) if p.suffix else "(none)"
         r.fail(f"unsupported mesh file extension {ext}; expected one of "
-               f"{', '.join(MESH_EXTENSIONS)} or a primitive: {', '.join(SHAPES)}", "mesh")
+               f"{', '.join(MESH_EXTENSIONS)} (.ply, .stl, .off and .glb also gzip-compressed, "
+               f"NAME.ply.gz) or a primitive: {', '.join(SHAPES)}", "mesh")
     if not os.access(p, os.R_OK):
         r.fail(f"mesh file {mesh_name!r} is not readable (permission denied)", "mesh")
     try:
