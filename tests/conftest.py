@@ -55,3 +55,22 @@ def pytest_addoption(parser):
 @pytest.fixture
 def update_golden(request) -> bool:
     return bool(request.config.getoption("--update-golden"))
+
+
+MODELS = __import__("pathlib").Path(__file__).parent / "data" / "models"
+
+
+@pytest.fixture
+def real_model(tmp_path):
+    """real_model("spot.obj") -> the path of a plain copy of tests/data/models/spot.obj.gz
+    (real meshes kept gzip-compressed in the repository; OBJ is read uncompressed)."""
+    import gzip
+    import shutil
+
+    def plain(name: str):
+        out = tmp_path / name
+        with gzip.open(MODELS / f"{name}.gz", "rb") as f, open(out, "wb") as g:
+            shutil.copyfileobj(f, g)
+        return out
+
+    return plain

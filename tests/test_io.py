@@ -14,7 +14,6 @@ from phong.io import SUPPORTED_EXTENSIONS, MeshPart, load_mesh_file
 from phong.scene.mesh import Mesh
 
 DATA = Path(__file__).parent / "data" / "io"
-MODELS = Path("/work/shared/models")
 
 
 def write(tmp_path: Path, name: str, text: str) -> Path:
@@ -386,10 +385,10 @@ def test_trimesh_format_errors(tmp_path):
 # --------------------------------------------------------------------------- real data
 
 
-@pytest.mark.skipif(not (MODELS / "stanford-bunny.obj").exists(), reason="no shared models")
-def test_stanford_bunny():
+def test_stanford_bunny(real_model):
+    path = real_model("stanford-bunny.obj")
     start = time.perf_counter()
-    parts = load_mesh_file(MODELS / "stanford-bunny.obj")
+    parts = load_mesh_file(path)
     seconds = time.perf_counter() - start
     print(f"\nstanford-bunny.obj loaded in {seconds:.3f} s")
     mesh = only(parts)
@@ -401,7 +400,6 @@ def test_stanford_bunny():
     assert mesh.faces.max() == len(mesh.positions) - 1
 
 
-@pytest.mark.skipif(not (MODELS / "spot.obj").exists(), reason="no shared models")
-def test_spot_has_uvs():
-    mesh = only(load_mesh_file(MODELS / "spot.obj"))
+def test_spot_has_uvs(real_model):
+    mesh = only(load_mesh_file(real_model("spot.obj")))
     assert mesh.faces.shape == (5856, 3) and mesh.uvs is not None and mesh.normals is None

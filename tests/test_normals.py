@@ -77,17 +77,10 @@ def test_angle_weighting():
     assert n0[2] > 0.9 and n0[0] < 0
 
 
-def test_fandisk_keeps_creases():
-    import os
-
-    path = os.path.join(os.path.dirname(__file__), "..", "..", "shared", "models", "fandisk.obj")
-    if not os.path.exists(path):
-        import pytest
-
-        pytest.skip("fandisk.obj not available (../shared/models)")
+def test_fandisk_keeps_creases(real_model):
     from phong.io import load_mesh_file
 
-    mesh = load_mesh_file(path)[0].mesh
+    mesh = load_mesh_file(real_model("fandisk.obj"))[0].mesh
     m = with_normals(Mesh(mesh.positions, mesh.faces), 30.0)
     assert m.positions.shape[0] > mesh.positions.shape[0] * 1.05  # crease vertices split
     assert np.allclose(np.linalg.norm(m.normals, axis=1), 1.0, atol=1e-5)
