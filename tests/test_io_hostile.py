@@ -65,11 +65,11 @@ def test_mtllib_naming_another_file_quotes_nothing_of_it(tmp_path, secret):
 
 
 def test_mtllib_outside_the_folder_is_read(tmp_path):
-    (tmp_path / "shared").mkdir()
-    write(tmp_path / "shared" / "lib.mtl", "newmtl red\nKd 1 0 0\n")
+    (tmp_path / "common").mkdir()  # a library beside the model's folder, in the test's own
+    write(tmp_path / "common" / "lib.mtl", "newmtl red\nKd 1 0 0\n")
     (tmp_path / "model").mkdir()
     path = write(tmp_path / "model" / "m.obj",
-                 "mtllib ../shared/lib.mtl\n" + TRI + "usemtl red\nf 1 2 3\n")
+                 "mtllib ../common/lib.mtl\n" + TRI + "usemtl red\nf 1 2 3\n")
     assert load_mesh_file(path)[0].material.diffuse == (1.0, 0.0, 0.0)
 
 

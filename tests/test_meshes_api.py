@@ -182,3 +182,14 @@ def test_bad_gzip_meshes_are_named_with_the_reason(tmp_path):
     _gzip(tmp_path / "m.obj.gz", (DATA / "cube.obj").read_bytes())
     with pytest.raises(InputError, match="keep those uncompressed"):
         phong.load_mesh(tmp_path / "m.obj.gz")
+
+
+@pytest.mark.filterwarnings("ignore::phong.errors.PhongWarning")
+@pytest.mark.parametrize("bad", [None, 3, b"x.ply", ["x.ply"]])
+def test_a_path_that_is_no_path_is_named(bad):
+    img = phong.render(phong.Scene(), 4, 4, passes=("mask",))
+    for call in (lambda: phong.load_mesh(bad), lambda: phong.load_scene(bad),
+                 lambda: img.save(bad), lambda: img.save_pass("mask", bad)):
+        with pytest.raises(InputError, match="expected a file path") as e:
+            call()
+        assert e.value.where == "argument path"

@@ -13,6 +13,7 @@ import numpy as np
 
 from phong.errors import InputError
 from phong.io.atomic import target, write_atomic
+from phong.scene._checks import file_path
 
 FORMATS = (".png", ".npy")
 PASS_FIELDS = ("linear_depth", "normals", "albedo", "object_id", "material_id", "mask")
@@ -35,7 +36,7 @@ def check_output_path(path: str | os.PathLike) -> Path:
     Checks the extension, that the path is not a folder, and that its folder exists and is
     writable, so a render can be refused before it starts.
     """
-    path = Path(path)
+    path = file_path("path", path)
     ext = path.suffix.lower()
     if ext not in FORMATS:
         raise InputError(_unknown_format(ext), source=str(path))
@@ -153,7 +154,7 @@ class Image:
 
         `srgb` and `bits` apply to PNG only: a .npy file holds the linear values.
         """
-        path = Path(path)
+        path = file_path("path", path)
         ext = path.suffix.lower()
         if ext not in FORMATS:
             raise InputError(_unknown_format(ext), source=str(path))
@@ -174,7 +175,7 @@ class Image:
             raise InputError(f"this image has no {name} pass; expected one of "
                              f"{', '.join(self.passes)} (render(..., passes=[{name!r}]))",
                              where="argument name")
-        path = Path(path)
+        path = file_path("path", path)
         ext = path.suffix.lower()
         if ext == ".npy":
             write_atomic(path, lambda f: np.save(f, np.ascontiguousarray(plane)))

@@ -37,6 +37,7 @@ import numpy as np
 from phong.errors import InputError, PhongWarning
 from phong.io.compressed import inner_extension, read_gzip
 from phong.io.meshchecks import check_file
+from phong.scene._checks import file_path
 from phong.scene.materials import Material
 from phong.scene.mesh import Mesh, float32_positions
 
@@ -79,7 +80,7 @@ def load_mesh_file(path: str | os.PathLike) -> list[MeshPart]:
         indices out of range, non-finite coordinates, or no faces; naming the file and,
         for OBJ/MTL, the line.
     """
-    p = Path(os.fspath(path))
+    p = file_path("path", path)
     src = str(p)
     ext = p.suffix.lower()
     if ext == ".gz":

@@ -116,7 +116,7 @@ def read_library_names(rest: str, obj_path: Path, line: int) -> dict[str, Materi
     """The materials of the libraries named by an OBJ's "mtllib `rest`" on line `line`.
 
     A name is relative to the OBJ's folder unless absolute. Names leading out of that
-    folder (../shared/materials.mtl) are read: material libraries shared between models
+    folder (../common/materials.mtl) are read: material libraries shared between models
     are common. What keeps another file's content out of the messages is `read_mtl`'s check
     that the file is an MTL; the messages name the path only.
     """

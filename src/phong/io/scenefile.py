@@ -24,6 +24,7 @@ from phong.io.scenefile_lights import LIGHT_KEYS as LIGHT_KEYS
 from phong.io.scenefile_lights import MODEL_KEYS as MODEL_KEYS
 from phong.io.scenefile_lights import read_light, read_light_model
 from phong.io.scenefile_tables import TableReader, json_object
+from phong.scene._checks import file_path
 from phong.scene.materials import Material
 from phong.scene.scene import Object, RenderSettings, Scene, transform_matrix
 
@@ -268,7 +269,7 @@ def load_scene(path) -> Scene:
         (``key lights[1].spot_cutoff``) or the line (``line 12``).
     ResourceError : a primitive too large for the memory available.
     """
-    path = Path(path)
+    path = file_path("path", path)
     src = str(path)
     base = path.parent
     data = _read(path)

@@ -130,11 +130,7 @@ class TableReader:
             self.fail(f"expected a list of {count} {kind}, got {show(v)}", key)
         if whole and not all(isinstance(x, int) and x >= 1 for x in v):
             self.fail(f"expected a list of {count} whole numbers >= 1, got {show(v)}", key)
-        for x in v:
-            try:
-                checks.number(key, x)
-            except InputError as e:
-                self.fail(e.message, key)
+        self._finite(key, v)
         return v
 
     def matrix(self, key: str, shapes: tuple[tuple[int, int], ...]) -> list[list] | None:
@@ -149,13 +145,16 @@ class TableReader:
                 and all(len(row) == len(v[0]) for row in v)):
             self.fail(f"expected a {names} matrix (a list of rows of numbers), got {show(v)}",
                       key)
-        for row in v:
-            for x in row:
-                try:
-                    checks.number(key, x)
-                except InputError as e:
-                    self.fail(e.message, key)
+        self._finite(key, [x for row in v for x in row])
         return v
+
+    def _finite(self, key: str, values: list) -> None:
+        """Each of `values` a finite number within float32's range (the types' own rule)."""
+        for x in values:
+            try:
+                checks.number(key, x)
+            except InputError as e:
+                self.fail(e.message, key)
 
     def image(self, key: str, base: Path) -> str | None:
         """An image file's resolved path; it must exist and be readable as an image."""

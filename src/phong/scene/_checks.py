@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import math
 import numbers
+import os
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -22,6 +24,17 @@ FLOAT32_MAX = float(np.finfo(np.float32).max)
 def _show(value: Any, limit: int = 60) -> str:
     text = repr(value)
     return text if len(text) <= limit else text[:limit] + "..."
+
+
+def file_path(key: str, value: Any) -> Path:
+    """`value` (a str or os.PathLike) as a Path; InputError naming the argument otherwise."""
+    if isinstance(value, str | os.PathLike) and not isinstance(value, bytes):
+        try:
+            return Path(value)
+        except TypeError:  # an os.PathLike whose __fspath__ gives no str
+            pass
+    raise InputError(f"{key} = {_show(value)}; expected a file path (a str or pathlib.Path)",
+                     where=f"argument {key}")
 
 
 def number(key: str, value: Any, lo: float | None = None, hi: float | None = None,

@@ -142,13 +142,11 @@ def _bounds_of(bounds: Any) -> tuple[np.ndarray, np.ndarray]:
     from phong.scene.mesh import Mesh
     from phong.scene.scene import Object, Scene
 
-    if isinstance(bounds, (Mesh, Object)):
-        mesh, t = (bounds, np.eye(4)) if isinstance(bounds, Mesh) else (bounds.mesh,
-                                                                          bounds.transform)
-        p = mesh.positions.astype(np.float64) @ t[:3, :3].T + t[:3, 3]
-        b: Any = (p.min(axis=0), p.max(axis=0)) if p.size else None
-    elif isinstance(bounds, Scene):
+    b: Any
+    if isinstance(bounds, Object | Scene):
         b = bounds.bounds()
+    elif isinstance(bounds, Mesh):
+        b = bounds.bounds if bounds.positions.shape[0] else None
     else:
         b = getattr(bounds, "bounds", bounds)
     try:

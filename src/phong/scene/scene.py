@@ -91,6 +91,13 @@ class Object(Replaceable):
                                  where="argument Object.crease_angle")
             object.__setattr__(self, "crease_angle", float(c))
 
+    def bounds(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """World-space axis-aligned bounds (lo, hi) of the transformed positions, float64;
+        None for a mesh without vertices."""
+        t = self.transform
+        p = self.mesh.positions.astype(np.float64) @ t[:3, :3].T + t[:3, 3]
+        return (p.min(axis=0), p.max(axis=0)) if p.size else None
+
     def __repr__(self) -> str:
         """One line: name, mesh, material names, whether it is moved."""
         back = f", back {self.back_material.name!r}" if self.back_material else ""
@@ -157,8 +164,7 @@ class Scene(Replaceable):
         lo = np.full(3, np.inf)
         hi = np.full(3, -np.inf)
         for o in self.objects:
-            p = o.mesh.positions.astype(np.float64) @ o.transform[:3, :3].T + o.transform[:3, 3]
-            if p.size:
-                lo = np.minimum(lo, p.min(axis=0))
-                hi = np.maximum(hi, p.max(axis=0))
+            b = o.bounds()
+            if b is not None:
+                lo, hi = np.minimum(lo, b[0]), np.maximum(hi, b[1])
         return lo, hi
