@@ -64,7 +64,7 @@ def main() -> None:
     save(side_by_side(imgs, models), "sphere_shading.png")
     teapot = phong.load_scene(ROOT / "examples" / "teapot.toml")
     save(passes_strip(teapot), "passes.png")
-    for name in ("teapot", "three_lights", "spot", "bunny"):
+    for name in ("teapot", "three_lights", "spot", "bunny", "spot_cow", "mirror"):
         s = phong.load_scene(ROOT / "examples" / f"{name}.toml")
         save(Image.fromarray(phong.render(s).to_uint8()), f"{name}.png")
 

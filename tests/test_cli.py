@@ -528,11 +528,12 @@ def test_entry_point_subprocess(tmp_path):
 
 def test_features_not_drawn_yet_are_announced(tmp_path, capsys):
     scene = tmp_path / "s.toml"
-    scene.write_text('[[lights]]\nshadows = true\n[[objects]]\nmesh = "sphere"\n')
+    scene.write_text('[[lights]]\n[materials.m]\nreflective = [0.5, 0.5, 0.5]\n'
+                     '[[objects]]\nmesh = "sphere"\nmaterial = "m"\n')
     rc, _, err = run(capsys, "render", scene, "-o", tmp_path / "o.png", "--width", 16,
                      "--height", 16)
     assert rc == 0
-    assert err.count("\n") == 1 and err.startswith("phong: warning:") and "shadows" in err
+    assert err.count("\n") == 1 and err.startswith("phong: warning:") and "reflect" in err
 
 
 def test_version(capsys):

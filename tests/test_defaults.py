@@ -93,6 +93,9 @@ def test_every_python_field_has_a_scene_file_key():
                        (Material, scenefile.MATERIAL_KEYS)):
         fields = {f.name for f in dataclasses.fields(kind)} - SUPPLIED.get(kind, set())
         assert fields - keys == set(), kind.__name__
+    # an object's transform is given as translate, rotate and scale
+    fields = {f.name for f in dataclasses.fields(Object)} - SUPPLIED[Object] - {"transform"}
+    assert fields - scenefile.OBJECT_KEYS == set()
 
 
 LIGHT_CASES = [  # (the keys given, the type both sides infer)

@@ -291,6 +291,10 @@ def test_deleting_names_reads_n_glsizei_then_n_gluints(kind, monkeypatch):
     ctx = gl.Context(4, 4)
     gen, delete, is_ = (getattr(gl, c) for c in NAME_CALLS[kind])
     gen(6)
+    if kind == "Textures":  # a texture name names a texture once bound (as in Mesa)
+        for k in range(1, 7):
+            gl.glBindTexture(gl.GL_TEXTURE_2D, k)
+        gl.glBindTexture(gl.GL_TEXTURE_2D, 0)
     delete([2.9, float("inf"), float("nan"), -1e300])  # 2.9 is name 2; the rest are none
     assert [int(is_(k)) for k in range(1, 8)] == [1, 0, 1, 1, 1, 1, 0]
     delete(1, np.array([3, 4], np.uint8))  # only the first n

@@ -77,8 +77,8 @@ def test_every_command_has_gls_signature_and_one_line_of_what_it_does():
 UNDRAWN = [("glFogf", ("GL_FOG_DENSITY", 0.5), "fog is not drawn"),
            ("glClipPlane", ("GL_CLIP_PLANE0", (0.0, 1.0, 0.0, 0.0)), "clip planes"),
            ("glStencilFunc", ("GL_ALWAYS", 1, 255), "stencil"),
-           ("glTexImage2D", ("GL_TEXTURE_2D", 0, 3, 1, 1, 0, "GL_RGB", "GL_UNSIGNED_BYTE",
-                             b"\0\0\0"), "textures"),
+           ("glTexImage1D", ("GL_TEXTURE_1D", 0, 3, 1, 0, "GL_RGB", "GL_UNSIGNED_BYTE",
+                             b"\0\0\0"), "GL_TEXTURE_2D"),
            ("glAccum", ("GL_ACCUM", 0.5), "accumulation"),
            ("glDrawPixels", (1, 1, "GL_RGB", "GL_UNSIGNED_BYTE", b"\0\0\0"), "pixel"),
            ("glMap1f", ("GL_MAP1_VERTEX_3", 0.0, 1.0, 3, 2, [0.0] * 6), "evaluators"),
@@ -103,7 +103,9 @@ def test_what_draws_nothing_warns_once_per_context_naming_the_loss(name, args, l
 def test_queries_of_undrawn_state_return_gls_types():
     gl.Context(4, 4)
     one = gl.glGenTextures(1)
-    assert int(one) >= 1 and gl.glIsTexture(one) == gl.GL_TRUE
+    assert int(one) >= 1 and gl.glIsTexture(one) == gl.GL_FALSE  # not bound yet, as Mesa
+    gl.glBindTexture(gl.GL_TEXTURE_2D, one)
+    assert gl.glIsTexture(one) == gl.GL_TRUE
     assert len(gl.glGenTextures(3)) == 3
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")

@@ -80,7 +80,7 @@ def test_cube_two_materials():
     assert kd["file"] == "checker 2x2.png" and os.path.samefile(kd["path"], texture)
     assert kd["options"] == {"o": (0.5, 0.5, 0.0), "s": (2.0, 2.0, 1.0), "clamp": True}
     assert wood.extra["map_bump"]["options"] == {"bm": 0.5}
-    assert wood.extra["map_bump"]["file"] == "bump.png"  # only map_Kd must exist
+    assert wood.extra["map_bump"]["file"] == "bump.png"  # every map file must exist
 
 
 def test_negative_indices_are_relative(tmp_path):
@@ -341,7 +341,8 @@ def test_glb(tmp_path):
     box.visual = trimesh.visual.TextureVisuals(
         uv=np.zeros((8, 2)),
         material=PBRMaterial(
-            baseColorFactor=[255, 0, 0, 255], roughnessFactor=0.5, emissiveFactor=[0.1, 0.2, 0.3]
+            baseColorFactor=[255, 0, 0, 255], metallicFactor=0.0, roughnessFactor=0.5,
+            emissiveFactor=[0.1, 0.2, 0.3],
         ),
     )
     scene = trimesh.Scene()
@@ -358,7 +359,7 @@ def test_glb(tmp_path):
     assert m.diffuse == (1.0, 0.0, 0.0) and m.ambient == m.diffuse
     assert m.specular == (0.04, 0.04, 0.04) and m.shininess == pytest.approx(30.0)
     assert m.emission == pytest.approx((0.1, 0.2, 0.3))
-    assert m.extra["roughnessFactor"] == 0.5 and m.extra["metallicFactor"] == 1.0
+    assert m.extra["roughnessFactor"] == 0.5 and m.extra["metallicFactor"] == 0.0
     for part in (moved, mirrored):
         mesh = part.mesh
         assert mesh.uvs.shape == (len(mesh.positions), 2)

@@ -90,7 +90,8 @@ def test_light_points_matches_the_equation_twin(seed):
     normals = rng.normal(size=(n, 3)).astype(np.float32)
     colors = rng.uniform(0, 1, (n, 4)).astype(np.float32)
     index = rng.integers(0, 3, (2, n)).astype(np.int32)
-    tracking = np.array([seed % 16, (seed * 5) % 16], dtype=np.int32)
+    tracking = (np.array([[seed % 16], [(seed * 5) % 16]], dtype=np.int32) if seed % 2 else
+                rng.integers(0, 16, (2, n)).astype(np.int32))  # shared, or per point
     visibility = rng.choice([0.0, 0.3, 1.0], (n, n_lights)).astype(np.float32)
     clamp = seed % 5 == 0
     out = light_points(points, normals, VertexSurfaces(mats, index, colors, tracking), lights,
@@ -101,7 +102,7 @@ def test_light_points_matches_the_equation_twin(seed):
         surface = light_ref.material_surface(mats, index[side], colors, tracking[side])
         primary, secondary = light_ref.shade(points, unit, light_ref.eye_directions(points, model),
                                              surface, lights, model, visibility)
-        alpha = colors[:, 3] if tracking[side] & 2 else surface["alpha"]
+        alpha = np.where(tracking[side] & 2, colors[:, 3], surface["alpha"])
         if clamp:
             primary, secondary, alpha = (np.clip(x, 0, 1) for x in (primary, secondary, alpha))
         np.testing.assert_allclose(out[:, side, :3], primary, rtol=2e-4, atol=2e-5)

@@ -124,22 +124,22 @@ def test_repr_of_meshes_and_objects_is_one_line():
     assert repr(obj.mesh).startswith("Mesh(") and "triangles" in repr(obj.mesh)
 
 
-def test_trimesh_colours_are_not_kept_and_say_so():
+def test_trimesh_vertex_colours_are_kept():
     box = trimesh.creation.box()
     box.visual.vertex_colors = [255, 0, 0, 255]
-    with pytest.warns(phong.errors.PhongWarning, match="colours are not kept"):
-        phong.Mesh.from_trimesh(box)
+    mesh = phong.Mesh.from_trimesh(box)
+    np.testing.assert_array_equal(mesh.colors, np.tile([1.0, 0.0, 0.0, 1.0], (8, 1)))
     with pytest.raises(InputError, match="normals"):
         phong.Mesh.from_trimesh(box, normals="yes")
 
 
-def test_a_ply_with_vertex_colours_says_they_are_not_kept(tmp_path):
+def test_a_ply_with_vertex_colours_keeps_them(tmp_path):
     box = trimesh.creation.box()
     box.visual.vertex_colors = [255, 0, 0, 255]
     box.export(tmp_path / "red.ply")
-    with pytest.warns(phong.errors.PhongWarning, match="colours are not kept"):
-        objs = phong.load_mesh(tmp_path / "red.ply")
+    objs = phong.load_mesh(tmp_path / "red.ply")
     assert objs[0].mesh.faces.shape == (12, 3)
+    np.testing.assert_array_equal(objs[0].mesh.colors[:, :3], np.tile([1.0, 0, 0], (8, 1)))
 
 
 def _gzip(path, data: bytes):

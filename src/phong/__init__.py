@@ -16,14 +16,18 @@ from phong.scene.lights import Light, LightModel
 from phong.scene.materials import Material
 from phong.scene.mesh import Mesh
 from phong.scene.scene import Object, RenderSettings, Scene, transform_matrix
+from phong.scene.shadowing import ShadowSettings
 from phong.shading.models import SHADING_MODELS
+from phong.texture.environment import Environment
+from phong.texture.images import Texture
 
 __version__ = "0.1.0"
 
 __all__ = [
-    "Camera", "Image", "InputError", "Light", "LightModel", "Material", "Mesh", "Object",
-    "PhongError", "RenderSettings", "ResourceError", "SHADING_MODELS", "Scene", "render",
-    "transform_matrix", "load_mesh", "load_scene", "__version__",
+    "Camera", "Environment", "Image", "InputError", "Light", "LightModel", "Material", "Mesh",
+    "Object", "PhongError", "RenderSettings", "ResourceError", "SHADING_MODELS", "Scene",
+    "ShadowSettings", "Texture", "render", "transform_matrix", "load_mesh", "load_scene",
+    "__version__",
 ]
 
 

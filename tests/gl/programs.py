@@ -11,12 +11,19 @@ import math
 import numpy as np
 
 PROGRAMS: dict[str, tuple] = {}
+# programs held to another bar: (tolerance /255, share of interior pixels allowed over it),
+# the reason in their docstring (none today)
+TOLERANCES: dict[str, tuple[int, float]] = {}
 W, H = 160, 120
 
 
-def program(width=W, height=H):
+def program(width=W, height=H, tolerance=None):
+    """Register a program; tolerance: (per-channel /255, share of interior pixels allowed
+    over it) instead of the suite's bar."""
     def wrap(fn):
         PROGRAMS[fn.__name__] = (fn, width, height)
+        if tolerance is not None:
+            TOLERANCES[fn.__name__] = tolerance
         return fn
 
     return wrap
@@ -765,3 +772,6 @@ def decal_offset_pushed_behind(g):
 def decal_offset_steep(g):
     """A steep plane: the factor term dominates (m is large)."""
     _decal(g, True, -1.0, -1.0, tilt=75.0)
+
+
+from gl import textured as _textured  # noqa: E402,F401  (the texturing programs register here)

@@ -80,14 +80,17 @@ def eye_directions(points, model):
 
 def material_surface(mats, rows, colors=None, tracking=0):
     """The surface dict of material rows `rows` ((N,) ints), with GL's colour material:
-    the colours named by the TRACK bits in `tracking` replaced by colors (N, 3)."""
+    the colours named by the TRACK bits in `tracking` (one int, or (N,) per point) replaced
+    by colors (N, 3)."""
     m = np.asarray(mats, np.float64)[rows]
     out = {"ambient": m[:, L.MAT_AMBIENT:L.MAT_AMBIENT + 3],
            "diffuse": m[:, L.MAT_DIFFUSE:L.MAT_DIFFUSE + 3],
            "specular": m[:, L.MAT_SPECULAR:L.MAT_SPECULAR + 3],
            "emission": m[:, L.MAT_EMISSION:L.MAT_EMISSION + 3],
            "shininess": m[:, L.MAT_SHININESS], "alpha": m[:, L.MAT_ALPHA]}
+    bits = np.broadcast_to(np.asarray(tracking), (len(m),))
     for name, bit in TRACK.items():
-        if tracking & bit:
-            out[name] = np.asarray(colors, np.float64)[:, :3]
+        if (bits & bit).any():
+            out[name] = np.where((bits & bit)[:, None] != 0,
+                                 np.asarray(colors, np.float64)[:, :3], out[name])
     return out

@@ -16,6 +16,7 @@ from typing import NamedTuple
 import numpy as np
 
 from phong._jit import by_type, kernel, prange
+from phong._kernels.shadows import ShadowMaps, shadow_factor
 from phong.lighting.layout import (
     LIGHT_AMBIENT,
     LIGHT_ATTENUATION,
@@ -57,22 +58,28 @@ class Surface(NamedTuple):
 
 
 @by_type
-def light_visibility(visibility, k, i):
-    """S_i, the share of light i that reaches point k: 1 where `visibility` is None (no
-    shadows; compiled apart, free), else visibility[k, i] of a (K, L) float32 array (one row,
-    K = 1, for every point)."""
+def light_visibility(visibility, k, i, p, n, ndl):
+    """S_i, the share of light i that reaches point k (at p, unit normal n, n·L_i = ndl > 0):
+    1 where `visibility` is None (no shadows; compiled apart, free); visibility[k, i] of a
+    (K, L) float32 array (one row, K = 1, for every point); or looked up in `ShadowMaps`."""
 
 
 @light_visibility.register(type(None))
 @kernel(inline=True)
-def _unshadowed(visibility, k, i):
+def _unshadowed(visibility, k, i, p, n, ndl):
     return F1
 
 
 @light_visibility.register(np.ndarray)
 @kernel(inline=True)
-def _per_point(visibility, k, i):
+def _per_point(visibility, k, i, p, n, ndl):
     return np.float32(visibility[min(np.int64(k), visibility.shape[0] - 1), i])
+
+
+@light_visibility.register(ShadowMaps)
+@kernel(inline=True)
+def _shadow_mapped(visibility, k, i, p, n, ndl):
+    return shadow_factor(visibility, i, p, n, ndl)
 
 
 class VertexSurfaces(NamedTuple):
@@ -81,8 +88,8 @@ class VertexSurfaces(NamedTuple):
     mats : (M, MAT_SIZE) float32 material rows
     rows : (2, N) or (2, 1) int32, the front and back row of each point (or of all points)
     colors : (N, 4) or (1, 4) float32, the vertex colour (GL's current colour)
-    tracking : (2,) int32, per side the TRACK_* bits of the material colours that the vertex
-        colour replaces (GL_COLOR_MATERIAL), 0 for none
+    tracking : (2, N) or (2, 1) int32, per side (and point) the TRACK_* bits of the material
+        colours that the vertex colour replaces (GL_COLOR_MATERIAL), 0 for none
     """
 
     mats: np.ndarray
@@ -132,7 +139,8 @@ def shade_point(p, n, v, surface, lights, model, visibility, k):
 
     p, n, v : float32 (x, y, z) tuples in view space; v points towards the viewer
     surface : `Surface`; lights : (L, LIGHT_SIZE); model : (MODEL_SIZE,)
-    visibility : None (no shadows) or (K, L) float32, S_i of each light at point k
+    visibility : None (no shadows), (K, L) float32 S_i of each light at point k, or
+        `ShadowMaps` (S_i looked up at p)
 
     Notes
     -----
@@ -197,8 +205,10 @@ def shade_point(p, n, v, surface, lights, model, visibility, k):
         cr = ar * lights[i, LIGHT_AMBIENT]
         cg = ag * lights[i, LIGHT_AMBIENT + 1]
         cb = ab * lights[i, LIGHT_AMBIENT + 2]
-        vis = light_visibility(visibility, k, i)  # S_i dims diffuse and specular, not ambient
-        if ndl > 0.0 and vis != 0.0:
+        vis = F0
+        if ndl > 0.0:  # S_i dims diffuse and specular, not ambient
+            vis = light_visibility(visibility, k, i, (px, py, pz), (nx, ny, nz), ndl)
+        if vis != 0.0:
             dv = vis * ndl
             cr += dv * dr * lights[i, LIGHT_DIFFUSE]
             cg += dv * dg * lights[i, LIGHT_DIFFUSE + 1]
@@ -245,7 +255,8 @@ def light_vertices(points, normals, surfaces, lights, model, visibility, sides, 
     """Light many points: out[i, side] = shade_point at points[i] with ±normals[i].
 
     points : (N, 3) float32 view space; normals : (N, 3) float32 view space
-    surfaces : `VertexSurfaces`; visibility : None, or (N, L) or (1, L) float32 S_i per point
+    surfaces : `VertexSurfaces`; visibility : None, (N, L) or (1, L) float32 S_i per point,
+        or `ShadowMaps` (S_i looked up at each point)
     sides : 1 to light the front (normal as given), 2 to light the back too (negated
         normal, back material: two-sided lighting); side 1 is left unwritten for 1
     normalize : make the normals unit length first (GL without GL_NORMALIZE: False)
@@ -257,6 +268,7 @@ def light_vertices(points, normals, surfaces, lights, model, visibility, sides, 
     mats, rows, colors, tracking = surfaces
     n_rows = rows.shape[1]
     n_colors = colors.shape[0]
+    n_tracking = tracking.shape[1]
     for i in prange(points.shape[0]):
         p = (points[i, 0], points[i, 1], points[i, 2])
         nx, ny, nz = normals[i, 0], normals[i, 1], normals[i, 2]
@@ -272,7 +284,7 @@ def light_vertices(points, normals, surfaces, lights, model, visibility, sides, 
             m = rows[side, min(np.int64(i), n_rows - 1)]
             surface = material_surface(mats, m)
             alpha = mats[m, MAT_ALPHA]
-            bits = tracking[side]
+            bits = tracking[side, min(np.int64(i), n_tracking - 1)]
             if bits != 0:
                 surface = tracked_surface(surface, color, bits)
                 if bits & TRACK_DIFFUSE:

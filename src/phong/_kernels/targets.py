@@ -9,6 +9,7 @@ and every visible sample shaded once (`shade_sample`) and stored:
     ResolveTarget      phong.render: s x s samples box-filtered into float pixels
     FramebufferTarget  phong.gl: a persistent RGBA8 + 24-bit depth framebuffer
     VisibilityTarget   phong.raster.rasterize: the visible face and its barycentrics
+    DepthTarget        shadow maps: the nearest depth only
 
 Each loop unpacks its target before the parallel loop (see `phong._jit` on writes through
 tuples) and allocates the tile's buffers inside it, where their shape is known. Points and
@@ -68,6 +69,13 @@ class VisibilityTarget(NamedTuple):
     bary: np.ndarray
 
 
+class DepthTarget(NamedTuple):
+    """A depth map, bottom row first (window coordinates): depth (H, W) float32, the
+    nearest window depth, 1.0 where nothing is drawn (`phong.raster.shadows`)."""
+
+    depth: np.ndarray
+
+
 @kernel(inline=True)
 def _unorm8(c):
     c = min(max(c, 0.0), 1.0)
@@ -77,7 +85,7 @@ def _unorm8(c):
 # --------------------------------------------------------------------------- ResolveTarget
 @kernel(inline=True)
 def _resolve_tile(rgb, depth, coverage, s, bg, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs,
-                  two_side, clamp):
+                  maps, env, two_side, clamp):
     """Shade a rasterized tile's samples and average each pixel's s x s of them."""
     height = rgb.shape[0]
     keep_coverage = coverage.shape[0] > 0
@@ -97,7 +105,7 @@ def _resolve_tile(rgb, depth, coverage, s, bg, x0, y0, x1, y1, zbuf, tri, bw, se
                         g += bg[1]
                         b += bg[2]
                         continue
-                    c = shade_sample(inputs, setup, two_side, clamp, t, bw[sy, sx, 0],
+                    c = shade_sample(inputs, maps, env, setup, two_side, clamp, t, bw[sy, sx, 0],
                                      bw[sy, sx, 1])
                     r += c[0]
                     g += c[1]
@@ -114,7 +122,8 @@ def _resolve_tile(rgb, depth, coverage, s, bg, x0, y0, x1, y1, zbuf, tri, bw, se
 
 
 @kernel(inline=True)
-def _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, two_side):
+def _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
+                   two_side):
     rgb, depth, coverage, s, bg = target
     height = rgb.shape[0]
     for tile in prange(tile_lo, tile_hi):
@@ -135,23 +144,23 @@ def _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, two_sid
         bw = np.empty((TILE, TILE, 2), dtype=np.float32)
         rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw))
         _resolve_tile(rgb, depth, coverage, s, bg, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs,
-                      two_side, state.clamp)
+                      maps, env, two_side, state.clamp)
 
 
 @kernel(parallel=True)
-def _draw_resolve_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs):
-    _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, False)
+def _draw_resolve_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env):
+    _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, False)
 
 
 @kernel(parallel=True)
-def _draw_resolve_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs):
-    _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, True)
+def _draw_resolve_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env):
+    _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, True)
 
 
 # --------------------------------------------------------------------------- FramebufferTarget
 @kernel(inline=True)
-def _store_tile(fb_color, fb_depth, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs, depth_write,
-                two_side):
+def _store_tile(fb_color, fb_depth, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs, maps,
+                env, depth_write, two_side):
     """Write a rasterized tile's passing fragments: depth (where the mask allows), RGBA8."""
     for sy in range(y0, y1):
         for sx in range(x0, x1):
@@ -161,7 +170,7 @@ def _store_tile(fb_color, fb_depth, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs
             if depth_write:
                 fb_depth[sy, sx] = zbuf[sy - y0, sx - x0]
             # GL clamps: colours are clamped per vertex and in the colour sum
-            c = shade_sample(inputs, setup, two_side, True, t, bw[sy - y0, sx - x0, 0],
+            c = shade_sample(inputs, maps, env, setup, two_side, True, t, bw[sy - y0, sx - x0, 0],
                              bw[sy - y0, sx - x0, 1])
             fb_color[sy, sx, 0] = _unorm8(c[0])
             fb_color[sy, sx, 1] = _unorm8(c[1])
@@ -170,7 +179,8 @@ def _store_tile(fb_color, fb_depth, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs
 
 
 @kernel(inline=True)
-def _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, two_side):
+def _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
+                       two_side):
     fb_color, fb_depth = target
     for tile in prange(tile_lo, tile_hi):
         x0, y0, x1, y1 = tile_rect(bins, tile)
@@ -183,23 +193,23 @@ def _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, two
         tri = np.full((TILE, TILE), -1, dtype=np.int32)
         bw = np.empty((TILE, TILE, 2), dtype=np.float32)
         rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw))
-        _store_tile(fb_color, fb_depth, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs,
-                    state.depth_write, two_side)
+        _store_tile(fb_color, fb_depth, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs, maps,
+                    env, state.depth_write, two_side)
 
 
 @kernel(parallel=True)
-def _draw_framebuffer_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs):
-    _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, False)
+def _draw_framebuffer_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env):
+    _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, False)
 
 
 @kernel(parallel=True)
-def _draw_framebuffer_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs):
-    _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, True)
+def _draw_framebuffer_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env):
+    _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, True)
 
 
 # --------------------------------------------------------------------------- VisibilityTarget
 @kernel(parallel=True)
-def _draw_visibility(target, tile_lo, tile_hi, setup, bins, state, inputs):
+def _draw_visibility(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env):
     face_id, depth, bary = target
     hs = face_id.shape[0]
     for tile in prange(tile_lo, tile_hi):
@@ -224,6 +234,26 @@ def _draw_visibility(target, tile_lo, tile_hi, setup, bins, state, inputs):
                 bary[row, sx, 2] = o2
 
 
+# --------------------------------------------------------------------------- DepthTarget
+@kernel(parallel=True)
+def _draw_depth(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env):
+    depth = target[0]
+    for tile in prange(tile_lo, tile_hi):
+        x0, y0, x1, y1 = tile_rect(bins, tile)
+        if bins.start[tile] == bins.start[tile + 1]:
+            for sy in range(y0, y1):
+                for sx in range(x0, x1):
+                    depth[sy, sx] = 1.0
+            continue
+        zbuf = np.ones((TILE, TILE), dtype=np.float32)
+        tri = np.full((TILE, TILE), -1, dtype=np.int32)
+        bw = np.empty((TILE, TILE, 2), dtype=np.float32)
+        rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw))
+        for sy in range(y0, y1):
+            for sx in range(x0, x1):
+                depth[sy, sx] = zbuf[sy - y0, sx - x0]
+
+
 # one tile loop per target, compiled apart for one- and two-sided faces, so that the per-sample
 # code of one-sided lighting indexes one side (a tenth faster on Gouraud shading, measured)
 _TILE_LOOPS = {
@@ -233,15 +263,20 @@ _TILE_LOOPS = {
     (FramebufferTarget, True): _draw_framebuffer_two_sided,
     (VisibilityTarget, False): _draw_visibility,
     (VisibilityTarget, True): _draw_visibility,
+    (DepthTarget, False): _draw_depth,
+    (DepthTarget, True): _draw_depth,
 }
 
 
-def draw_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs) -> None:
+def draw_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps=None,
+               env=None) -> None:
     """Draw tiles tile_lo .. tile_hi - 1 into `target`, by the tile loop of its class.
 
     setup : `SetupTriangles`; bins : `TileBins`; state : `RasterState`
     inputs : the shading model's fragment inputs (`phong._kernels.fragment`); None for a
-        `VisibilityTarget`, which shades nothing
+        `VisibilityTarget` or a `DepthTarget`, which shade nothing
+    maps : the frame's `SurfaceMaps` (`phong._kernels.surface_maps`), or None
+    env : the frame's `EnvironmentLighting` (`phong._kernels.reflection`), or None
     """
     _TILE_LOOPS[type(target), bool(state.two_side)](target, tile_lo, tile_hi, setup, bins,
-                                                    state, inputs)
+                                                    state, inputs, maps, env)

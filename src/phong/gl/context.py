@@ -27,6 +27,7 @@ from phong.gl.state import (
     LightState,
     MaterialState,
 )
+from phong.gl.textures import TextureNames, TextureUnit
 from phong.image import Image
 from phong.lighting.layout import model_row, stack_lights
 from phong.raster.request import require_memory
@@ -112,12 +113,20 @@ class Context:
                              int(C.GL_TEXTURE): MAX_TEXTURE_STACK_DEPTH}
         self.current_color = (1.0, 1.0, 1.0, 1.0)  # tuples: glColor/glNormal stay cheap
         self.current_normal = (0.0, 0.0, 1.0)
+        self.current_texcoord = (0.0, 0.0, 0.0, 1.0)  # (s, t, r, q)
+        self.begin_attributes: tuple = ()  # glBegin's current attributes (GL_COMPILE lists)
+        self.textures = TextureNames()
+        self.texture_unit = TextureUnit()
+        # glPixelStore's unpack state: alignment, row length, skip pixels, skip rows
+        self.unpack = {int(C.GL_UNPACK_ALIGNMENT): 4, int(C.GL_UNPACK_ROW_LENGTH): 0,
+                       int(C.GL_UNPACK_SKIP_PIXELS): 0, int(C.GL_UNPACK_SKIP_ROWS): 0}
         self.begin_mode: int | None = None
         self.begin_data: list | None = None  # one tuple per glVertex
         self.begin_marks: list = []  # (first vertex, front, back) material changes
         self.arrays = {int(C.GL_VERTEX_ARRAY): ClientArray(size=4),
                        int(C.GL_NORMAL_ARRAY): ClientArray(size=3),
-                       int(C.GL_COLOR_ARRAY): ClientArray(size=4)}
+                       int(C.GL_COLOR_ARRAY): ClientArray(size=4),
+                       int(C.GL_TEXTURE_COORD_ARRAY): ClientArray(size=4)}
         self.lists: dict[int, list] = {}  # compiled display lists, by name
         self.reserved_lists: list[tuple[int, int]] = []  # glGenLists' [first, end) blocks
         self.list_base = 0
@@ -176,7 +185,8 @@ class Context:
     # ------------------------------------------------------------------ geometry
     def submit(self, mode: int, positions: np.ndarray, normals: np.ndarray,
                colors: np.ndarray, indices: np.ndarray | None = None,
-               indexed: bool = False, materials: tuple | None = None) -> None:
+               indexed: bool = False, materials: tuple | None = None,
+               texcoords: np.ndarray | None = None) -> None:
         """Light, transform and queue one primitive of `mode`.
 
         positions : (n, 2..4) object coordinates; normals : (n, 3) and colors : (n, 4)
@@ -186,6 +196,7 @@ class Context:
             changes how llvmpipe splits quads
         materials : per-vertex material rows (glMaterial between glBegin and glEnd), see
             geometry._per_vertex_materials
+        texcoords : (n, 4) or (1, 4) (s, t, r, q) per vertex; None: the current ones
         """
         split_13 = indexed or self.shade_model == int(C.GL_FLAT)
         if indices is not None and mode == int(C.GL_TRIANGLES):
@@ -198,12 +209,13 @@ class Context:
             faces, provoking = indices[faces].astype(np.int32), indices[provoking].astype(np.int32)
         if faces.shape[0] == 0:
             return
-        clip, lit = draw.vertex_stage(self, positions, normals, colors, materials)
+        clip, lit, uv, texture = draw.vertex_stage(self, positions, normals, colors, materials,
+                                                   texcoords)
         key = draw.batch_key(self)
         if key != self._batch_key:
             self.flush()
             self._batch_key = key
-        self._batch.append((clip, lit, faces, provoking))
+        self._batch.append((clip, lit, faces, provoking, uv, texture))
         self._batch_vertices += clip.shape[0]
         if self._batch_vertices > BATCH_VERTICES:  # bounded memory; drawing order is kept
             self.flush()

@@ -5,7 +5,10 @@ A primitive is transformed and lit when it is submitted (GL lights per vertex, w
 state of that moment: `vertex_stage`) and queued; a batch of primitives drawn under the
 same raster state goes through the clip, bin and draw stages of `phong.render`
 (`phong.raster`) into the context's framebuffer (`draw_batch`): GL_SMOOTH as Gouraud's
-`VertexColors`, GL_FLAT as `FaceColors` keyed by each triangle's provoking vertex.
+`VertexColors`, GL_FLAT as `FaceColors` keyed by each triangle's provoking vertex. A
+textured draw carries its texture coordinates and what it samples (`phong.gl.textures`);
+a batch with any becomes one `SurfaceMaps` (`batch_maps`), one material row per texture
+state, for the fragment stage's GL texture environment.
 """
 
 from __future__ import annotations
@@ -15,13 +18,17 @@ import numpy as np
 from phong._kernels.fragment import FaceColors, VertexColors
 from phong._kernels.lighting import TRACK_AMBIENT, TRACK_DIFFUSE, TRACK_EMISSION, TRACK_SPECULAR
 from phong._kernels.state import CULL_BACK, CULL_FRONT, DEPTH_ALWAYS
+from phong._kernels.surface_maps import MAP_DIFFUSE, MAP_KINDS, SurfaceMaps
 from phong.gl import constants as C
+from phong.gl.texcoords import texture_coords
+from phong.gl.textures import draw_state
 from phong.lighting.points import VertexSurfaces, light_points
 from phong.raster.bin import bin_stage
 from phong.raster.clip import clip_stage
 from phong.raster.state import DEPTH_BITS_24, raster_state
 from phong.raster.targets import FramebufferTarget, draw_stage
 from phong.raster.vertex import VertexTransform, inverse_upper3, transform
+from phong.texture.atlas import pack_textures
 
 TRACKING = {int(C.GL_AMBIENT): TRACK_AMBIENT, int(C.GL_DIFFUSE): TRACK_DIFFUSE,
             int(C.GL_AMBIENT_AND_DIFFUSE): TRACK_AMBIENT | TRACK_DIFFUSE,
@@ -39,13 +46,16 @@ def _floats(a) -> np.ndarray:
 
 
 def vertex_stage(ctx, positions: np.ndarray, normals: np.ndarray, colors: np.ndarray,
-                 materials: tuple | None) -> tuple[np.ndarray, np.ndarray]:
-    """Clip coordinates (n, 4) float64 and colours (n, 2, 8) float32 (front/back: primary
-    RGBA, secondary RGB, clamped per vertex as GL does) of one primitive's vertices.
+                 materials: tuple | None, texcoords: np.ndarray | None = None) -> tuple:
+    """Clip coordinates (n, 4) float64, colours (n, 2, 8) float32 (front/back: primary
+    RGBA, secondary RGB, clamped per vertex as GL does) and texturing of one primitive's
+    vertices: (n, 2) float32 texture coordinates and (Texture, Sampler, ENV_*), or None and
+    None when GL_TEXTURE_2D is off.
 
     positions : (n, 2..4); normals : (n, 3) or (1, 3); colors : (n, 4) or (1, 4), glColor
     materials : (front rows, back rows), (n, MAT_SIZE) each, where glMaterial changed
         between glBegin and glEnd; None: the context's current materials
+    texcoords : (n, 4) or (1, 4) glTexCoord's (s, t, r, q); None: the current ones
     """
     mv = ctx.modelview
     inv = inverse_upper3(mv)
@@ -60,17 +70,22 @@ def vertex_stage(ctx, positions: np.ndarray, normals: np.ndarray, colors: np.nda
     colors = _floats(colors).reshape(-1, 4)
     v = transform(_floats(positions), _floats(normals).reshape(-1, 3), xf)
     n = positions.shape[0]
+    tex = draw_state(ctx)
+    uv = None
+    if tex is not None:
+        stqr = np.array([ctx.current_texcoord]) if texcoords is None else texcoords
+        uv = texture_coords(ctx, _floats(positions), v.view_nrm, stqr)
     if not lighting:  # the current colour, clamped, on both sides
         lit = np.zeros((n, 2, 8), dtype=np.float32)
         lit[:, :, :4] = np.clip(colors, 0.0, 1.0)[:, None, :]
-        return v.clip, lit
+        return v.clip, lit, uv, tex
     lm = ctx.light_model
     lights, model = ctx.lighting_rows()
     # one-sided lighting leaves the back colours unwritten: the batch key's two_side is off,
     # so the fragment stage never reads them
     lit = light_points(v.view_pos, v.view_nrm, surfaces(ctx, colors, n, materials), lights,
                        model, two_sided=lm.two_side, normalize=False, clamp=True)
-    return v.clip, lit
+    return v.clip, lit, uv, tex
 
 
 def surfaces(ctx, colors: np.ndarray, n: int, materials: tuple | None) -> VertexSurfaces:
@@ -81,12 +96,12 @@ def surfaces(ctx, colors: np.ndarray, n: int, materials: tuple | None) -> Vertex
     else:
         mats = np.concatenate(materials)
         rows = np.stack([np.arange(n, dtype=np.int32), np.arange(n, 2 * n, dtype=np.int32)])
-    tracking = np.zeros(2, dtype=np.int32)
+    tracking = np.zeros((2, 1), dtype=np.int32)
     if ctx.is_enabled(C.GL_COLOR_MATERIAL):
         bits = TRACKING[ctx.color_material_mode]
         face = ctx.color_material_face
-        tracking[0] = bits if face in (int(C.GL_FRONT), int(C.GL_FRONT_AND_BACK)) else 0
-        tracking[1] = bits if face in (int(C.GL_BACK), int(C.GL_FRONT_AND_BACK)) else 0
+        tracking[0, 0] = bits if face in (int(C.GL_FRONT), int(C.GL_FRONT_AND_BACK)) else 0
+        tracking[1, 0] = bits if face in (int(C.GL_BACK), int(C.GL_FRONT_AND_BACK)) else 0
     return VertexSurfaces(mats=np.ascontiguousarray(mats, dtype=np.float32), rows=rows,
                           colors=np.ascontiguousarray(colors, dtype=np.float32),
                           tracking=tracking)
@@ -105,13 +120,55 @@ def batch_key(ctx) -> tuple:
             ctx.polygon_offset if ctx.is_enabled(C.GL_POLYGON_OFFSET_FILL) else (0.0, 0.0))
 
 
+def batch_maps(parts: list, faces: np.ndarray, height: int = 1) -> SurfaceMaps | None:
+    """The `SurfaceMaps` of a batch's textured parts, None when no part is textured.
+
+    Each part is one "object" of the maps; each distinct (Texture, Sampler, ENV_*) one
+    material row (row 0: untextured, no map), on both sides. faces : (F, 3) int32 the
+    batch's triangles, indexing its vertices as the parts follow one another. height: the
+    framebuffer's rows; lod_bias is [0, height], its second element asking for llvmpipe's
+    level of detail per 2x2 quad (`phong._kernels.quad_lod`: quads align to llvmpipe's
+    top-down rows, so the framebuffer's height places them).
+    """
+    if all(p[5] is None for p in parts):
+        return None
+    entries: list = []  # (Texture, Sampler) per texture entry
+    entry_of: dict = {}
+    rows: dict = {None: 0}
+    row_entry, row_env = [-1], [0]
+    uvs, obj_row, counts = [], [], []
+    for clip, _, part_faces, _, uv, tex in parts:
+        n = clip.shape[0]
+        uvs.append(np.zeros((n, 2), np.float32) if uv is None else uv)
+        counts.append(part_faces.shape[0])
+        key = None if tex is None else (id(tex[0]), tex[1], tex[2])
+        if key not in rows:
+            pair = (id(tex[0]), tex[1])
+            if pair not in entry_of:
+                entry_of[pair] = len(entries)
+                entries.append((tex[0], tex[1]))
+            rows[key] = len(row_entry)
+            row_entry.append(entry_of[pair])
+            row_env.append(tex[2])
+        obj_row.append(rows[key])
+    mat_maps = np.full((len(row_entry), MAP_KINDS), -1, dtype=np.int32)
+    mat_maps[:, MAP_DIFFUSE] = row_entry
+    obj = np.array(obj_row, dtype=np.int32)
+    face_obj = np.repeat(np.arange(len(parts), dtype=np.int32), counts)
+    return SurfaceMaps(faces, np.ascontiguousarray(np.concatenate(uvs), dtype=np.float32),
+                       face_obj, np.ascontiguousarray(np.stack([obj, obj], axis=1)),
+                       mat_maps, np.array(row_env, dtype=np.int32),
+                       np.array([0.0, max(int(height), 1)], dtype=np.float32),
+                       *pack_textures(entries))
+
+
 def draw_batch(ctx, parts: list, key: tuple) -> None:
-    """Rasterize queued primitives [(clip, colors, faces, provoking), ...] drawn under
-    `key` into the context's framebuffer."""
+    """Rasterize queued primitives [(clip, colors, faces, provoking, uv, texture), ...]
+    drawn under `key` into the context's framebuffer."""
     (cull_mode, front_face, depth_test, depth_func, depth_mask, viewport, two_side, flat,
      scissor, depth_range, offset) = key
     if len(parts) == 1:
-        clip, colors, faces, provoking = parts[0]
+        clip, colors, faces, provoking = parts[0][:4]
     else:
         offsets = np.cumsum([0] + [p[0].shape[0] for p in parts])[:-1]
         clip = np.concatenate([p[0] for p in parts])
@@ -132,4 +189,5 @@ def draw_batch(ctx, parts: list, key: tuple) -> None:
               if flat else VertexColors(faces=faces, colors=colors))
     setup = clip_stage(clip, faces, state)
     draw_stage(setup, bin_stage(setup, ctx.width, ctx.height), state, inputs,
-               FramebufferTarget(color=ctx.color, depth=ctx.depth))
+               FramebufferTarget(color=ctx.color, depth=ctx.depth),
+               maps=batch_maps(parts, faces, ctx.height))

@@ -46,11 +46,14 @@ class DrawCall:
     ``positions`` and ``normals`` are (n, 3) float64 arrays (read-only) in emission order;
     ``normals[k]`` is the normal current when vertex k was emitted, or ``normals`` is None when
     the shape sets no normals (``GLU_NONE``). The values are the float32 values GL receives.
+    ``texcoords`` : (n, 2) float64 (s, t) of each vertex (gluQuadricTexture), or None when the
+    shape sets none (its vertices take the current texture coordinates).
     """
 
     mode: int
     positions: np.ndarray
     normals: np.ndarray | None
+    texcoords: np.ndarray | None = None
 
     def __len__(self) -> int:
         return len(self.positions)
@@ -126,4 +129,11 @@ def draw(ctx, calls: list[DrawCall]) -> None:
             ctx.current_normal = tuple(float(x) for x in call.normals[-1])
         else:
             normals = np.array([ctx.current_normal])  # one row, shared
-        ctx.submit(int(call.mode), p, normals, np.array([ctx.current_color]))
+        texcoords = None
+        if call.texcoords is not None:
+            texcoords = np.zeros((n, 4))
+            texcoords[:, :2] = call.texcoords
+            texcoords[:, 3] = 1.0
+            ctx.current_texcoord = (*(float(x) for x in call.texcoords[-1]), 0.0, 1.0)
+        ctx.submit(int(call.mode), p, normals, np.array([ctx.current_color]),
+                   texcoords=texcoords)

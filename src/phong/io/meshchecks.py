@@ -23,18 +23,22 @@ from phong.errors import InputError
 from phong.io._text import Rows, parse_numbers, quote
 
 
-def check_file(path: Path, ext: str) -> None:
-    """InputError unless the STL, PLY, OFF, glTF or GLB file holds what its header says."""
+def check_file(path: Path, ext: str) -> dict | None:
+    """InputError unless the STL, PLY, OFF, glTF or GLB file holds what its header says.
+
+    Returns the glTF's JSON tree (a .gltf's text, a .glb's JSON chunk), which the loader
+    reads the materials from; None for the other formats."""
     src = str(path)
     try:
         if ext == ".stl":
             _check_stl(path, src)
-            return
+            return None
         data = path.read_bytes()
     except OSError as e:
         raise InputError(f"cannot read file: {e.strerror or e}", source=src) from None
     checks = {".ply": _check_ply, ".off": _check_off, ".gltf": _check_gltf, ".glb": _check_glb}
-    checks[ext](data, path, src)
+    tree = checks[ext](data, path, src)
+    return tree if isinstance(tree, dict) else None
 
 
 def _check_stl(path: Path, src: str) -> None:
@@ -331,7 +335,7 @@ def _json(text: bytes, src: str, what: str) -> dict:
     return tree
 
 
-def _check_gltf(data: bytes, path: Path, src: str) -> None:
+def _check_gltf(data: bytes, path: Path, src: str) -> dict:
     """The JSON parses; each buffer's file exists and holds its byteLength."""
     from urllib.parse import unquote
 
@@ -359,9 +363,10 @@ def _check_gltf(data: bytes, path: Path, src: str) -> None:
                                  f"{shown}", src, f"key buffers[{i}].byteLength")
         lengths.append(length)
     _check_views(tree, lengths, src)
+    return tree
 
 
-def _check_glb(data: bytes, path: Path, src: str) -> None:
+def _check_glb(data: bytes, path: Path, src: str) -> dict:
     """GLB 2: a 12-byte header (magic "glTF", version 2, length), a JSON chunk, an optional
     BIN chunk; each chunk an 8-byte header (length, type) and its bytes."""
     size = len(data)
@@ -398,6 +403,7 @@ def _check_glb(data: bytes, path: Path, src: str) -> None:
                                  src, "key buffers[0].byteLength")
         lengths.append(length)
     _check_views(tree, lengths, src)
+    return tree
 
 
 def _list(tree: dict, key: str, src: str) -> list:

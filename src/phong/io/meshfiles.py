@@ -8,20 +8,18 @@ an OFF with fewer faces than its header declares it loads. So before trimesh see
 for glTF, that its JSON parses and its buffers exist and are as long as it says), and the
 error says what is missing. Messages quote at most a token of the file.
 
-Notes
------
-glTF's metallic-roughness materials become GL materials as follows (an approximation:
-the two models differ):
+Vertex colours are kept where the file has them: PLY ``red green blue [alpha]`` vertex
+properties (integers divided by their type's largest value, 255 for uchar; floats as they
+are), glTF's COLOR_0 (float, or normalized unsigned byte or short; VEC3 or VEC4); a
+value outside [0, 1] is refused. Face colours are not kept (a PhongWarning says so).
+trimesh keeps a glTF primitive's COLOR_0 exactly when the primitive has a material, and
+rounds it to 8 bits when it has none.
 
-- diffuse = ambient = baseColorFactor.rgb (GL_AMBIENT_AND_DIFFUSE), default (1, 1, 1);
-- emission = emissiveFactor, default (0, 0, 0);
-- specular = (0.04, 0.04, 0.04), the Fresnel reflectance of a dielectric at normal incidence;
-- shininess = 2 / roughness**4 - 2 clamped to [0, 128], the Blinn-Phong exponent whose
-  lobe matches a Beckmann lobe of the same roughness (Walter et al. 2007, eq. 33, with
-  alpha = roughness**2); roughnessFactor defaults to 1, i.e. shininess 0.
-
-The raw factors (and an embedded base colour image, a PIL image, since
-`Material.texture` is a path) are kept in `Material.extra`.
+glTF materials become GL materials by the rule in `phong.io.gltf` (diffuse = baseColor ·
+(1 - metallic), specular = mix(0.04, baseColor, metallic), ambient = baseColor, shininess
+from roughness, emission; base colour, emissive and normal textures). glTF's texture
+coordinates start at the image's top left; trimesh flips them on reading (v -> 1 - v), so
+a Mesh's uvs follow GL's (the image's top row at v = 1), as an OBJ's do.
 """
 
 from __future__ import annotations
@@ -106,12 +104,14 @@ def load_mesh_file(path: str | os.PathLike) -> list[MeshPart]:
         from phong.io.obj import read_obj
 
         return [MeshPart(mesh, material, name) for mesh, material, name in read_obj(p)]
-    check_file(p, ext)
-    return _load_with_trimesh(p, ext)
+    tree = check_file(p, ext)
+    return _load_with_trimesh(p, ext, tree)
 
 
-def _load_with_trimesh(path: Path, ext: str) -> list[MeshPart]:
+def _load_with_trimesh(path: Path, ext: str, tree: dict | None) -> list[MeshPart]:
     import trimesh
+
+    from phong.io.gltf import GltfMaterials
 
     src = str(path)
     try:
@@ -119,25 +119,29 @@ def _load_with_trimesh(path: Path, ext: str) -> list[MeshPart]:
     except Exception as e:  # trimesh raises many types; the user needs the file and reason
         reason = f"{type(e).__name__}: {e}" if isinstance(e, KeyError | OSError) else str(e)
         raise InputError(f"could not read as {ext[1:].upper()}: {reason}", source=src) from e
-    items: list[tuple[str, Any, np.ndarray | None, str | None]] = []
+    items: list[tuple[str, Any, np.ndarray | None, str | None, str]] = []
     if isinstance(loaded, trimesh.Scene):
         for node in loaded.graph.nodes_geometry:
             transform, geometry_name = loaded.graph[node]
             geometry = loaded.geometry.get(geometry_name)
             if isinstance(geometry, trimesh.Trimesh):
                 items.append((str(node), geometry, np.asarray(transform, dtype=np.float64),
-                              f'node "{node}"'))
+                              f'node "{node}"', str(geometry_name)))
     elif isinstance(loaded, trimesh.Trimesh):
-        items.append((path.stem, loaded, None, None))
-    if any(getattr(getattr(g, "visual", None), "kind", None) in ("vertex", "face")
-           for _, g, _, _ in items):
-        warnings.warn(f"{src}: its vertex or face colours are not kept (phong's meshes have "
-                      "none; the material's colours are drawn)", PhongWarning, stacklevel=4)
+        items.append((path.stem, loaded, None, None, ""))
+    if any(getattr(getattr(g, "visual", None), "kind", None) == "face" for _, g, *_ in items):
+        warnings.warn(f"{src}: its face colours are not kept (a phong Mesh has per-vertex "
+                      "colours only; the material's colours are drawn)", PhongWarning,
+                      stacklevel=4)
+    gltf = GltfMaterials(tree, path, loaded) if tree is not None else None
     parts = []
-    for name, geometry, placement, where in items:
-        mesh = _part_mesh(geometry, placement, merge=ext == ".stl", src=src, where=where)
+    for name, geometry, placement, where, geometry_name in items:
+        colors = _file_colors(geometry, src, where)
+        mesh = _part_mesh(geometry, placement, colors, merge=ext == ".stl", src=src,
+                          where=where)
         if mesh is not None:
-            parts.append(MeshPart(mesh, _material(geometry), name))
+            material = gltf.material(geometry_name, geometry) if gltf else _material(geometry)
+            parts.append(MeshPart(mesh, material, name))
     if not parts:
         raise InputError("no faces: expected at least one triangle", source=src)
     return parts
@@ -155,8 +159,41 @@ def _file_normals(geometry: Any) -> np.ndarray | None:
     return normals if normals.shape == (len(geometry.vertices), 3) else None
 
 
+def _file_colors(geometry: Any, src: str, where: str | None) -> np.ndarray | None:
+    """(V, 3 or 4) float64 vertex colours in [0, 1] the file gave, or None; InputError for
+    a value outside [0, 1]. A PLY's are read from its vertex properties as the file stores
+    them (trimesh's own colours are rounded to 8 bits, and made up where a file has none)."""
+    from phong.io.trimeshes import vertex_colors_of
+
+    n = len(geometry.vertices)
+    colors: np.ndarray | None = None
+    ply = getattr(geometry, "metadata", {}).get("_ply_raw", {}).get("vertex")
+    if isinstance(ply, dict) and "properties" in ply and "data" in ply:
+        names = [k for k in ("red", "green", "blue", "alpha") if k in ply["properties"]]
+        if names[:3] == ["red", "green", "blue"]:
+            columns = [np.asarray(ply["data"][k]).reshape(-1) for k in names]
+            if all(len(c) == n for c in columns):
+                colors = np.stack([c.astype(np.float64) / (
+                    np.iinfo(c.dtype).max if c.dtype.kind in "iu" else 1.0) for c in columns],
+                    axis=1)
+    else:
+        raw = vertex_colors_of(geometry)
+        if raw is not None:
+            scale = np.iinfo(raw.dtype).max if raw.dtype.kind in "iu" else 1.0
+            colors = raw.astype(np.float64) / scale
+    if colors is None:
+        return None
+    ok = ((colors >= 0) & (colors <= 1)).all(axis=1)
+    if not ok.all():
+        i = int(np.argmin(ok))
+        raise InputError(f"vertex {i} (counting from 0) has the colour {colors[i].tolist()}; "
+                         "expected values in [0, 1]", source=src, where=where)
+    return colors
+
+
 def _part_mesh(
-    geometry: Any, transform: np.ndarray | None, merge: bool, src: str, where: str | None
+    geometry: Any, transform: np.ndarray | None, colors: np.ndarray | None, merge: bool,
+    src: str, where: str | None
 ):
     positions = np.asarray(geometry.vertices, dtype=np.float64).reshape(-1, 3)
     faces = np.asarray(geometry.faces, dtype=np.int64).reshape(-1, 3)
@@ -194,7 +231,7 @@ def _part_mesh(
             source=src,
             where=where,
         )
-    if merge and normals is None and uvs is None:
+    if merge and normals is None and uvs is None and colors is None:
         # STL stores each triangle's corners apart: share equal positions so that
         # computed vertex normals can be smooth across edges.
         positions32, inverse = np.unique(positions32, axis=0, return_inverse=True)
@@ -217,47 +254,19 @@ def _part_mesh(
         faces=inverse.reshape(-1, 3).astype(np.int32),
         normals=normals,
         uvs=None if uvs is None else np.ascontiguousarray(uvs[used], dtype=np.float32),
+        colors=None if colors is None else np.ascontiguousarray(colors[used], dtype=np.float32),
     )
-
-
-def _factor(value: Any, default: Any) -> np.ndarray:
-    return np.asarray(default if value is None else value, dtype=np.float64).reshape(-1)
 
 
 def _material(geometry: Any) -> Material | None:
     """A GL material from a trimesh PBR (glTF) or simple material; None if there is none."""
     from trimesh.visual.material import PBRMaterial, SimpleMaterial
 
+    from phong.io.gltf import trimesh_material
+
     material = getattr(getattr(geometry, "visual", None), "material", None)
     if isinstance(material, PBRMaterial):
-        # trimesh keeps baseColorFactor as uint8 RGBA (to 1/255)
-        base = _factor(material.baseColorFactor, (255, 255, 255, 255)) / 255.0
-        emissive = _factor(material.emissiveFactor, (0.0, 0.0, 0.0))
-        roughness = float(_factor(material.roughnessFactor, 1.0)[0])
-        metallic = float(_factor(material.metallicFactor, 1.0)[0])
-        shininess = (
-            128.0 if roughness <= 0 else float(np.clip(2.0 / roughness**4 - 2.0, 0.0, 128.0))
-        )
-        extra: dict[str, Any] = {
-            "baseColorFactor": tuple(float(x) for x in base),
-            "emissiveFactor": tuple(float(x) for x in emissive),
-            "roughnessFactor": roughness,
-            "metallicFactor": metallic,
-        }
-        for key in ("alphaMode", "alphaCutoff", "doubleSided", "baseColorTexture"):
-            value = getattr(material, key, None)
-            if value is not None:
-                extra[key] = value
-        color = (float(base[0]), float(base[1]), float(base[2]))
-        return Material(
-            ambient=color,
-            diffuse=color,
-            specular=(0.04, 0.04, 0.04),
-            emission=(float(emissive[0]), float(emissive[1]), float(emissive[2])),
-            shininess=shininess,
-            name=material.name or "gltf",
-            extra=extra,
-        )
+        return trimesh_material(geometry, Path("mesh"))
     if isinstance(material, SimpleMaterial):
 
         def rgb(c: Any) -> tuple[float, float, float]:
@@ -293,7 +302,7 @@ def load_mesh(path: str | os.PathLike, transform: np.ndarray | None = None,
     from phong.scene.materials import DEFAULT_MATERIAL
     from phong.scene.scene import Object
 
-    kw = {} if transform is None else {"transform": transform}
+    kw: dict[str, Any] = {} if transform is None else {"transform": transform}
     return [Object(part.mesh, part.material or DEFAULT_MATERIAL, None,
                    crease_angle=crease_angle, name=part.name, **kw)
             for part in load_mesh_file(path)]

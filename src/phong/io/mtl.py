@@ -8,6 +8,13 @@ Written here rather than taken from trimesh because trimesh's OBJ loader drops M
 An OBJ may name any file as its material library, so a file is read as MTL only if it is
 text and its first statement is an MTL one; else the error says so and quotes nothing of it.
 
+Map statements and the `Material` fields they set (`_MAP_FIELDS`): map_Kd texture, map_Ks
+specular_map, map_Ns shininess_map, map_d alpha_map, map_Ke emission_map, norm normal_map,
+bump / map_Bump bump_map (its -bm the bump_scale); -clamp on makes texture_wrap "clamp"
+(MTL's default is repeat), the diffuse map's if there is one. map_Ka stays in `extra` only:
+GL's texture modulates ambient and diffuse alike, as most renderers use the diffuse map for
+ambient too. Every map statement's file must exist, whatever the statement.
+
 Notes
 -----
 Format: "Material Library File (.mtl)", Wavefront Advanced Visualizer manual, appendix B2 (as
@@ -16,6 +23,7 @@ mirrored by Paul Bourke).
 
 from __future__ import annotations
 
+import math
 import os
 import re
 from pathlib import Path
@@ -41,6 +49,13 @@ _MAP_OPTIONS = {name: (1, 1) for name in "-blendu -blendv -bm -boost -cc -clamp 
 _MAP_OPTIONS.update({"-mm": (2, 2), "-o": (1, 3), "-s": (1, 3), "-t": (1, 3), "-texres": (1, 1)})
 _MAP_OPTIONS["-type"] = (1, 1)
 _ON_OFF = {"on": True, "off": False}
+_ON_OFF_OPTIONS = ("-blendu", "-blendv", "-cc", "-clamp")  # the spec's "on | off" options
+_IMFCHAN = ("r", "g", "b", "m", "l", "z")  # the channel a scalar map reads
+# The map statements that set a Material field (canonical spelling -> field); the others
+# (map_Ka, disp, decal, refl, map_Pr, ...) are kept in Material.extra only.
+_MAP_FIELDS = {"map_Kd": "texture", "map_Ks": "specular_map", "map_Ns": "shininess_map",
+               "map_d": "alpha_map", "map_Ke": "emission_map", "norm": "normal_map",
+               "bump": "bump_map", "map_bump": "bump_map"}
 _TOKEN = re.compile(r"\S+")
 
 
@@ -86,15 +101,30 @@ def _parse_map(keyword: str, rest: str, mtl_dir: Path, src: str, line: int) -> d
             )
         parsed: list[Any] = []
         for v in values:
-            if v.lower() in _ON_OFF and name not in ("-imfchan", "-type"):
+            if name in _ON_OFF_OPTIONS:
+                if v.lower() not in _ON_OFF:
+                    raise InputError(
+                        f'expected on or off after "{name}" in "{keyword}", got {quote(v)}',
+                        src,
+                        where,
+                    )
                 parsed.append(_ON_OFF[v.lower()])
-            elif name in ("-imfchan", "-type"):
+            elif name == "-imfchan":
+                if v.lower() not in _IMFCHAN:
+                    raise InputError(
+                        f'expected one of {", ".join(_IMFCHAN)} after "-imfchan" in '
+                        f'"{keyword}", got {quote(v)}',
+                        src,
+                        where,
+                    )
+                parsed.append(v.lower())
+            elif name == "-type":
                 parsed.append(v)
-            elif _is_number(v):
+            elif _is_number(v) and math.isfinite(float(v)):
                 parsed.append(float(v))
             else:
                 raise InputError(
-                    f'expected a number or on/off after "{name}" in "{keyword}", got {quote(v)}',
+                    f'expected a finite number after "{name}" in "{keyword}", got {quote(v)}',
                     src,
                     where,
                 )
@@ -187,6 +217,23 @@ def _check_is_mtl(path: Path, src: str, named_by: str) -> None:
         )
 
 
+def _check_map_file(entry: dict[str, Any], kw: str, raw_kw: str, src: str, where: str) -> None:
+    """InputError unless the file a map statement names is a file: the message names the
+    statement as written, the name as written and the path looked for."""
+    path = entry["path"]
+    if os.path.isfile(path):
+        return
+    what = _MAP_FIELDS.get(kw, "image").replace("_", " ")
+    shown = quote(entry["file"], 200)
+    problem = "is a directory, not a file" if os.path.isdir(path) else "not found"
+    raise InputError(
+        f"{what} file {problem}: {path} (from {raw_kw} {shown}); expected an image file, "
+        "its name relative to the MTL file's folder",
+        src,
+        where,
+    )
+
+
 def read_mtl(path: Path, named_by: str | None = None) -> dict[str, Material]:
     """Read an MTL material library.
 
@@ -197,13 +244,15 @@ def read_mtl(path: Path, named_by: str | None = None) -> dict[str, Material]:
 
     Returns
     -------
-    materials : {newmtl name: Material}; Ka, Kd, Ks, Ke, Ns, Ni, Tf and map_Kd set the
-        fields of the same meaning, reflective = Ks when illum is 3, 5 or 7 (the ray-traced
-        reflection models), and every key read is kept in `Material.extra` as parsed.
+    materials : {newmtl name: Material}; Ka, Kd, Ks, Ke, Ns, Ni, Tf and the map statements
+        of `_MAP_FIELDS` set the fields of the same meaning (the maps as absolute paths),
+        reflective = Ks when illum is 3, 5 or 7 (the ray-traced reflection models), and every
+        key read is kept in `Material.extra` as parsed (a map as {"file", "path", "options"}).
 
     Raises
     ------
-    InputError : unreadable file, malformed or unknown statement, missing map_Kd texture.
+    InputError : unreadable file, malformed or unknown statement or map option, a map
+        statement whose file does not exist.
     """
     src = str(path)
     _check_is_mtl(path, src, f" (named by {named_by})" if named_by else "")
@@ -271,13 +320,8 @@ def read_mtl(path: Path, named_by: str | None = None) -> dict[str, Material]:
             current[kw] = int(token)
         else:
             entry = _parse_map(raw_kw, rest, mtl_dir, src, line_no)
-            if kw == "map_Kd" and not os.path.isfile(entry["path"]):
-                shown = quote(entry["file"], 200)
-                raise InputError(
-                    f'texture file not found: {entry["path"]} (from map_Kd {shown})',
-                    src,
-                    where,
-                )
+            _check_map_file(entry, kw, raw_kw, src, where)
+            current.pop(kw, None)  # a repeated statement counts from where it comes last
             current[kw] = entry
     finish()
     return materials
@@ -306,6 +350,17 @@ def _make_material(name: str, keys: dict[str, Any]) -> Material:
         fields["transmissive"] = keys["Tf"]
     if keys.get("illum") in (3, 5, 7):
         fields["reflective"] = keys.get("Ks", (0.0, 0.0, 0.0))
+    maps = [(kw, entry) for kw, entry in keys.items() if kw in _MAP_FIELDS]
+    for kw, entry in maps:  # in file order: of bump and map_Bump, the later one wins
+        fields[_MAP_FIELDS[kw]] = entry["path"]
+        if _MAP_FIELDS[kw] == "bump_map":
+            fields["bump_scale"] = entry["options"].get("bm", 1.0)
+    # One wrap mode per material: the diffuse map's -clamp where there is a diffuse map (off
+    # when not given: MTL's default, GL_REPEAT), else that of the first map that gives one
     if "map_Kd" in keys:
-        fields["texture"] = keys["map_Kd"]["path"]
+        clamp = keys["map_Kd"]["options"].get("clamp", False)
+    else:
+        clamp = next((e["options"]["clamp"] for _, e in maps if "clamp" in e["options"]), False)
+    if clamp:
+        fields["texture_wrap"] = "clamp"
     return Material(**fields)

@@ -53,6 +53,7 @@ from phong.io.obj_state import (
     _line_of,
     _Reader,
     _unit,
+    _vertex_colors,
 )
 from phong.scene.materials import Material
 from phong.scene.mesh import Mesh, float32_positions
@@ -189,6 +190,7 @@ class _Statements:
     def __init__(self) -> None:
         self.v: list[str] = []
         self.v_line: list[int] = []
+        self.v_n: list[int] = []  # numbers per "v" line (6: with a colour)
         self.vt: list[str] = []
         self.vt_line: list[int] = []
         self.vn: list[str] = []
@@ -220,7 +222,7 @@ def _slow_chunk(text: str, line0: int, rd: _Reader) -> tuple[_Chunk, int]:
             errors.append(e)
             return None
 
-    positions = attempt(_positions, st, rd.count[0], src)
+    vertices = attempt(_positions, st, rd.count[0], src)
     uvs = attempt(_numbers, st.vt, st.vt_line, "vt", 2, "vt" not in st.irregular, src)
     normals = attempt(_numbers, st.vn, st.vn_line, "vn", 3, "vn" not in st.irregular, src)
     corners: tuple[np.ndarray | None, ...] = (None, None, None)
@@ -243,8 +245,10 @@ def _slow_chunk(text: str, line0: int, rd: _Reader) -> tuple[_Chunk, int]:
     if pending is not None:
         raise pending
     normals, ok = _unit(normals)
+    positions, colors, colored = vertices
     chunk = _Chunk(positions, uvs.astype(np.float32), normals, ok, corners,
-                   np.asarray(st.f_n, dtype=np.int64), np.asarray(st.f_line, dtype=np.int64))
+                   np.asarray(st.f_n, dtype=np.int64), np.asarray(st.f_line, dtype=np.int64),
+                   colors, colored)
     return chunk, len(text.splitlines())
 
 
@@ -262,8 +266,10 @@ def _scan(lines: list[str], numbers: list[int], st: _Statements, rd: _Reader) ->
         rest = parts[1] if len(parts) > 1 else ""
         rd.first_statement = rd.first_statement or line_no
         if kw == "v":
-            if len(rest.split()) != 3:
+            n = len(rest.split())
+            if n != 3:
                 st.irregular.add("v")
+            st.v_n.append(n)
             v.append(rest)
             v_line.append(line_no)
         elif kw == "f" or kw == "fo":
@@ -329,10 +335,26 @@ def _numbers(
     return out
 
 
-def _positions(st: _Statements, before: int, src: str) -> np.ndarray:
-    """(V, 3) float32 positions, all finite, else InputError naming the first bad vertex."""
-    positions = _numbers(st.v, st.v_line, "v", 3, "v" not in st.irregular, src)
-    positions32, i = float32_positions(positions)
+def _positions(
+    st: _Statements, before: int, src: str
+) -> tuple[np.ndarray, np.ndarray | None, np.ndarray | None]:
+    """(V, 3) float32 positions, all finite, and the colours of "v x y z r g b" lines with
+    which vertices have one (`_Chunk`'s); else InputError naming the first bad vertex."""
+    n = np.asarray(st.v_n, dtype=np.int64)
+    colored = n == 6
+    width = 6 if colored.any() else 3
+    values = _numbers(st.v, st.v_line, "v", width, bool((n == width).all()), src)
+    positions32, i = float32_positions(values[:, :3])
+    colors, c = _vertex_colors(values[:, 3:], colored) if width == 6 else (None, None)
+    if c is not None and colors is not None and (i is None or c < i):
+        bad = next((t for t, x in zip(st.v[c].split()[3:], colors[c], strict=False)
+                    if not 0 <= x <= 1), st.v[c])
+        raise InputError(
+            f"vertex {before + c + 1} has a colour component {quote(bad)}; expected "
+            '"v x y z r g b" with r, g and b from 0 to 1',
+            src,
+            f"line {st.v_line[c]}",
+        )
     if i is not None:
         bad = next((t for t, x in zip(st.v[i].split(), positions32[i], strict=False)
                     if not np.isfinite(x)), st.v[i])
@@ -342,7 +364,7 @@ def _positions(st: _Statements, before: int, src: str) -> np.ndarray:
             src,
             f"line {st.v_line[i]}",
         )
-    return positions32
+    return positions32, colors, None if colors is None else colored
 
 
 def _face_indices(st: _Statements, src: str) -> tuple[np.ndarray, np.ndarray]:

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from phong.io._text import WHITESPACE, _strip_comment, line_starts, parse_numbers, tokens_per_line
-from phong.io.obj_state import _FACE_WIDTH, _Chunk, _decode, _Reader, _unit
+from phong.io.obj_state import _FACE_WIDTH, _Chunk, _decode, _Reader, _unit, _vertex_colors
 from phong.scene.mesh import float32_positions
 
 _GEOMETRY = frozenset(("v", "vt", "vn", "f", "fo"))
@@ -61,6 +61,7 @@ def _fast_chunk(data: bytes, line0: int, rd: _Reader) -> _Chunk | None:
     work[starts[cls > 0]] = 32  # the keywords' letters become spaces
     work[starts[(cls == 2) | (cls == 3)] + 1] = 32
     vertices: list[np.ndarray] = []
+    colors = None
     for c, widths, finite in ((1, (3, 4, 6, 7), False), (2, (1, 2, 3), True), (3, (3,), True)):
         lines = cls == c
         if not lines.any():
@@ -76,6 +77,10 @@ def _fast_chunk(data: bytes, line0: int, rd: _Reader) -> _Chunk | None:
         if finite and not np.isfinite(values).all():
             return None
         width = 2 if c == 2 else 3
+        if c == 1 and t == 6:  # "v x y z r g b"
+            colors, bad = _vertex_colors(values[:, 3:], np.ones(len(values), bool))
+            if bad is not None:
+                return None  # the slow path names the line
         if t != width:
             values = np.pad(values[:, :width], ((0, 0), (0, max(0, width - t))))
         vertices.append(values)
@@ -97,8 +102,9 @@ def _fast_chunk(data: bytes, line0: int, rd: _Reader) -> _Chunk | None:
         face = rd.faces + int(np.searchsorted(f_lines, i))
         rd.statement(kw, rest, line0 + i, face)
     normals, ok = _unit(vertices[2])
+    colored = None if colors is None else np.ones(len(colors), bool)
     return _Chunk(positions, vertices[1].astype(np.float32), normals, ok, corners, face_n,
-                  line0 + face_lines)
+                  line0 + face_lines, colors, colored)
 
 
 def _fast_faces(work, starts, lengths, tokens, cls, rd: _Reader):

@@ -8,12 +8,13 @@ triple.
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from phong.errors import InputError
+from phong.errors import InputError, PhongWarning
 from phong.io._text import quote
 from phong.io.obj_state import _line_of, _Reader
 from phong.scene.materials import Material
@@ -100,6 +101,16 @@ def _assemble(rd: _Reader) -> list[tuple[Mesh, Material | None, str]]:
         for key in ("positions", "uvs", "normals", "normal_ok")
     )
     rd.blocks["corners"].blocks.clear()  # the pieces hold them now
+    colors = colored = None
+    if rd.colors:  # white where a "v" line gives no colour
+        colors = np.ones((len(positions), 3), dtype=np.float32)
+        colored = np.zeros(len(positions), dtype=bool)
+        for first, c, m in rd.colors:
+            colors[first : first + len(c)] = c
+            colored[first : first + len(c)] = m
+        rd.colors.clear()
+        rd.blocks["colors"].blocks.clear()
+        rd.blocks["colored"].blocks.clear()
     run_start = np.asarray([r[0] for r in rd.runs], dtype=np.int64)
     slot_of_run = np.asarray([r[1] for r in rd.runs], dtype=np.int64)
     several = len(set(slot_of_run.tolist())) > 1
@@ -117,8 +128,8 @@ def _assemble(rd: _Reader) -> list[tuple[Mesh, Material | None, str]]:
             continue
         if several:
             piece.slot = slot_of_run[np.searchsorted(run_start, piece.faces(), "right") - 1]
-            values, first = np.unique(piece.slot, return_index=True)
-            for slot, t in zip(values.tolist(), first.tolist(), strict=True):
+            values, firsts = np.unique(piece.slot, return_index=True)
+            for slot, t in zip(values.tolist(), firsts.tolist(), strict=True):
                 first_of_slot.setdefault(slot, (n_tris + t, piece.face(t)))
         else:
             first_of_slot.setdefault(int(slot_of_run[0]), (0, piece.face(0)))
@@ -128,6 +139,7 @@ def _assemble(rd: _Reader) -> list[tuple[Mesh, Material | None, str]]:
         raise InputError("no faces: every triangle repeats a vertex index", rd.src)
 
     parts = []
+    warned = False
     for slot, (_, face) in sorted(first_of_slot.items(), key=lambda item: item[1]):
         material: Material | None = None
         if slot >= 0:
@@ -142,16 +154,24 @@ def _assemble(rd: _Reader) -> list[tuple[Mesh, Material | None, str]]:
                 sel = np.asarray(p.slot == slot)
                 if sel.any():
                     part.append(_Piece([None if t is None else t[sel] for t in p.ids], 0, None))
-        mesh = _part_mesh(part, positions, uvs, normals, normal_ok, consume=not several)
+        mesh, uncolored = _part_mesh(part, positions, uvs, normals, normal_ok, colors, colored,
+                                     consume=not several)
+        if uncolored and not warned:
+            warnings.warn(f'{rd.src}: {uncolored} of the {len(mesh.positions)} vertices of part '
+                          f'"{name}" have no colour ("v x y z" among "v x y z r g b" lines); '
+                          "they are drawn white", PhongWarning, stacklevel=5)
+            warned = True
         parts.append((mesh, material, name))
     return parts
 
 
-def _part_mesh(pieces: list[_Piece], positions, uvs, normals, normal_ok, consume: bool) -> Mesh:
+def _part_mesh(pieces: list[_Piece], positions, uvs, normals, normal_ok, colors, colored,
+               consume: bool) -> tuple[Mesh, int]:
     """One self-contained mesh from triangles' (v, vt, vn) ids: a vertex per distinct triple,
-    in the order of the triples (v fastest, then vt, then vn), as np.unique orders them.
-    With `consume`, each piece's ids are let go once read, so that the faces can take their
-    memory."""
+    in the order of the triples (v fastest, then vt, then vn), as np.unique orders them;
+    and the number of its vertices without a colour where others have one (0 if all or none
+    have). With `consume`, each piece's ids are let go once read, so that the faces can take
+    their memory."""
     use_vt = all(p.ids[1] is not None and bool((p.ids[1] >= 0).all()) for p in pieces)
     use_vn = all(p.ids[2] is not None and bool((p.ids[2] >= 0).all())
                  and bool(normal_ok[p.ids[2]].all()) for p in pieces)
@@ -207,13 +227,21 @@ def _part_mesh(pieces: list[_Piece], positions, uvs, normals, normal_ok, consume
             for size in sizes:
                 ids.append(unique % size)
                 unique = unique // size
+    uncolored = 0
+    part_colors = None
+    if colors is not None and colored is not None:
+        has = colored if ids[0] is None else colored[ids[0]]
+        if has.any():
+            part_colors = colors if ids[0] is None else colors[ids[0]]
+            uncolored = int(len(has) - np.count_nonzero(has))
     arrays = {
         "positions": positions if ids[0] is None else positions[ids[0]],
         "faces": faces.reshape(-1, 3),
         "normals": normals[ids[-1]] if use_vn else None,
         "uvs": uvs[ids[1]] if use_vt else None,
+        "colors": part_colors,
     }
     for a in arrays.values():
         if a is not None:
             a.flags.writeable = False  # no one else holds them: Mesh need not copy
-    return Mesh(**arrays)
+    return Mesh(**arrays), uncolored

@@ -49,6 +49,10 @@ class _Chunk:
     corners: tuple[np.ndarray | None, ...]  # v, vt, vn: (C,) int64 each; None: all absent
     face_n: np.ndarray  # (F,) int64 corners per face
     face_line: np.ndarray  # (F,) int64 line numbers
+    # (V, 3) float32 colours in [0, 1] of "v x y z r g b" lines, 1 (white) on the others, and
+    # (V,) bool which vertices have one; both None where no vertex of the chunk has
+    colors: np.ndarray | None = None
+    colored: np.ndarray | None = None
 
 
 class _Blocks:
@@ -109,7 +113,11 @@ class _Reader:
             "normals": _Blocks(np.float32, 3),
             "normal_ok": _Blocks(np.bool_, 0),
             "corners": _Blocks(np.int32, 0),
+            "colors": _Blocks(np.float32, 3),
+            "colored": _Blocks(np.bool_, 0),
         }
+        # (first vertex, colours, which have one) per chunk with a coloured vertex
+        self.colors: list[tuple[int, np.ndarray, np.ndarray]] = []
         # Per chunk with faces: (C,) int32 v, vt, vn corner ids (None: all absent), and the
         # corners of each face ((F,) int32), or the number of faces if all are triangles.
         self.corners: list[tuple[np.ndarray | None, ...]] = []
@@ -160,6 +168,9 @@ class _Reader:
 
     def add(self, chunk: _Chunk) -> None:
         counts = (len(chunk.positions), len(chunk.uvs), len(chunk.normals))
+        if chunk.colors is not None and chunk.colored is not None:
+            self.colors.append((self.count[0], self.blocks["colors"].keep(chunk.colors),
+                                self.blocks["colored"].keep(chunk.colored)))
         corners: list[np.ndarray | None] = []
         for k in range(3):
             self.count[k] += counts[k]
@@ -187,6 +198,14 @@ def _decode(data: bytes) -> str:
         return data.decode("utf-8")
     except UnicodeDecodeError:
         return data.decode("latin-1")
+
+
+def _vertex_colors(rgb: np.ndarray, colored: np.ndarray) -> tuple[np.ndarray, int | None]:
+    """(rgb as float32 with white where `colored` is False, index of the first coloured
+    vertex whose colour is not finite in [0, 1], or None)."""
+    colors = np.where(colored[:, None], rgb, 1.0).astype(np.float32)
+    ok = ((colors >= 0) & (colors <= 1)).all(axis=1)  # False for NaN
+    return colors, (None if ok.all() else int(np.argmin(ok)))
 
 
 def _unit(normals: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

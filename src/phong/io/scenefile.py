@@ -15,28 +15,38 @@ import os
 import re
 import tomllib
 from pathlib import Path
+from typing import Any
 
 from phong.errors import InputError, ResourceError
 from phong.io.compressed import COMPRESSED_EXTENSIONS
 from phong.io.scenefile_camera import CAMERA_KEYS as CAMERA_KEYS
 from phong.io.scenefile_camera import read_camera
+from phong.io.scenefile_environment import ENVIRONMENT_KEYS, read_environment
 from phong.io.scenefile_lights import LIGHT_KEYS as LIGHT_KEYS
 from phong.io.scenefile_lights import MODEL_KEYS as MODEL_KEYS
-from phong.io.scenefile_lights import read_light, read_light_model
+from phong.io.scenefile_lights import SHADOW_KEYS as SHADOW_KEYS
+from phong.io.scenefile_lights import read_light, read_light_model, read_shadows
 from phong.io.scenefile_tables import TableReader, json_object
 from phong.scene._checks import file_path
-from phong.scene.materials import Material
-from phong.scene.scene import Object, RenderSettings, Scene, transform_matrix
+from phong.scene.materials import MAP_KEYS, TEXTURE_CHOICES, Material
+from phong.scene.scene import (
+    COLOR_MATERIAL_CHOICES,
+    Object,
+    RenderSettings,
+    Scene,
+    transform_matrix,
+)
 
 RENDER_KEYS = {"width", "height", "shading", "specular", "background", "method", "samples", "cull"}
 MATERIAL_KEYS = {"ambient", "diffuse", "specular", "emission", "shininess", "reflective",
-                 "transmissive", "ior", "texture"}
+                 "transmissive", "ior", *MAP_KEYS, "bump_scale", *TEXTURE_CHOICES}
 OBJECT_KEYS = {"mesh", "segments", "material", "back_material", "translate", "rotate", "scale",
-               "crease_angle", "name", "radius", "size", "height", "major_radius",
-               "minor_radius", "subdivision", "caps"}
+               "crease_angle", "name", "color_material", "radius", "size", "height",
+               "major_radius", "minor_radius", "subdivision", "caps"}
 PRIMITIVE_PARAMS = {"segments", "radius", "size", "height", "major_radius", "minor_radius",
                     "subdivision", "caps"}
-TOP_KEYS = {"render", "camera", "light_model", "lights", "materials", "objects"}
+TOP_KEYS = {"render", "camera", "light_model", "lights", "shadows", "environment", "materials",
+            "objects"}
 MESH_EXTENSIONS = (".obj", ".ply", ".stl", ".off", ".glb", ".gltf")
 # Default counts of the primitives that take `segments` (for the size check before building).
 _DEFAULT_COUNTS = {"sphere": (64, 32), "cylinder": (64, 1), "cone": (64, 1), "torus": (64, 32),
@@ -111,6 +121,9 @@ def _read(path: Path) -> dict:
 
 
 def _material(r: TableReader, base: Path, name: str) -> Material:
+    maps: dict[str, Any] = {key: r.image(key, base) for key in MAP_KEYS}  # absent: None
+    maps.update({key: r.string(key, getattr(_MATERIAL, key), choices)
+                 for key, choices in TEXTURE_CHOICES.items()})
     return Material(
         ambient=r.vector("ambient", _MATERIAL.ambient),
         diffuse=r.vector("diffuse", _MATERIAL.diffuse),
@@ -120,8 +133,9 @@ def _material(r: TableReader, base: Path, name: str) -> Material:
         reflective=r.vector("reflective", _MATERIAL.reflective, lo=0.0),
         transmissive=r.vector("transmissive", _MATERIAL.transmissive, lo=0.0),
         ior=r.number("ior", _MATERIAL.ior, lo=0.0, lo_open=True),
-        texture=r.image("texture", base),
+        bump_scale=r.number("bump_scale", _MATERIAL.bump_scale),
         name=name,
+        **maps,
     )
 
 
@@ -220,11 +234,14 @@ def _objects(r: TableReader, base: Path, materials: dict[str, Material],
                                  r.vector("rotate", (0.0, 0.0, 0.0)), scale)
     crease = r.number("crease_angle", None, lo=0.0, hi=180.0)  # given: recompute normals
     name = r.string("name", f"objects[{index}]")
+    # left out, Object's own default applies (one set of defaults)
+    given = ({"color_material": r.string("color_material", None, COLOR_MATERIAL_CHOICES)}
+             if r.has("color_material") else {})
     params = {k: r.table[k] for k in PRIMITIVE_PARAMS if k in r.table}
     shape = mesh_name.strip().lower()
     if shape in SHAPES:
         mesh = _shape(r, shape, params)
-        return [Object(mesh, front or Material(), back, transform, crease, name)]
+        return [Object(mesh, front or Material(), back, transform, crease, name, **given)]
     if params:
         verb = "applies" if len(params) == 1 else "apply"
         r.fail(f"{', '.join(params)} {verb} to built-in primitives only, and {mesh_name!r} is a "
@@ -249,7 +266,7 @@ def _objects(r: TableReader, base: Path, materials: dict[str, Material],
     except MemoryError:
         raise ResourceError(f"{p}: not enough memory to load this mesh file") from None
     return [Object(part.mesh, front or part.material or Material(), back, transform, crease,
-                   f"{name}:{part.name}") for part in parts]
+                   f"{name}:{part.name}", **given) for part in parts]
 
 
 def _section(src: str, data: dict, key: str, kind: type, expected: str):
@@ -306,6 +323,10 @@ def load_scene(path) -> Scene:
     lights_data = _section(src, data, "lights", list, "an array of tables [[lights]]")
     lights = [read_light(TableReader(src, f"lights[{i}]", t, LIGHT_KEYS))
               for i, t in enumerate(lights_data)]
+    shadows = read_shadows(TableReader(src, "shadows", _section(
+        src, data, "shadows", dict, "a table [shadows]"), SHADOW_KEYS))
+    environment = read_environment(TableReader(src, "environment", _section(
+        src, data, "environment", dict, "a table [environment]"), ENVIRONMENT_KEYS), base)
 
     mats_data = _section(src, data, "materials", dict, "a table of named materials "
                          "[materials.NAME]")
@@ -318,4 +339,4 @@ def load_scene(path) -> Scene:
     for i, t in enumerate(objs_data):
         objects += _objects(TableReader(src, f"objects[{i}]", t, OBJECT_KEYS), base, materials, i)
     return Scene(camera=camera, lights=lights, objects=objects, light_model=model,
-                 settings=settings, source=src)
+                 settings=settings, shadows=shadows, environment=environment, source=src)

@@ -1,4 +1,5 @@
-"""Scene files' [[lights]] and [light_model] tables, read into `Light` and `LightModel`.
+"""Scene files' [[lights]], [light_model] and [shadows] tables, read into `Light`,
+`LightModel` and `ShadowSettings`.
 
 A key left out takes the Python type's default (one set of defaults: every light is white,
 GL's light 0, unless it says otherwise; `phong.gl` alone keeps GL_LIGHT1..7 black).
@@ -9,12 +10,14 @@ from __future__ import annotations
 from phong.errors import InputError
 from phong.io.scenefile_tables import TableReader, qualify
 from phong.scene.lights import LIGHT_SPACES, LIGHT_TYPES, Light, LightModel
+from phong.scene.shadowing import ShadowSettings
 
 MODEL_KEYS = {"ambient", "local_viewer", "two_side", "separate_specular"}
 LIGHT_KEYS = {"type", "position", "direction", "ambient", "diffuse", "specular", "attenuation",
               "spot_direction", "spot_cutoff", "spot_exponent", "shadows", "space"}
+SHADOW_KEYS = {"enabled", "resolution", "pcf", "bias", "slope_bias", "normal_bias"}
 _MODEL = LightModel()
-
+_SHADOWS = ShadowSettings()
 
 def read_light(r: TableReader) -> Light:
     """One [[lights]] table: the keys it gives, read by their kind, then `Light`'s own rules
@@ -41,10 +44,23 @@ def read_light(r: TableReader) -> Light:
     except InputError as e:
         raise qualify(e, r.source, r.path) from None
 
-
 def read_light_model(r: TableReader) -> LightModel:
     """The [light_model] table."""
     return LightModel(ambient=r.vector("ambient", _MODEL.ambient),
                       local_viewer=r.boolean("local_viewer", _MODEL.local_viewer),
                       two_side=r.boolean("two_side", _MODEL.two_side),
                       separate_specular=r.boolean("separate_specular", _MODEL.separate_specular))
+
+def read_shadows(r: TableReader) -> ShadowSettings:
+    """The [shadows] table: the scene-wide default of lights that do not say (`enabled`)
+    and how the maps are made and read."""
+    try:
+        return ShadowSettings(
+            enabled=r.boolean("enabled", _SHADOWS.enabled),
+            resolution=r.integer("resolution", _SHADOWS.resolution, lo=16),
+            pcf=r.integer("pcf", _SHADOWS.pcf, lo=0),
+            bias=r.number("bias", _SHADOWS.bias, lo=0.0),
+            slope_bias=r.number("slope_bias", _SHADOWS.slope_bias, lo=0.0),
+            normal_bias=r.number("normal_bias", _SHADOWS.normal_bias, lo=0.0))
+    except InputError as e:
+        raise qualify(e, r.source, r.path) from None

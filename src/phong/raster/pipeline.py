@@ -8,6 +8,7 @@ stages into its framebuffer (`phong.gl.draw`).
 
 from __future__ import annotations
 
+import dataclasses
 import warnings
 from collections.abc import Sequence
 
@@ -19,10 +20,13 @@ from phong.image import Image
 from phong.lighting.layout import pack_lights, pack_materials, pack_model
 from phong.raster.bin import bin_stage
 from phong.raster.clip import clip_stage
+from phong.raster.environment import environment_lighting, paint_background
 from phong.raster.passes import check_passes, compute_passes
 from phong.raster.request import check_memory, check_options, check_request
+from phong.raster.shadows import casting_lights, shadow_maps
 from phong.raster.state import CULL, raster_state
 from phong.raster.targets import Progress, draw_stage, resolve_target
+from phong.raster.texturing import surface_maps
 from phong.raster.vertex import vertex_stage
 from phong.scene.scene import Scene
 from phong.shading.models import SHADING_MODELS, FrameLighting
@@ -31,14 +35,11 @@ from phong.shading.models import SHADING_MODELS, FrameLighting
 def _warn_unsupported(scene: Scene) -> None:
     """Say so when the scene asks for what this version does not draw yet."""
     unused = []
-    if any(o.material.texture or (o.back_material and o.back_material.texture)
-           for o in scene.objects):
-        unused.append("textures")
-    if any(li.shadows for li in scene.lights):
-        unused.append("shadows")
-    if any(any(m.reflective) or any(m.transmissive) for o in scene.objects
-           for m in (o.material, o.back_material) if m):
-        unused.append("reflection/transmission (ray tracing)")
+    materials = [m for o in scene.objects for m in (o.material, o.back_material) if m]
+    if any(any(m.transmissive) for m in materials):
+        unused.append("transmission (ray tracing)")
+    if scene.environment is None and any(any(m.reflective) for m in materials):
+        unused.append("reflection without an environment map (ray tracing)")
     if unused:
         warnings.warn(f"{', '.join(unused)} are not drawn by this version's rasterizer; "
                       "the image shows local illumination only", PhongWarning, stacklevel=3)
@@ -91,7 +92,8 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
            shading: str | None = None, specular: str | None = None, samples: int | None = None,
            background: Sequence[float] | None = None, cull: bool | None = None,
            clamp: bool = False,
-           progress: Progress | None = None, passes: Sequence[str] = ()) -> Image:
+           progress: Progress | None = None, passes: Sequence[str] = (),
+           shadows: bool | None = None) -> Image:
     """Render `scene` by rasterization; arguments left None come from the scene's settings.
 
     Parameters
@@ -99,10 +101,14 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     shading : 'constant' | 'flat' | 'gouraud' | 'phong'
     specular : 'blinn' ((N·H)^n, GL's) | 'phong' ((R·V)^n, the lecture's)
     samples : 1, 4 or 16 supersamples per pixel (ordered grid, box filter)
+    background : RGB behind the objects; None: the scene's, or its environment map where
+        `Environment.background` is set
     cull : drop back faces; clamp : clamp lit colours to [0, 1] as GL does
     progress : called with (tiles done, tiles) after each batch of tiles
     passes : names from `phong.raster.passes.PASSES` ("depth", "linear_depth", "normals",
         "albedo", "object_id", "material_id", "mask"): planes to fill besides the colour
+    shadows : None: each light casts shadows as it says (`Light.shadows`, else the scene's
+        `ShadowSettings.enabled`); True: lights that do not say cast them too; False: none
 
     Returns
     -------
@@ -112,12 +118,16 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     if not isinstance(scene, Scene):
         raise InputError(f"scene is {type(scene).__name__}; expected a phong.Scene (build one, "
                          "or phong.load_scene(path))", where="argument scene")
+    if shadows is not None and not isinstance(shadows, bool):
+        raise InputError(f"shadows = {shadows!r}; expected None, True or False",
+                         where="argument shadows")
     st = scene.settings
     width = st.width if width is None else width
     height = st.height if height is None else height
     shading = shading or st.shading
     specular = specular or st.specular
     samples = st.samples if samples is None else samples
+    background_given = background is not None  # the argument paints over an environment
     background = st.background if background is None else background
     cull = st.cull if cull is None else cull
     s = check_request(width, height, samples, shading, specular)
@@ -139,12 +149,23 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     lighting = FrameLighting(lights=pack_lights(scene.lights, view_from_world),
                              model=pack_model(scene.light_model, specular),
                              mats=pack_materials(geo.materials), two_sided=two_side, clamp=clamp)
+    shadowed = casting_lights(scene, shadows)
+    if shadowed.any() and shading != "constant":
+        lighting = dataclasses.replace(lighting, shadows=shadow_maps(
+            geo.vertices.view_pos, geo.faces, lighting.lights, shadowed, scene.shadows))
     inputs = SHADING_MODELS[shading].prepare(geo, lighting)
+    maps = surface_maps(scene, geo, shading, s, view_from_world)
+    env = environment_lighting(scene.environment, geo, scene.camera, view_from_world)
+    sky = scene.environment if (scene.environment is not None and scene.environment.background
+                                and not background_given) else None
     setup = clip_stage(geo.vertices.clip, geo.faces, state)
     _warn_nothing_in_view(scene, setup.face)
     bins = bin_stage(setup, width * s, height * s)
-    target = resolve_target(width, height, s, bg, coverage="mask" in passes)
-    draw_stage(setup, bins, state, inputs, target, progress)
+    target = resolve_target(width, height, s, (0.0, 0.0, 0.0) if sky else bg,
+                            coverage="mask" in passes or sky is not None)
+    draw_stage(setup, bins, state, inputs, target, progress, maps, env)
+    if sky is not None:
+        paint_background(target.rgb, target.coverage, sky, scene.camera)
     planes = compute_passes(passes, scene, geo, shading, view_from_world, width, height,
                             state.cull, two_side)
     if "mask" in passes:

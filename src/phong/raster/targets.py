@@ -15,12 +15,18 @@ import numpy as np
 from phong._kernels.bin import TileBins
 from phong._kernels.clip import SetupTriangles
 from phong._kernels.state import RasterState
-from phong._kernels.targets import FramebufferTarget, ResolveTarget, VisibilityTarget, draw_tiles
+from phong._kernels.targets import (
+    DepthTarget,
+    FramebufferTarget,
+    ResolveTarget,
+    VisibilityTarget,
+    draw_tiles,
+)
 from phong.raster.bin import tile_count
 
 Progress = Callable[[int, int], None]
 
-__all__ = ["FramebufferTarget", "ResolveTarget", "VisibilityTarget", "draw_stage",
+__all__ = ["DepthTarget", "FramebufferTarget", "ResolveTarget", "VisibilityTarget", "draw_stage",
            "resolve_target", "visibility_target"]
 
 
@@ -43,15 +49,16 @@ def visibility_target(width: int, height: int) -> VisibilityTarget:
 
 
 def draw_stage(setup: SetupTriangles, bins: TileBins, state: RasterState, inputs, target,
-               progress: Progress | None = None) -> None:
+               progress: Progress | None = None, maps=None, env=None) -> None:
     """Rasterize every tile, shade its visible samples with `inputs` (a shading model's
-    fragment inputs), store them in `target`; in a few batches when `progress` is given,
-    which is called with (tiles done, tiles)."""
+    fragment inputs), `maps` (the frame's `SurfaceMaps`, or None) and `env` (its
+    `EnvironmentLighting`, or None), store them in `target`; in a few batches when
+    `progress` is given, which is called with (tiles done, tiles)."""
     n_tiles = tile_count(bins)
     batches = 1 if progress is None else min(n_tiles, 20)
     edges = np.linspace(0, n_tiles, batches + 1).astype(np.int64)
     with numba.parallel_chunksize(2):
         for b in range(batches):
-            draw_tiles(target, edges[b], edges[b + 1], setup, bins, state, inputs)
+            draw_tiles(target, edges[b], edges[b + 1], setup, bins, state, inputs, maps, env)
             if progress is not None:
                 progress(int(edges[b + 1]), n_tiles)

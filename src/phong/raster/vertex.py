@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from phong._arena import scratch
+from phong._kernels.lighting import TRACK_AMBIENT, TRACK_DIFFUSE, TRACK_EMISSION, TRACK_SPECULAR
 from phong._kernels.vertex import VertexOutput, VertexTransform, transform_vertices
 from phong.errors import InputError
 from phong.scene.mesh import mesh_with_normals
@@ -28,6 +29,11 @@ class FrameGeometry:
     obj_mirror : (O,) bool, whether the object's view_from_object mirrors (det < 0): its
         triangles' winding is reversed in view space, so a face normal from the winding
         points inward and is negated (the normal matrix keeps vertex normals outward)
+    uvs : (V, 2) float32 texture coordinates (zeros for meshes without), or (1, 2) when no
+        mesh has any
+    colors : (V, 4) float32 vertex colours (white for objects without), or (1, 4) when no
+        object has any; obj_track : (O,) int32 the TRACK_* bits of the material colours each
+        object's vertex colours replace (`Object.color_material`), 0 without colours
     """
 
     vertices: VertexOutput
@@ -38,6 +44,46 @@ class FrameGeometry:
     materials: list
     obj_centre: np.ndarray
     obj_mirror: np.ndarray
+    uvs: np.ndarray
+    colors: np.ndarray
+    obj_track: np.ndarray
+
+
+def _frame_uvs(meshes: list, n_vertices: int) -> np.ndarray:
+    """The frame's texture coordinates, zeros for meshes without ((1, 2) for none)."""
+    if all(m.uvs is None for m in meshes):
+        return np.zeros((1, 2), dtype=np.float32)
+    uvs = np.zeros((n_vertices, 2), dtype=np.float32)
+    base = 0
+    for m in meshes:
+        n = m.positions.shape[0]
+        if m.uvs is not None:
+            uvs[base:base + n] = m.uvs
+        base += n
+    return uvs
+
+
+# `Object.color_material` as colour-material bits (GL's glColorMaterial modes)
+COLOR_MATERIAL_BITS = {"ambient_and_diffuse": TRACK_AMBIENT | TRACK_DIFFUSE,
+                       "diffuse": TRACK_DIFFUSE, "ambient": TRACK_AMBIENT,
+                       "specular": TRACK_SPECULAR, "emission": TRACK_EMISSION, "none": 0}
+
+
+def _frame_colors(scene: Scene, meshes: list, n_vertices: int) -> tuple[np.ndarray, np.ndarray]:
+    """The frame's vertex colours and each object's colour-material bits."""
+    track = np.array([COLOR_MATERIAL_BITS[o.color_material] if m.colors is not None else 0
+                      for o, m in zip(scene.objects, meshes, strict=True)] or [0],
+                     dtype=np.int32)
+    if not track.any():
+        return np.ones((1, 4), dtype=np.float32), track
+    colors = np.ones((n_vertices, 4), dtype=np.float32)
+    base = 0
+    for m in meshes:
+        n = m.positions.shape[0]
+        if m.colors is not None:
+            colors[base:base + n] = m.colors
+        base += n
+    return colors, track
 
 
 def inverse_upper3(m: np.ndarray) -> np.ndarray:
@@ -152,6 +198,7 @@ def vertex_stage(scene: Scene, view_from_world: np.ndarray,
         fbase += nf
     if not scene.objects:
         obj_mat, centre, mirror = [(0, 0)], [np.zeros(3)], [False]
+    colors, obj_track = _frame_colors(scene, meshes, n_vertices)
     return FrameGeometry(
         vertices=out,
         faces=faces,
@@ -161,4 +208,7 @@ def vertex_stage(scene: Scene, view_from_world: np.ndarray,
         materials=materials,
         obj_centre=np.asarray(centre, dtype=np.float64).reshape(-1, 3),
         obj_mirror=np.asarray(mirror, dtype=bool),
+        uvs=_frame_uvs(meshes, n_vertices),
+        colors=colors,
+        obj_track=obj_track,
     )

@@ -6,6 +6,7 @@ from phong.scene.lights import Light, LightModel
 from phong.scene.materials import Material
 from phong.scene.mesh import Mesh
 from phong.scene.scene import Object, RenderSettings, Scene, transform_matrix
+from phong.scene.shadowing import ShadowSettings
 
 __all__ = ["Camera", "Light", "LightModel", "Material", "Mesh", "Object", "RenderSettings",
-           "Scene", "transform_matrix"]
+           "Scene", "ShadowSettings", "transform_matrix"]

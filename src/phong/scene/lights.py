@@ -45,6 +45,8 @@ class Light(Replaceable):
         a position, another a direction, or a non-spot light given spot keys is refused
     attenuation : (k0, k1, k2), att = 1 / (k0 + k1·d + k2·d²); (0, 0, 1) is the inverse square law
     spot_cutoff : degrees in [0, 90], or 180 for no cone; spot_exponent in [0, 128]
+    shadows : True or False: whether the light casts shadows (S_i from a shadow map); None
+        (the default): as the scene's `ShadowSettings.enabled` says
     space : "world" (the default) or "view": the frame of position, direction and
         spot_direction; a view-space light is attached to the camera (eye at the origin,
         looking down -Z), e.g. a headlight: Light(type="point", position=(0, 0, 0), space="view")
@@ -60,7 +62,7 @@ class Light(Replaceable):
     spot_direction: tuple[float, float, float] = _Unset((0.0, 0.0, -1.0))
     spot_cutoff: float = _UnsetNumber(180.0)
     spot_exponent: float = _UnsetNumber(0.0)
-    shadows: bool = False
+    shadows: bool | None = None
     space: str = "world"
 
     def __post_init__(self) -> None:
@@ -89,7 +91,8 @@ class Light(Replaceable):
         if _given(self.spot_exponent):
             object.__setattr__(self, "spot_exponent",
                                number("spot_exponent", self.spot_exponent, lo=0.0, hi=128.0))
-        object.__setattr__(self, "shadows", flag("shadows", self.shadows))
+        if self.shadows is not None:
+            object.__setattr__(self, "shadows", flag("shadows", self.shadows))
         self._infer_type()
         if self.type == "directional" and not any(self.direction):
             raise InputError("direction [0, 0, 0]; expected a non-zero vector",

@@ -1,7 +1,8 @@
 """Triangle meshes and their vertex normals.
 
 A `Mesh` is positions, triangles (counter-clockwise seen from the front, as GL's
-default glFrontFace(GL_CCW)), and optional per-vertex normals and texture coordinates.
+default glFrontFace(GL_CCW)), and optional per-vertex normals, texture coordinates and
+colours.
 """
 
 from __future__ import annotations
@@ -27,6 +28,10 @@ class Mesh:
     normals : (V, 3) float32 per-vertex normals (renormalised where used), or None
         (computed on use)
     uvs : (V, 2) float32 texture coordinates, or None
+    colors : (V, 4) float32 linear RGBA in [0, 1] per vertex (GL's glColor), or None. Given
+        as (V, 3) (alpha 1) or (V, 4): floats are taken as they are, uint8 divided by 255 and
+        uint16 by 65535 (other integers are taken as numbers: 0 or 1). Which material colours
+        they replace is the Object's `color_material` (GL's glColorMaterial).
 
     Checked once, on construction: any array of numbers of those shapes is taken, finite
     values and face indices within 0 .. V - 1, else `phong.errors.InputError` names the
@@ -41,6 +46,7 @@ class Mesh:
     faces: np.ndarray
     normals: np.ndarray | None = None
     uvs: np.ndarray | None = None
+    colors: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         positions = _numbers("positions", self.positions, 3, np.float32)
@@ -66,25 +72,29 @@ class Mesh:
                     raise InputError(f"{key} has {a.shape[0]} rows for {n} vertices; expected "
                                      f"one per vertex", where=f"argument Mesh.{key}")
                 object.__setattr__(self, key, _frozen(a, value))
+        if self.colors is not None:
+            colors = _colors(self.colors, n)
+            object.__setattr__(self, "colors", _frozen(colors, self.colors))
 
     def __repr__(self) -> str:
         """One line: counts and which optional arrays the mesh holds."""
-        extra = [k for k in ("normals", "uvs") if getattr(self, k) is not None]
+        extra = [k for k in ("normals", "uvs", "colors") if getattr(self, k) is not None]
+        held = ", ".join(extra[:-1]) + " and " + extra[-1] if len(extra) > 1 else "".join(extra)
         return (f"Mesh({self.positions.shape[0]} vertices, {self.faces.shape[0]} triangles"
-                f"{', ' + ' and '.join(extra) if extra else ''})")
+                f"{', ' + held if extra else ''})")
 
     @classmethod
     def from_trimesh(cls, tm: trimesh.Trimesh | trimesh.Scene, normals: bool = False) -> Mesh:
         """The Mesh of a trimesh.Trimesh (or a flattened trimesh.Scene), vertex for vertex:
-        its vertices, faces and UVs, and `tm.vertex_normals` when `normals` (else phong
-        computes normals that keep creases) (`phong.io.trimeshes`)."""
+        its vertices, faces, UVs and vertex colours, and `tm.vertex_normals` when `normals`
+        (else phong computes normals that keep creases) (`phong.io.trimeshes`)."""
         from phong.io.trimeshes import from_trimesh
 
         return from_trimesh(tm, normals)
 
     def to_trimesh(self) -> trimesh.Trimesh:
         """This mesh as a trimesh.Trimesh (vertices and faces in order, process=False),
-        with its normals and UVs."""
+        with its normals, UVs and colours (as uint8 vertex_colors)."""
         from phong.io.trimeshes import to_trimesh
 
         return to_trimesh(self)
@@ -123,6 +133,35 @@ def _numbers(key: str, value, width: int, dtype) -> np.ndarray:
         raise InputError(f"{key} row {row} is {a[row].tolist()}; expected finite "
                          f"{dtype.__name__} values", where=f"argument Mesh.{key}")
     return a
+
+
+_COLOR_SCALE = {np.dtype(np.uint8): 255.0, np.dtype(np.uint16): 65535.0}
+
+
+def _colors(value, n: int) -> np.ndarray:
+    """`value` ((n, 3) or (n, 4) numbers) as (n, 4) float32 RGBA in [0, 1], or InputError."""
+    where = "argument Mesh.colors"
+    a = np.asarray(value)
+    if a.dtype.kind not in "iuf" or a.ndim != 2 or a.shape[1] not in (3, 4):
+        if not (a.size == 0 and a.dtype.kind in "iuf" and n == 0):
+            raise InputError(f"colors has shape {a.shape} and dtype {a.dtype}; expected (N, 3) "
+                             "or (N, 4) numbers (RGB or RGBA)", where=where)
+        a = np.zeros((0, 4), np.float32)
+    if a.shape[0] != n:
+        raise InputError(f"colors has {a.shape[0]} rows for {n} vertices; expected one per "
+                         "vertex", where=where)
+    scale = _COLOR_SCALE.get(a.dtype)
+    with np.errstate(over="ignore", invalid="ignore"):
+        rgba = (a / scale if scale else a).astype(np.float32)
+    if rgba.shape[1] == 3:
+        rgba = np.concatenate([rgba, np.ones((n, 1), np.float32)], axis=1)
+    ok = ((rgba >= 0) & (rgba <= 1)).all(axis=1)  # False for NaN too
+    if not ok.all():
+        row = int(np.argmin(ok))
+        hint = " (give uint8 for 0..255)" if a.dtype.kind in "iu" else ""
+        raise InputError(f"colors row {row} is {a[row].tolist()}; expected finite values in "
+                         f"[0, 1]{hint}", where=where)
+    return np.ascontiguousarray(rgba)
 
 
 def float32_positions(positions: np.ndarray) -> tuple[np.ndarray, int | None]:
@@ -173,11 +212,13 @@ def with_normals(mesh: Mesh, crease_angle: float | None = None) -> Mesh:
     src = corners[first]
     normals = cn[first].astype(np.float32)
     uvs = mesh.uvs[src] if mesh.uvs is not None else None
+    colors = mesh.colors[src] if mesh.colors is not None else None
     return Mesh(
         positions=np.ascontiguousarray(pos[src]),
         faces=np.ascontiguousarray(inverse.reshape(-1, 3).astype(np.int32)),
         normals=np.ascontiguousarray(normals),
         uvs=uvs,
+        colors=colors,
     )
 
 

@@ -16,6 +16,8 @@ from phong.scene.camera import Camera
 from phong.scene.lights import Light, LightModel
 from phong.scene.materials import DEFAULT_MATERIAL, Material
 from phong.scene.mesh import Mesh
+from phong.scene.shadowing import ShadowSettings
+from phong.texture.environment import Environment
 
 
 def _show(value, limit: int = 60) -> str:
@@ -51,6 +53,11 @@ def transform_matrix(translate: Sequence[float] = (0.0, 0.0, 0.0),
     return m
 
 
+# glColorMaterial's modes, as `Object.color_material` names them
+COLOR_MATERIAL_CHOICES = ("ambient_and_diffuse", "diffuse", "ambient", "specular", "emission",
+                          "none")
+
+
 @dataclass(frozen=True)
 class Object(Replaceable):
     """A mesh placed in the world with a front and a back material.
@@ -60,6 +67,11 @@ class Object(Replaceable):
     crease_angle : degrees: vertex normals are recomputed from the faces, averaged only over
         faces within this angle of each other (0: faceted; 180: all smooth), even where the
         mesh has its own (a primitive's); None (the default): the mesh's own normals, or 30
+    color_material : which material colours the mesh's vertex colours replace, as GL's
+        glColorMaterial(GL_FRONT_AND_BACK, mode) with GL_COLOR_MATERIAL enabled:
+        "ambient_and_diffuse" (the default, GL's), "diffuse", "ambient", "specular",
+        "emission", or "none" (the colours are not drawn); for front and back material
+        alike. It matters only for a mesh with `colors`.
     """
 
     mesh: Mesh
@@ -68,9 +80,14 @@ class Object(Replaceable):
     transform: np.ndarray = field(default_factory=lambda: np.eye(4))
     crease_angle: float | None = None
     name: str = "object"
+    color_material: str = "ambient_and_diffuse"
 
     def __post_init__(self) -> None:
         _check_type("Object.mesh", self.mesh, Mesh, "a phong.Mesh")
+        if not isinstance(self.color_material, str) or \
+                self.color_material not in COLOR_MATERIAL_CHOICES:
+            raise InputError(f"color_material = {_show(self.color_material)}; expected one of "
+                             f"{', '.join(COLOR_MATERIAL_CHOICES)}", where="key color_material")
         if self.material is None:  # a mesh file's part without a material (PLY, STL)
             object.__setattr__(self, "material", DEFAULT_MATERIAL)
         _check_type("Object.material", self.material, Material, "a phong.Material or None")
@@ -129,12 +146,18 @@ class Scene(Replaceable):
     objects: list[Object] = field(default_factory=list)
     light_model: LightModel = field(default_factory=LightModel)
     settings: RenderSettings = field(default_factory=RenderSettings)
+    shadows: ShadowSettings = field(default_factory=ShadowSettings)
+    environment: Environment | None = None
     source: str | None = None
 
     def __post_init__(self) -> None:
         _check_type("Scene.camera", self.camera, Camera, "a phong.Camera")
         _check_type("Scene.light_model", self.light_model, LightModel, "a phong.LightModel")
         _check_type("Scene.settings", self.settings, RenderSettings, "a phong.RenderSettings")
+        _check_type("Scene.shadows", self.shadows, ShadowSettings, "a phong.ShadowSettings")
+        if self.environment is not None:
+            _check_type("Scene.environment", self.environment, Environment,
+                        "a phong.Environment or None")
         for key, kind in (("lights", Light), ("objects", Object)):
             given = getattr(self, key)
             if isinstance(given, (str, bytes)) or not hasattr(given, "__iter__"):

@@ -1,10 +1,14 @@
 """Shading models, by name: where the illumination equation is evaluated.
 
-constant : once per object (at its centre, normal facing the viewer): no depth cues
+constant : once per object (at its centre, normal facing the viewer): no depth cues, and
+           no shadows
 flat     : once per triangle, at its centroid with its face normal (the winding's, negated
-           for an object whose transform mirrors, as the normal matrix turns vertex normals)
-gouraud  : once per vertex; colour interpolated across the triangle (GL_SMOOTH)
-phong    : per pixel (sample), from the interpolated, renormalised normal and position
+           for an object whose transform mirrors, as the normal matrix turns vertex normals);
+           shadows (S_i) looked up at the centroid
+gouraud  : once per vertex, S_i looked up at the vertex; colour interpolated across the
+           triangle (GL_SMOOTH)
+phong    : per pixel (sample), from the interpolated, renormalised normal and position,
+           S_i looked up at the sample
 
 A model is its `prepare` step (the lighting done before rasterization, if any) and the
 fragment inputs it returns, whose class picks the fragment code in
@@ -19,7 +23,14 @@ from dataclasses import dataclass
 import numpy as np
 
 from phong._arena import scratch
-from phong._kernels.fragment import FaceColors, PerSampleLighting, VertexColors
+from phong._kernels.fragment import (
+    FaceColors,
+    PerSampleLighting,
+    ShadowedSampleLighting,
+    VertexColors,
+    shadowed_inputs,
+)
+from phong._kernels.shadows import ShadowMaps
 from phong.lighting.points import VertexSurfaces, light_points
 from phong.raster.vertex import FrameGeometry
 
@@ -28,13 +39,15 @@ from phong.raster.vertex import FrameGeometry
 class FrameLighting:
     """A frame's packed lighting: lights (L, LIGHT_SIZE), the light model (MODEL_SIZE,) and
     the materials (M, MAT_SIZE) in `FrameGeometry.obj_mat` row order, all float32; whether
-    back faces are lit with the back material (two-sided) and colours clamped (GL mode)."""
+    back faces are lit with the back material (two-sided) and colours clamped (GL mode);
+    the frame's `ShadowMaps`, or None without shadows."""
 
     lights: np.ndarray
     model: np.ndarray
     mats: np.ndarray
     two_sided: bool
     clamp: bool
+    shadows: ShadowMaps | None = None
 
 
 @dataclass(frozen=True)
@@ -72,22 +85,38 @@ def face_normals(pos: np.ndarray, faces: np.ndarray) -> np.ndarray:
     return np.divide(n, length, out=np.zeros_like(n), where=length > 0).astype(np.float32)
 
 
-def _light(points, normals, objects, geo: FrameGeometry, lit: FrameLighting) -> np.ndarray:
-    """(N, 2, 8) float32 colours of N points of the given objects, their materials' rows."""
+def _light(points, normals, objects, geo: FrameGeometry, lit: FrameLighting,
+           colors: np.ndarray, shadowed: bool = True) -> np.ndarray:
+    """(N, 2, 8) float32 colours of N points of the given objects, their materials' rows and
+    vertex colours `colors` ((N, 4), or (1, 4) unused), with the frame's shadows when
+    `shadowed`."""
+    track = geo.obj_track[objects] if geo.obj_track.any() else geo.obj_track[:1]
     surfaces = VertexSurfaces(mats=lit.mats,
                               rows=np.ascontiguousarray(geo.obj_mat[objects].T),
-                              colors=np.zeros((1, 4), dtype=np.float32),
-                              tracking=np.zeros(2, dtype=np.int32))
+                              colors=np.ascontiguousarray(colors, dtype=np.float32),
+                              tracking=np.ascontiguousarray(np.stack([track, track])))
     out = scratch("prelight.colors", (points.shape[0], 2, 8), np.float32)
     return light_points(points, normals, surfaces, lit.lights, lit.model,
-                        two_sided=lit.two_sided, normalize=True, clamp=lit.clamp, out=out)
+                        two_sided=lit.two_sided, normalize=True, clamp=lit.clamp,
+                        visibility=lit.shadows if shadowed else None, out=out)
+
+
+def _mean_colors(geo: FrameGeometry, groups: np.ndarray, n: int) -> np.ndarray:
+    """(n, 4) mean vertex colour of each group of vertices (groups: (V,) its group), or
+    the frame's (1, 4) placeholder when no object has colours."""
+    if not geo.obj_track.any():
+        return geo.colors
+    count = np.bincount(groups, minlength=n).astype(np.float64)
+    sums = np.stack([np.bincount(groups, geo.colors[:, k], minlength=n) for k in range(4)], 1)
+    return (sums / np.maximum(count, 1.0)[:, None]).astype(np.float32)
 
 
 @register_shading("constant", "one colour per object, lit once, no depth cues", FaceColors)
 def _constant(geo: FrameGeometry, lit: FrameLighting) -> FaceColors:
     points = geo.obj_centre.astype(np.float32)
     normals = np.tile(np.array([0.0, 0.0, 1.0], dtype=np.float32), (points.shape[0], 1))
-    colors = _light(points, normals, np.arange(points.shape[0]), geo, lit)
+    colors = _light(points, normals, np.arange(points.shape[0]), geo, lit,
+                    _mean_colors(geo, geo.vert_obj, points.shape[0]), shadowed=False)
     return FaceColors(key=geo.face_obj, colors=colors)
 
 
@@ -99,7 +128,10 @@ def _flat(geo: FrameGeometry, lit: FrameLighting) -> FaceColors:
     normals = face_normals(pos, f)
     if geo.obj_mirror.any():  # a mirroring transform reverses the winding: point outward again
         normals[geo.obj_mirror[geo.face_obj]] *= -1.0
-    colors = _light(points, normals, geo.face_obj, geo, lit)
+    vc = geo.colors
+    if geo.obj_track.any():  # the colour at the centroid, where the face is lit
+        vc = ((vc[f[:, 0]] + vc[f[:, 1]] + vc[f[:, 2]]) / np.float32(3.0)).astype(np.float32)
+    colors = _light(points, normals, geo.face_obj, geo, lit, vc)
     return FaceColors(key=np.arange(f.shape[0], dtype=np.int32), colors=colors)
 
 
@@ -107,14 +139,17 @@ def _flat(geo: FrameGeometry, lit: FrameLighting) -> FaceColors:
 def _gouraud(geo: FrameGeometry, lit: FrameLighting) -> VertexColors:
     v = geo.vertices
     return VertexColors(faces=geo.faces,
-                        colors=_light(v.view_pos, v.view_nrm, geo.vert_obj, geo, lit))
+                        colors=_light(v.view_pos, v.view_nrm, geo.vert_obj, geo, lit,
+                                      geo.colors))
 
 
 @register_shading("phong", "normal interpolated, renormalised and lit per pixel",
                   PerSampleLighting)
-def _phong(geo: FrameGeometry, lit: FrameLighting) -> PerSampleLighting:
+def _phong(geo: FrameGeometry,
+           lit: FrameLighting) -> PerSampleLighting | ShadowedSampleLighting:
     v = geo.vertices
-    return PerSampleLighting(faces=geo.faces, view_pos=v.view_pos, view_nrm=v.view_nrm,
-                             face_obj=geo.face_obj, obj_mat=geo.obj_mat, mats=lit.mats,
-                             lights=lit.lights, model=lit.model,
-                             visibility=None)
+    inputs = PerSampleLighting(faces=geo.faces, view_pos=v.view_pos, view_nrm=v.view_nrm,
+                               face_obj=geo.face_obj, obj_mat=geo.obj_mat, mats=lit.mats,
+                               lights=lit.lights, model=lit.model, colors=geo.colors,
+                               obj_track=geo.obj_track, visibility=None)
+    return inputs if lit.shadows is None else shadowed_inputs(inputs, lit.shadows)

@@ -22,11 +22,7 @@ def _ignored(name: str, in_begin: bool = False):
     return command(f, in_begin=in_begin)
 
 
-# texture coordinates and edge flags: accepted (texturing itself warns when enabled)
-for _n in (1, 2, 3, 4):
-    for _t in ("f", "d", "i", "s"):
-        for _v in ("", "v"):
-            globals()[f"glTexCoord{_n}{_t}{_v}"] = _ignored(f"glTexCoord{_n}{_t}{_v}", True)
+# edge flags: accepted (they only matter to polygons drawn as lines)
 glEdgeFlag = _ignored("glEdgeFlag", True)
 glEdgeFlagv = _ignored("glEdgeFlagv", True)
 
@@ -75,8 +71,15 @@ def glColorMask(ctx, red, green, blue, alpha):
 
 @command(listable=False)
 def glPixelStorei(ctx, pname, param):
+    """Alignment, row length and skips of unpacking are kept for glTexImage2D and
+    glTexSubImage2D; the rest is accepted."""
     if int(pname) in (GL_PACK_ALIGNMENT, GL_UNPACK_ALIGNMENT) and int(param) not in (1, 2, 4, 8):
         return ctx.error(C.GL_INVALID_VALUE, "glPixelStorei", f"alignment {param}")
+    if int(pname) in ctx.unpack:
+        if int(param) < 0:
+            return ctx.error(C.GL_INVALID_VALUE, "glPixelStorei", f"{C.name_of(pname)} "
+                             f"{param} < 0")
+        ctx.unpack[int(pname)] = int(param)
 
 
 glPixelStoref = glPixelStorei

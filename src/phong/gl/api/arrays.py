@@ -17,7 +17,9 @@ from phong.gl.api.geometry import (
     glDrawArrays,
     glDrawElements,
     glNormalPointer,
+    glTexCoordPointer,
     glVertexPointer,
+    stqr,
 )
 from phong.gl.context import GLArgumentError
 from phong.raster.request import SMALL_BYTES, require_memory
@@ -85,6 +87,9 @@ def glArrayElement(ctx, i):
         na = ctx.arrays[int(C.GL_NORMAL_ARRAY)]
         if na.enabled:
             ctx.current_normal = tuple(float(x) for x in _resolve(na, i + 1)[i])
+        ta = ctx.arrays[int(C.GL_TEXTURE_COORD_ARRAY)]
+        if ta.enabled:
+            ctx.current_texcoord = tuple(float(x) for x in stqr(_resolve(ta, i + 1)[i:i + 1])[0])
         va = ctx.arrays[int(C.GL_VERTEX_ARRAY)]
         if va.enabled:
             _vertex(ctx, *(float(x) for x in _resolve(va, i + 1)[i]))
@@ -93,8 +98,8 @@ def glArrayElement(ctx, i):
                          f"an enabled array holds fewer than {i + 1} elements")
 
 
-# glInterleavedArrays' formats (GL 2.1 table 2.5): (colour size, colour is bytes, normal,
-# vertex size), texture coordinates skipped (phong.gl draws no textures)
+# glInterleavedArrays' formats (GL 2.1 table 2.5): (texture coordinate size, colour size,
+# colour is bytes, normal, vertex size)
 _F = 4  # sizeof(GLfloat)
 INTERLEAVED = {"GL_V2F": (0, 0, 0, 0, 2), "GL_V3F": (0, 0, 0, 0, 3),
                "GL_C4UB_V2F": (0, 4, 1, 0, 2), "GL_C4UB_V3F": (0, 4, 1, 0, 3),
@@ -122,9 +127,12 @@ def glInterleavedArrays(ctx, format, stride, pointer):
     stride = int(stride) or size
     block = _block_bytes(pointer)
     offset = tex * _F
-    for array, on in ((C.GL_COLOR_ARRAY, colors), (C.GL_NORMAL_ARRAY, normal)):
+    for array, on in ((C.GL_COLOR_ARRAY, colors), (C.GL_NORMAL_ARRAY, normal),
+                      (C.GL_TEXTURE_COORD_ARRAY, tex)):
         ctx.arrays[int(array)].enabled = bool(on)
     ctx.arrays[int(C.GL_VERTEX_ARRAY)].enabled = True
+    if tex:
+        glTexCoordPointer.gl_impl(ctx, tex, C.GL_FLOAT, stride, _at(block, 0, np.float32))
     if colors:
         glColorPointer.gl_impl(ctx, colors, C.GL_UNSIGNED_BYTE if ubyte else C.GL_FLOAT,
                                stride, _at(block, offset, np.uint8 if ubyte else np.float32))
@@ -170,12 +178,14 @@ def _at(block: np.ndarray, offset: int, dtype) -> np.ndarray:
 
 _POINTERS = {int(C.GL_VERTEX_ARRAY_POINTER): int(C.GL_VERTEX_ARRAY),
              int(C.GL_NORMAL_ARRAY_POINTER): int(C.GL_NORMAL_ARRAY),
-             int(C.GL_COLOR_ARRAY_POINTER): int(C.GL_COLOR_ARRAY)}
+             int(C.GL_COLOR_ARRAY_POINTER): int(C.GL_COLOR_ARRAY),
+             int(C.GL_TEXTURE_COORD_ARRAY_POINTER): int(C.GL_TEXTURE_COORD_ARRAY)}
 
 
 @command(listable=False)
 def glGetPointerv(ctx, pname, params=None):
-    """The data bound by glVertexPointer, glNormalPointer or glColorPointer (None if none)."""
+    """The data bound by glVertexPointer, glNormalPointer, glColorPointer or
+    glTexCoordPointer (None if none)."""
     if int(pname) not in _POINTERS:
-        return None  # texture, index, edge flag, fog, secondary colour: never kept
+        return None  # index, edge flag, fog, secondary colour: never kept
     return ctx.arrays[_POINTERS[int(pname)]].data

@@ -1,7 +1,9 @@
 """The attribute stacks: glPushAttrib / glPopAttrib save and restore groups of the state
 phong.gl keeps, glPushClientAttrib / glPopClientAttrib the client arrays (GL 2.1 §6.1.14).
 
-State phong.gl does not keep (fog, stencil, textures...) has nothing to save.
+State phong.gl does not keep (fog, stencil...) has nothing to save. GL_TEXTURE_BIT saves the
+texture unit (binding, environment, coordinate generation) with the bound texture object's
+parameters, which glPopAttrib puts back on that object if it still exists.
 """
 
 from __future__ import annotations
@@ -16,7 +18,8 @@ MAX_ATTRIB_STACK_DEPTH = 16  # Mesa's MAX_ATTRIB_STACK_DEPTH and MAX_CLIENT_ATTR
 # the context's fields in each group of glPushAttrib's mask, and the capabilities whose
 # enables the group saves (GL 2.1 tables 6.5-6.45, "attribute" column)
 GROUPS = {
-    int(C.GL_CURRENT_BIT): ("current_color", "current_normal"),
+    int(C.GL_CURRENT_BIT): ("current_color", "current_normal", "current_texcoord"),
+    int(C.GL_TEXTURE_BIT): ("texture_unit",),
     int(C.GL_LIGHTING_BIT): ("lights", "material", "light_model", "shade_model",
                              "color_material_face", "color_material_mode"),
     int(C.GL_POLYGON_BIT): ("cull_face_mode", "front_face", "polygon_offset"),
@@ -38,6 +41,10 @@ CAP_GROUPS = {
     int(C.GL_TRANSFORM_BIT): {int(C.GL_NORMALIZE), int(C.GL_RESCALE_NORMAL), *CLIP_PLANES},
     int(C.GL_SCISSOR_BIT): {int(C.GL_SCISSOR_TEST)},
     int(C.GL_FOG_BIT): {int(C.GL_FOG)},
+    int(C.GL_TEXTURE_BIT): {int(C.GL_TEXTURE_1D), int(C.GL_TEXTURE_2D), int(C.GL_TEXTURE_3D),
+                            int(C.GL_TEXTURE_CUBE_MAP), int(C.GL_TEXTURE_GEN_S),
+                            int(C.GL_TEXTURE_GEN_T), int(C.GL_TEXTURE_GEN_R),
+                            int(C.GL_TEXTURE_GEN_Q)},
 }
 
 
@@ -54,6 +61,8 @@ def glPushAttrib(ctx, mask):
                          f"the attribute stack holds {MAX_ATTRIB_STACK_DEPTH} entries")
     fields = {f for bit, names in GROUPS.items() if int(mask) & bit for f in names}
     caps = {c for bit, group in CAP_GROUPS.items() if int(mask) & bit for c in group}
+    if "texture_unit" in fields:  # the bound object's parameters travel with the unit
+        ctx.texture_unit.bound_params = ctx.textures.get(ctx.texture_unit.binding).params
     stack.append(({f: copy.deepcopy(getattr(ctx, f)) for f in fields},
                   {c: c in ctx.enabled for c in caps}))
     ctx.other["attrib stack"] = stack
@@ -67,6 +76,12 @@ def glPopAttrib(ctx):
     fields, caps = stack.pop()
     for f, v in fields.items():
         setattr(ctx, f, v)
+    unit = fields.get("texture_unit")
+    if unit is not None and unit.bound_params is not None:
+        obj = ctx.textures.objects.get(unit.binding)
+        if obj is not None and obj.params != unit.bound_params:
+            obj.params = unit.bound_params
+            obj.changed()
     for c, on in caps.items():
         (ctx.enabled.add if on else ctx.enabled.discard)(c)
     for i, light in enumerate(ctx.lights):  # a light's enable lives in both places

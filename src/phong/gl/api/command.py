@@ -24,11 +24,16 @@ LIGHTS = tuple(int(C.GL_LIGHT0) + i for i in range(8))
 FACES = (int(C.GL_FRONT), int(C.GL_BACK), int(C.GL_FRONT_AND_BACK))
 INT_SCALE = 1.0 / 2147483647.0  # glLightiv/glMaterialiv colours: [-2^31, 2^31-1] -> [-1, 1]
 
-def command(fn=None, *, listable: bool = True, in_begin: bool = False):
+def command(fn=None, *, listable: bool = True, in_begin: bool = False,
+            attribute: bool = False):
     """Make `fn(ctx, *args)` a GL command on the current context.
 
     listable : recorded into a display list being compiled (glNewList)
     in_begin : allowed between glBegin and glEnd (else GL_INVALID_OPERATION)
+    attribute : a current vertex attribute (glColor, glNormal, glTexCoord): between glBegin
+        and glEnd of a list compiled with GL_COMPILE it is applied as well, so that the
+        block's vertices keep it; glEnd then puts the attributes of glBegin's moment back
+        (GL_COMPILE changes no state)
     """
 
     def wrap(f):
@@ -47,7 +52,8 @@ def command(fn=None, *, listable: bool = True, in_begin: bool = False):
                 # array do not reach the list
                 ctx.lists[ctx.compiling[0]].append((f, _snapshot(args, copied) if copied
                                                     else args))
-                if ctx.compiling[1] == int(C.GL_COMPILE):
+                if ctx.compiling[1] == int(C.GL_COMPILE) and not (
+                        attribute and ctx.begin_mode is not None):
                     return None
             if ctx.begin_mode is not None and not in_begin:
                 ctx.error(C.GL_INVALID_OPERATION, name, "not allowed between glBegin and glEnd")

@@ -16,8 +16,30 @@ DOCS: dict[str, str] = {
     r"glNormal3(f|d|i|s|b)v?": "set the current normal (GL 2.1 §2.7)",
     r"glColor[34](f|d|i|s|b|ub|us|ui)v?": "set the current colour; integers map to [0, 1] or "
                                           "[-1, 1] (GL 2.1 §2.7, table 2.9)",
-    r"glTexCoord[1234](f|d|i|s)v?": "set the current texture coordinates (kept for nothing: "
-                                    "textures are not drawn) (GL 2.1 §2.7)",
+    r"glTexCoord[1234](f|d|i|s)v?": "set the current texture coordinates (s, t, r, q); t = r "
+                                    "= 0 and q = 1 where not given (GL 2.1 §2.7)",
+    "glGenTextures": "make n unused texture names (GL 2.1 §3.8.12)",
+    "glDeleteTextures": "delete texture objects; a bound one leaves texture 0 bound "
+                        "(GL 2.1 §3.8.12)",
+    "glIsTexture": "whether a name names a texture object (GL 2.1 §6.1.12)",
+    "glBindTexture": "bind a texture object to GL_TEXTURE_2D, making it on first use "
+                     "(GL 2.1 §3.8.12)",
+    "glTexImage2D": "specify a level of the bound 2D texture from client memory, unpacked as "
+                    "glPixelStore says (GL 2.1 §3.8.1)",
+    "glTexSubImage2D": "replace a rectangle of a level of the bound 2D texture "
+                       "(GL 2.1 §3.8.2)",
+    r"glTexParameter[if]v?": "set the bound texture's filters, wraps or levels "
+                             "(GL 2.1 §3.8.4)",
+    r"glGetTexParameter[if]v": "a parameter of the bound texture (GL 2.1 §6.1.3)",
+    r"glTexEnv[if]v?": "set the texture environment: GL_MODULATE, GL_DECAL, GL_REPLACE "
+                       "(GL 2.1 §3.8.13)",
+    r"glGetTexEnv[if]v": "a parameter of the texture environment (GL 2.1 §6.1.3)",
+    r"glTexGen[ifd]v?": "set how a texture coordinate is generated: GL_OBJECT_LINEAR, "
+                        "GL_EYE_LINEAR, GL_SPHERE_MAP, ... (GL 2.1 §2.11.4)",
+    r"glGetTexGen[ifd]v": "a parameter of texture coordinate generation (GL 2.1 §6.1.3)",
+    "glTexCoordPointer": "define the texture coordinate array (GL 2.1 §2.8)",
+    "gluBuild2DMipmaps": "scale an image to powers of two and specify every mip level of the "
+                         "bound 2D texture, as libGLU does (GLU 1.3 §3.2)",
     r"glEdgeFlagv?": "set the edge flag (it only matters to polygons drawn as lines) "
                      "(GL 2.1 §2.6.2)",
     r"glRect(f|d|i|s)v?": "draw the rectangle (x1, y1)-(x2, y2) at z = 0 as a polygon "
@@ -94,8 +116,8 @@ DOCS: dict[str, str] = {
                           "(GL 2.1 §6.1.14)",
     "glPopClientAttrib": "restore the client state of the last glPushClientAttrib "
                          "(GL 2.1 §6.1.14)",
-    "glEnableClientState": "enable a client array: vertices, normals or colours "
-                           "(GL 2.1 §2.8)",
+    "glEnableClientState": "enable a client array: vertices, normals, colours or texture "
+                           "coordinates (GL 2.1 §2.8)",
     "glDisableClientState": "disable a client array (GL 2.1 §2.8)",
     "glVertexPointer": "define the vertex array (GL 2.1 §2.8)",
     "glNormalPointer": "define the normal array (GL 2.1 §2.8)",

@@ -37,13 +37,13 @@ MODE_NAMES = {int(getattr(C, n)): n for n in (
 
 
 def _draw(ctx, mode: int, positions, normals, colors, indices=None, call="glEnd",
-          indexed=False, materials=None) -> None:
+          indexed=False, materials=None, texcoords=None) -> None:
     """Submit a primitive; points and lines are accepted and not drawn (with a warning)."""
     if mode in {int(m) for m in OTHER_MODES}:
         warnings.warn(f"{call}: {MODE_NAMES[int(mode)]} is not rasterized by phong.gl (triangles, "
                       "quads and polygons are)", PhongWarning, stacklevel=4)
         return
-    ctx.submit(mode, positions, normals, colors, indices, indexed, materials)
+    ctx.submit(mode, positions, normals, colors, indices, indexed, materials, texcoords)
 
 
 # --------------------------------------------------------------------------- immediate mode
@@ -56,6 +56,9 @@ def glBegin(ctx, mode):
     ctx.begin_mode = int(mode)
     ctx.begin_data = []
     ctx.begin_marks = [(0, ctx.material[0], ctx.material[1])]  # materials from vertex k on
+    # the current attributes, put back by glEnd of a GL_COMPILE list (`command`'s attribute)
+    ctx.begin_attributes = (ctx.current_color, ctx.current_normal, ctx.current_texcoord,
+                            list(ctx.material))
 
 
 @command(listable=False, in_begin=True)
@@ -66,19 +69,21 @@ def glEnd(ctx):
     ctx.begin_mode, ctx.begin_data = None, None
     if not data:
         return
-    v = np.array(data, dtype=np.float64)  # (n, 11): x y z w, nx ny nz, r g b a
+    v = np.array(data, dtype=np.float64)  # (n, 15): x y z w, nx ny nz, r g b a, s t r q
     block = (mode, v[:, 0:4], v[:, 4:7], v[:, 7:11], None, "glEnd", False,
-             _per_vertex_materials(marks, v.shape[0]))
+             _per_vertex_materials(marks, v.shape[0]), v[:, 11:15])
     if ctx.compiling is not None:
         ctx.lists[ctx.compiling[0]].append((_replay_block, (block,)))
         if ctx.compiling[1] == int(C.GL_COMPILE):
+            (ctx.current_color, ctx.current_normal, ctx.current_texcoord,
+             ctx.material) = ctx.begin_attributes
             return
     _draw(ctx, *block)
 
 
 def _replay_block(ctx, block) -> None:
-    mode, p, n, c, _, call, _, materials = block
-    _draw(ctx, mode, p, n, c, None, call, True, materials)  # Mesa lists draw indexed
+    mode, p, n, c, _, call, _, materials, t = block
+    _draw(ctx, mode, p, n, c, None, call, True, materials, t)  # Mesa lists draw indexed
 
 
 def _per_vertex_materials(marks: list, n: int):
@@ -103,7 +108,8 @@ def _vertex(ctx, x, y, z=0.0, w=1.0) -> None:
     data = ctx.begin_data
     if data is None:
         return  # GL: a vertex outside glBegin/glEnd is undefined; nothing is drawn
-    data.append((x, y, z, w, *ctx.current_normal, *ctx.current_color))
+    data.append((x, y, z, w, *ctx.current_normal, *ctx.current_color,
+                 *ctx.current_texcoord))
 
 
 def _plain(values) -> tuple:
@@ -136,7 +142,8 @@ def _fast_vertex(name: str, size: int):
                 x, y, z = slow((x, y, z))
             data = ctx.begin_data
             if data is not None:
-                data.append((x, y, z, 1.0, *ctx.current_normal, *ctx.current_color))
+                data.append((x, y, z, 1.0, *ctx.current_normal, *ctx.current_color,
+                             *ctx.current_texcoord))
     elif size == 2:
         def call(x, y):
             ctx = context._current
@@ -180,7 +187,7 @@ def _normal(ctx, nx, ny, nz):
 
 
 _normal.__name__ = "glNormal3f"
-_normal_command = command(_normal, in_begin=True)
+_normal_command = command(_normal, in_begin=True, attribute=True)
 
 
 def glNormal3f(nx, ny, nz):
@@ -198,7 +205,7 @@ glNormal3f.gl_impl = _normal  # type: ignore[attr-defined]
 glNormal3d = glNormal3f
 
 
-@command(in_begin=True)
+@command(in_begin=True, attribute=True)
 def glNormal3fv(ctx, v):
     ctx.current_normal = tuple(float(x) for x in leading(v, 3))
 
@@ -216,7 +223,7 @@ def _signed_normal(name: str, bits: int, vector: bool):
         ctx.current_normal = tuple(float(x) * a + a / 2 for x in values)
 
     f.__name__ = name
-    made = command(f, in_begin=True)
+    made = command(f, in_begin=True, attribute=True)
     made.__signature__ = inspect.Signature(
         [inspect.Parameter(p, inspect.Parameter.POSITIONAL_OR_KEYWORD)
          for p in (["v"] if vector else ["nx", "ny", "nz"])])
@@ -245,7 +252,7 @@ def _color_command(name: str, size: int, scale: float, vector: bool, bias: float
 
     f = from_array if vector else from_values
     f.__name__ = name
-    general = command(f, in_begin=True)
+    general = command(f, in_begin=True, attribute=True)
     channels = ["red", "green", "blue", "alpha"][:size]
     general.__signature__ = inspect.Signature(
         [inspect.Parameter("v" if vector else c, inspect.Parameter.POSITIONAL_OR_KEYWORD)
@@ -295,8 +302,41 @@ for _size in (3, 4):
                                                            _scale, True, _bias)
 
 
+def _texcoord_command(name: str, size: int, vector: bool):
+    """glTexCoord{1,2,3,4}{f,d,i,s}[v]: the current (s, t, r, q), t = r = 0 and q = 1 where
+    not given (GL 2.1 §2.7); integers are taken as they are."""
+    def from_array(ctx, v):
+        ctx.current_texcoord = _st(tuple(float(x) for x in leading(v, size)))
+
+    def from_values(ctx, *v):
+        ctx.current_texcoord = _st(_plain(v[:size]))
+
+    f = from_array if vector else from_values
+    f.__name__ = name
+    made = command(f, in_begin=True, attribute=True)
+    made.__signature__ = inspect.Signature(
+        [inspect.Parameter(p, inspect.Parameter.POSITIONAL_OR_KEYWORD)
+         for p in (["v"] if vector else ["s", "t", "r", "q"][:size])])
+    return made
+
+
+def _st(values: tuple) -> tuple:
+    return values + (0.0, 0.0, 0.0, 1.0)[len(values):]
+
+
+for _size in (1, 2, 3, 4):
+    for _t in ("f", "d", "i", "s"):
+        globals()[f"glTexCoord{_size}{_t}"] = _texcoord_command(f"glTexCoord{_size}{_t}", _size,
+                                                                False)
+        globals()[f"glTexCoord{_size}{_t}v"] = _texcoord_command(f"glTexCoord{_size}{_t}v",
+                                                                 _size, True)
+
+
 # --------------------------------------------------------------------------- client arrays
-ARRAYS = (int(C.GL_VERTEX_ARRAY), int(C.GL_NORMAL_ARRAY), int(C.GL_COLOR_ARRAY))
+ARRAYS = (int(C.GL_VERTEX_ARRAY), int(C.GL_NORMAL_ARRAY), int(C.GL_COLOR_ARRAY),
+          int(C.GL_TEXTURE_COORD_ARRAY))
+# glTexCoordPointer's types (GL 2.1 table 2.4: no bytes)
+TEXCOORD_TYPES = (int(C.GL_SHORT), int(C.GL_INT), int(C.GL_FLOAT), int(C.GL_DOUBLE))
 
 
 @command(listable=False)
@@ -313,8 +353,8 @@ def glDisableClientState(ctx, array):
     ctx.arrays[int(array)].enabled = False
 
 
-def _pointer(ctx, which, size, type_, stride, pointer, call, sizes) -> None:
-    if int(type_) not in TYPES:
+def _pointer(ctx, which, size, type_, stride, pointer, call, sizes, types=None) -> None:
+    if int(type_) not in (TYPES if types is None else types):
         return _bad_enum(ctx, call, "type", type_)
     if size not in sizes or stride < 0:
         return ctx.error(C.GL_INVALID_VALUE, call, f"size {size} or stride {stride}")
@@ -336,6 +376,14 @@ def glNormalPointer(ctx, type, stride, pointer):
 @command(listable=False)
 def glColorPointer(ctx, size, type, stride, pointer):
     _pointer(ctx, C.GL_COLOR_ARRAY, size, type, stride, pointer, "glColorPointer", (3, 4))
+
+
+@command(listable=False)
+def glTexCoordPointer(ctx, size, type, stride, pointer):
+    """The texture coordinate array: size 1..4 of GL_SHORT, GL_INT, GL_FLOAT or GL_DOUBLE
+    (integers as they are, not normalized), read at draw time."""
+    _pointer(ctx, C.GL_TEXTURE_COORD_ARRAY, size, type, stride, pointer, "glTexCoordPointer",
+             (1, 2, 3, 4), TEXCOORD_TYPES)
 
 
 def client_memory(data, dtype, call: str, what: str, limit: int | None = None) -> np.ndarray:
@@ -388,9 +436,19 @@ def _resolve(a, count: int, call: str = "draw") -> np.ndarray:
     return out if dtype.kind == "f" else out.astype(np.float64)
 
 
+def stqr(values: np.ndarray) -> np.ndarray:
+    """(n, 4) (s, t, r, q) of (n, 1..4) texture coordinates: t = r = 0, q = 1 where not
+    given (GL 2.1 §2.7)."""
+    out = np.zeros((values.shape[0], 4))
+    out[:, 3] = 1.0
+    out[:, :values.shape[1]] = values
+    return out
+
+
 def _gather(ctx, count: int):
-    """positions (count, 2..4), normals (count or 1, 3), colours (count or 1, 4) from the
-    enabled arrays, or the current normal and colour as one row."""
+    """positions (count, 2..4), normals (count or 1, 3), colours (count or 1, 4), texture
+    coordinates (count or 1, 4) from the enabled arrays, or the current normal, colour and
+    texture coordinates as one row."""
     p = _resolve(ctx.arrays[int(C.GL_VERTEX_ARRAY)], count)
     na = ctx.arrays[int(C.GL_NORMAL_ARRAY)]
     n = _resolve(na, count) if na.enabled else np.array([ctx.current_normal])
@@ -404,7 +462,9 @@ def _gather(ctx, count: int):
             c = np.hstack([c, np.ones((count, 1))])
     else:
         c = np.array([ctx.current_color])
-    return p, n, c
+    ta = ctx.arrays[int(C.GL_TEXTURE_COORD_ARRAY)]
+    t = stqr(_resolve(ta, count)) if ta.enabled else np.array([ctx.current_texcoord])
+    return p, n, c, t
 
 
 def _draw_arrays(ctx, mode, count: int, indices, call: str, first: int = 0):
@@ -417,26 +477,27 @@ def _draw_arrays(ctx, mode, count: int, indices, call: str, first: int = 0):
         return
     n_vertices = first + count if indices is None else int(indices.max()) + 1
     try:
-        p, n, c = _gather(ctx, n_vertices)
+        p, n, c, t = _gather(ctx, n_vertices)
     except (IndexError, ValueError):
         return ctx.error(C.GL_INVALID_OPERATION, call,
                          f"the vertex array holds fewer than {n_vertices} vertices")
     if first:
-        p, n, c = (a[first:] if a.shape[0] > 1 else a for a in (p, n, c))
+        p, n, c, t = (a[first:] if a.shape[0] > 1 else a for a in (p, n, c, t))
     indexed = indices is not None  # glDrawElements: llvmpipe splits quads differently
     block = (int(mode), p, n, c, indices)
     if ctx.compiling is not None:  # arrays are dereferenced (copied) when the list is compiled
         saved = (int(mode), p.copy(), np.array(n), np.array(c),
-                 None if indices is None else indices.copy())
+                 None if indices is None else indices.copy(), np.array(t))
         ctx.lists[ctx.compiling[0]].append((_replay_arrays, (saved, call)))
         if ctx.compiling[1] == int(C.GL_COMPILE):
             return
-    _draw(ctx, *block, call=call, indexed=indexed)
+    _draw(ctx, *block, call=call, indexed=indexed, texcoords=t)
 
 
 def _replay_arrays(ctx, block: tuple, call) -> None:
-    mode, p, n, c, indices = block
-    _draw(ctx, mode, p, n, c, indices, call=call, indexed=True)  # Mesa lists draw indexed
+    mode, p, n, c, indices, t = block
+    _draw(ctx, mode, p, n, c, indices, call=call, indexed=True,  # Mesa lists draw indexed
+          texcoords=t)
 
 
 @command(listable=False)

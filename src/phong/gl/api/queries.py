@@ -104,6 +104,11 @@ def _get(ctx: Context, pname: int, call: str):
         return np.array(table[p], dtype=np.float64)
     if p in CAPS:
         return np.array([float(ctx.is_enabled(p))])
+    from phong.gl.api.textures import texture_query
+
+    texturing = texture_query(ctx, p)
+    if texturing is not None:
+        return np.array(texturing, dtype=np.float64)
     _bad_enum(ctx, call, "pname", pname)
     return None
 

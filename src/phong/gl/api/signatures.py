@@ -76,6 +76,9 @@ SIGNATURES: dict[str, str] = {
     "glGetLightiv": "ii", "glGetMaterialiv": "ii", "gluQuadricCallback": "q|**",
     "glLoadTransposeMatrixf": "v16", "glMultTransposeMatrixf": "v16",
     "gluPickMatrix": "ffff|v4", "gluUnProject4": "ffff|***ff",
+    "glTexEnvfv": "iiv", "glTexEnviv": "iiv", "glTexParameterfv": "iiv",
+    "glTexParameteriv": "iiv", "glTexGenfv": "iiv", "glTexGeniv": "iiv", "glTexGendv": "iiv",
+    "glTexCoordPointer": "iiip", "gluBuild2DMipmaps": "iiiiiip",
 }
 for _n in (1, 2, 3, 4):  # glTexCoord{1234}{fdis}[v], glVertex{234}{fdis}v, glColor{34}*
     for _t in "fdis":

@@ -1,5 +1,6 @@
 """The GL 1.x commands whose effect phong.gl does not draw: fog, stencil, clip planes,
-textures, the accumulation buffer, selection and feedback, evaluators, pixel drawing, the
+textures other than 2D ones (1D, 3D, cube maps, copied and compressed images, multitexture),
+the accumulation buffer, selection and feedback, evaluators, pixel drawing, the
 imaging subset, buffer objects and queries.
 
 Each exists with GL's parameters (PyOpenGL's names, `phong.gl.api.names`), checks its
@@ -25,7 +26,8 @@ from phong.gl.api.signatures import C_SIGNATURES, _is_integer
 from phong.gl.context import GLArgumentError
 from phong.raster.request import SMALL_BYTES, require_memory
 
-_TEX = "textures are not applied by phong.gl; surfaces keep their untextured colour"
+_TEX = ("phong.gl applies only GL_TEXTURE_2D images of texture unit 0 given by glTexImage2D, "
+        "glTexSubImage2D or gluBuild2DMipmaps; this call changes nothing drawn")
 _PIXELS = "pixel rectangles are not drawn by phong.gl; the framebuffer is unchanged"
 _IMAGING = "the imaging subset is not implemented by phong.gl; pixel transfers are unchanged"
 _SELECT = ("selection and feedback are not implemented by phong.gl; glRenderMode reports "
@@ -89,17 +91,15 @@ GROUPS: list[tuple[str, str, str | None, bool]] = [
      r"|glGetColorTable|glGetSeparableFilter|glInitImagingARB",
      "the imaging subset: colour tables, convolution, histogram, minmax (GL 2.1 §3.6.3)",
      _IMAGING, False),
-    (r"gl(Compressed|Copy)?Tex(Sub)?Image|glGetTexImage|glGetCompressedTexImage",
-     "specify, copy or read a texture image (GL 2.1 §3.8)", _TEX, False),
-    (r"gl(Get)?Tex(Parameter|Env|Gen|LevelParameter)", "set or read a texture parameter, "
-     "environment or coordinate generation (GL 2.1 §3.8, §2.11.4)", _TEX, False),
+    (r"gl(Compressed|Copy)Tex(Sub)?Image|glTex(Sub)?Image[13]D|glGetTexImage"
+     r"|glGetCompressedTexImage", "specify, copy or read a texture image other than "
+     "glTexImage2D's (GL 2.1 §3.8)", _TEX, False),
+    (r"glGetTexLevelParameter", "read a texture level's parameter (GL 2.1 §6.1.3)", None,
+     False),
     (r"gl(Active|ClientActive)Texture|glPrioritizeTextures|glAreTexturesResident",
      "select a texture unit, or set or read textures' residence (GL 2.1 §3.8)", _TEX, False),
     (r"glMultiTexCoord", "set the current texture coordinates of a unit (GL 2.1 §2.7)",
      None, True),
-    (r"glTexCoordPointer", "define the texture coordinate array (GL 2.1 §2.8)", _TEX, False),
-    (r"gl(Gen|Delete|Is|Bind)Textures?$", "make, delete, test or bind texture names "
-     "(GL 2.1 §3.8.12)", None, False),
     (r"gl(Gen|Delete|Is|Bind)Buffers?$|gl(Get)?Buffer|gl(Map|Unmap)Buffer",
      "make, bind, fill or read buffer objects (GL 2.1 §2.9)", _BUFFERS, False),
     (r"gl(Gen|Delete|Is|Begin|End)Quer(y|ies)|glGetQuery", "make, run or read occlusion "
@@ -118,8 +118,8 @@ GROUPS: list[tuple[str, str, str | None, bool]] = [
     (r"gluTess|gluNewTess|gluDeleteTess|gluBeginPolygon|gluEndPolygon|gluNextContour"
      r"|gluGetTessProperty", "GLU polygon tessellation (GLU 1.3 §5)", "the tessellator is "
      "not implemented by phong.gl; tessellated polygons are not drawn", False),
-    (r"gluBuild[123]DMipmap|gluScaleImage", "GLU image scaling and mipmap building (GLU 1.3 "
-     "§3)", _TEX, False),
+    (r"gluBuild[13]DMipmap|gluBuild2DMipmapLevels|gluScaleImage", "GLU image scaling and "
+     "mipmap building other than gluBuild2DMipmaps' (GLU 1.3 §3)", _TEX, False),
 ]
 # the first enum argument's values, where GL checks them (GL_INVALID_ENUM otherwise)
 _FUNCS = tuple(range(int(C.GL_NEVER), int(C.GL_ALWAYS) + 1))
@@ -138,9 +138,7 @@ ENUMS: list[tuple[str, str, tuple[int, ...]]] = [
     (r"glAccum$", "op", tuple(int(getattr(C, n)) for n in (
         "GL_ACCUM", "GL_LOAD", "GL_RETURN", "GL_MULT", "GL_ADD"))),
     (r"glRenderMode", "mode", (int(C.GL_RENDER), int(C.GL_SELECT), int(C.GL_FEEDBACK))),
-    (r"gl(Get)?TexParameter|glBindTexture", "target", _TARGETS),
-    (r"gl(Get)?TexEnv", "target", (int(C.GL_TEXTURE_ENV), int(C.GL_TEXTURE_FILTER_CONTROL))),
-    (r"gl(Get)?TexGen", "coord", (int(C.GL_S), int(C.GL_T), int(C.GL_R), int(C.GL_Q))),
+    (r"glGetTexLevelParameter", "target", _TARGETS),
 ]
 
 

@@ -1,7 +1,7 @@
 """The GLU quadrics as GL primitive streams: ports of gluSphere, gluCylinder, gluDisk and
-gluPartialDisk from Mesa's libGLU 9.0.2 (``src/libutil/quad.c``; GLU_FILL, no texture
-coordinates), vertex for vertex. GLU keeps its sine/cosine tables, radii and heights in
-``GLfloat`` (``sin``/``cos`` themselves in double); the ports mirror those roundings.
+gluPartialDisk from Mesa's libGLU 9.0.2 (``src/libutil/quad.c``; GLU_FILL; texture
+coordinates for the sphere only), vertex for vertex. GLU keeps its sine/cosine tables, radii
+and heights in ``GLfloat`` (``sin``/``cos`` themselves in double); the ports mirror those roundings.
 
 GLU draws in immediate mode: ``glBegin(GL_QUAD_STRIP)`` stacks, ``GL_TRIANGLE_FAN`` caps and
 ``glNormal3f`` before vertices. Where it emits a vertex without setting a normal first (the
@@ -102,7 +102,7 @@ def _interleave(a, b) -> np.ndarray:
 
 
 def glu_sphere(radius, slices, stacks, normals="smooth", orientation="outside",
-               current_normal=(0.0, 0.0, 1.0)) -> list[DrawCall]:
+               current_normal=(0.0, 0.0, 1.0), texture=False) -> list[DrawCall]:
     """``gluSphere(quad, radius, slices, stacks)``: two ``GL_TRIANGLE_FAN`` caps (+z first,
     then -z) and ``stacks - 2`` ``GL_QUAD_STRIP`` bands from +z down, each with ``slices + 1``
     vertex pairs starting at +y (GLU puts ``x = r sin(angle)``, ``y = r cos(angle)``).
@@ -115,6 +115,10 @@ def glu_sphere(radius, slices, stacks, normals="smooth", orientation="outside",
     One quirk is kept deliberately: for the smooth -z apex, quad.c reads its slice cache at
     index ``stacks``; when ``stacks > slices`` that is stale memory in C, multiplied by
     sin(pi) ~ -8.7e-8. This port uses 0 there (the apex normal is (0, 0, -1) to 1e-7).
+
+    ``texture`` (gluQuadricTexture): as quad.c, no caps; every stack is a ``GL_QUAD_STRIP``
+    (the apex needs a texture coordinate per neighbour), vertex (i, j) at
+    (s, t) = (1 - i/slices, 1 - j/stacks) in float.
     """
     kind = _normals_kind(normals)
     outside = _outside(orientation)
@@ -166,6 +170,10 @@ def glu_sphere(radius, slices, stacks, normals="smooth", orientation="outside",
                 nrm[1:] = _xyz(s3a[order] * st3, c3a[order] * st3, ct3)
         rec.emit(GL_TRIANGLE_FAN, pos, nrm)
 
+    if texture:
+        _textured_bands(rec, kind, outside, slices, stacks, s1a, c1a, s1b, c1b, s2a, c2a, s2b,
+                        c2b, s3a, c3a, s3b, c3b)
+        return rec.prims
     # +z cap (the j == 0 band)
     if kind == "flat":
         st3, ct3, apex_n = s3b[1], c3b[1], None
@@ -197,6 +205,36 @@ def glu_sphere(radius, slices, stacks, normals="smooth", orientation="outside",
             n_second = _xyz(s3a * s3b[j + 1], c3a * s3b[j + 1], c3b[j + 1])
         rec.emit(GL_QUAD_STRIP, _interleave(first, second), _interleave(n_first, n_second))
     return rec.prims
+
+
+
+def _textured_bands(rec, kind, outside, slices, stacks, s1a, c1a, s1b, c1b, s2a, c2a, s2b,
+                    c2b, s3a, c3a, s3b, c3b) -> None:
+    """gluSphere's stacks j = 0 .. stacks - 1 with texture coordinates (quad.c's
+    ``textureCoords`` branch), each a GL_QUAD_STRIP of slices + 1 vertex pairs."""
+    s = (_F(1.0) - np.arange(slices + 1, dtype=_F) / _F(slices)).astype(_F)
+    for j in range(stacks):
+        high = _xyz(s1b[j + 1] * s1a, s1b[j + 1] * c1a, c1b[j + 1])
+        low = _xyz(s1b[j] * s1a, s1b[j] * c1a, c1b[j])
+        t_high = np.full(slices + 1, _F(1.0) - _F(j + 1) / _F(stacks), _F)
+        t_low = np.full(slices + 1, _F(1.0) - _F(j) / _F(stacks), _F)
+        first, second = (high, low) if outside else (low, high)
+        t_first, t_second = (t_high, t_low) if outside else (t_low, t_high)
+        n_first = _nan_rows(slices + 1)
+        n_second = _nan_rows(slices + 1)
+        if kind == "smooth":
+            j3, j4 = (j + 1, j) if outside else (j, j + 1)
+            n_first = _xyz(s2a * s2b[j3], c2a * s2b[j3], c2b[j3])
+            n_second = _xyz(s2a * s2b[j4], c2a * s2b[j4], c2b[j4])
+        elif kind == "flat":
+            n_second = _xyz(s3a * s3b[j + 1], c3a * s3b[j + 1], c3b[j + 1])
+        rec.emit(GL_QUAD_STRIP, _interleave(first, second), _interleave(n_first, n_second))
+        st = np.empty((2 * (slices + 1), 2), dtype=np.float64)
+        st[0::2, 0], st[1::2, 0] = s, s
+        st[0::2, 1], st[1::2, 1] = t_first, t_second
+        st.flags.writeable = False
+        last = rec.prims[-1]
+        rec.prims[-1] = DrawCall(last.mode, last.positions, last.normals, st)
 
 
 def glu_cylinder(base, top, height, slices, stacks, normals="smooth", orientation="outside",

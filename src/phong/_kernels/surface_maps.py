@@ -1,0 +1,259 @@
+"""Material maps at a sample: texture coordinates, level of detail, and what each map changes.
+
+`SurfaceMaps` holds a frame's UVs, which map each material uses, and the frame's textures
+(a `TextureData`'s fields side by side: numba's parallel loops take no tuple in a tuple).
+Two steps use it, both compiled away when a frame has no maps (None):
+
+    mapped_surface  Phong shading, before the equation: map_Ks scales s_cm, map_Ns s_rm,
+                    map_Ke e_cm (each texel times the material's value, as the MTL spec says)
+    mapped_normal   Phong shading: a tangent-space normal map (OpenGL's convention, +Y up:
+                    n = normalize(x·T + y·B + z·N), (x, y, z) = 2·texel - 1, x and y times
+                    the material's bump_scale) or a height map (Blinn's bump mapping:
+                    n = normalize(N - bump_scale·(Δh_u·T + Δh_v·B)), Δh the height change
+                    over one texel along u and v), T and B from the UVs (`scene.tangents`)
+    textured        every shading model, after it: the diffuse map (map_Kd) combines with the
+                    primary colour by GL's texture environment (GL 2.1 §3.8.13, table 3.22,
+                    for RGBA textures: modulate C = Cf·Ct, A = Af·At; decal
+                    C = Cf·(1 - At) + Ct·At, A = Af; replace C = Ct, A = At); the secondary
+                    (separate specular) colour is added after texturing, in `color_sum`
+
+Texture coordinates are interpolated perspective-correct; the level of detail is GL's
+lambda = log2(rho) from the coordinates' change over one pixel, taken by finite differences
+of the interpolation one sample right and one sample up (a GPU's 2x2 quad), scaled from
+samples to pixels.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+
+from phong._jit import by_type, kernel
+from phong._kernels.interpolate import interpolation_weights
+from phong._kernels.lighting import Surface
+from phong._kernels.quad_lod import quad_lod
+from phong._kernels.texture import TextureData, sample_texture, texture_lod, texture_size
+
+# the kinds of map, columns of SurfaceMaps.mat_maps (the order of Material's MAP_KEYS)
+MAP_DIFFUSE, MAP_SPECULAR, MAP_SHININESS, MAP_ALPHA, MAP_EMISSION, MAP_NORMAL, MAP_BUMP = (
+    range(7))
+MAP_KINDS = 7
+# texture environments (glTexEnv GL_TEXTURE_ENV_MODE)
+ENV_MODULATE, ENV_DECAL, ENV_REPLACE = 0, 1, 2
+
+
+class SurfaceMaps(NamedTuple):
+    """The frame's material maps (`phong.raster.texturing`).
+
+    faces : (F, 3) int32; uvs : (V, 2) float32 per vertex (zeros for meshes without)
+    face_obj : (F,) int32; obj_mat : (O, 2) int32 front and back material row per object
+    mat_maps : (M, MAP_KINDS) int32 per material row and kind of map the texture entry, -1
+    mat_env : (M,) int32 ENV_* per material row
+    lod_bias : (1,) float32 log2(samples per pixel along an axis): per-sample steps to pixels
+        (phong.render, GL's formula per sample); or (2,) [0, H] for phong.gl: llvmpipe's
+        level of detail per 2x2 pixel quad of an H-row framebuffer (`_kernels/quad_lod.py`)
+    texels ... mag_filter : the frame's `TextureData`, field by field
+    tangents : (V, 4) float32 view-space tangent and handedness per vertex, or (0, 4) when no
+        material has a normal or bump map; mat_bump : (M,) float32 bump_scale per row
+    """
+
+    faces: np.ndarray
+    uvs: np.ndarray
+    face_obj: np.ndarray
+    obj_mat: np.ndarray
+    mat_maps: np.ndarray
+    mat_env: np.ndarray
+    lod_bias: np.ndarray
+    texels: np.ndarray
+    level_offset: np.ndarray
+    level_w: np.ndarray
+    level_h: np.ndarray
+    first_level: np.ndarray
+    num_levels: np.ndarray
+    wrap_s: np.ndarray
+    wrap_t: np.ndarray
+    min_filter: np.ndarray
+    mag_filter: np.ndarray
+    tangents: np.ndarray = np.zeros((0, 4), dtype=np.float32)
+    mat_bump: np.ndarray = np.zeros(0, dtype=np.float32)
+
+
+@kernel(inline=True)
+def _atlas(maps):
+    return TextureData(maps.texels, maps.level_offset, maps.level_w, maps.level_h,
+                       maps.first_level, maps.num_levels, maps.wrap_s, maps.wrap_t,
+                       maps.min_filter, maps.mag_filter)
+
+
+@kernel(inline=True)
+def _uv(maps, setup, t, w1, w2):
+    """Perspective-correct (u, v) of set-up triangle t at screen barycentrics (w1, w2)."""
+    f = setup.face[t]
+    i0, i1, i2 = maps.faces[f, 0], maps.faces[f, 1], maps.faces[f, 2]
+    o0, o1, o2 = interpolation_weights(setup, t, w1, w2)
+    uv = maps.uvs
+    return (o0 * uv[i0, 0] + o1 * uv[i1, 0] + o2 * uv[i2, 0],
+            o0 * uv[i0, 1] + o1 * uv[i1, 1] + o2 * uv[i2, 1])
+
+
+@kernel(inline=True)
+def _steps(setup, t):
+    """d(w1, w2)/dx and d(w1, w2)/dy per sample of set-up triangle t (window xy in 1/256
+    sample units): w1 = ((x - x0)(y2 - y0) - (y - y0)(x2 - x0)) / A, w2 likewise."""
+    xy = setup.xy
+    x0, y0 = np.float64(xy[t, 0]), np.float64(xy[t, 1])
+    x1, y1 = np.float64(xy[t, 2]), np.float64(xy[t, 3])
+    x2, y2 = np.float64(xy[t, 4]), np.float64(xy[t, 5])
+    a = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+    k = 256.0 / a if a != 0.0 else 0.0
+    return (y2 - y0) * k, -(x2 - x0) * k, -(y1 - y0) * k, (x1 - x0) * k
+
+
+@kernel(inline=True)
+def _uv_lod(maps, setup, t, w1, w2, tex):
+    """(u, v) at the sample and GL's level of detail of texture entry tex there: GL's
+    per-sample lambda, or llvmpipe's per-quad one (`quad_lod`) where lod_bias has a
+    second element, not zero (phong.gl's: the framebuffer's height)."""
+    u, v = _uv(maps, setup, t, w1, w2)
+    a1x, a1y, a2x, a2y = _steps(setup, t)
+    w, h = texture_size(_atlas(maps), tex)
+    if maps.lod_bias.shape[0] > 1 and maps.lod_bias[1] != 0:
+        # phong.gl: llvmpipe's per-quad LOD (lod_bias[1]: the framebuffer's height)
+        lod = quad_lod(maps, setup, t, w1, w2, a1x, a1y, a2x, a2y, tex, w, h,
+                       maps.lod_bias[1]) + maps.lod_bias[0]
+    else:
+        ux, vx = _uv(maps, setup, t, w1 + a1x, w2 + a2x)
+        uy, vy = _uv(maps, setup, t, w1 + a1y, w2 + a2y)
+        lod = texture_lod(ux - u, vx - v, uy - u, vy - v, w, h) + maps.lod_bias[0]
+    return u, v, lod
+
+
+@kernel  # not inlined: compiled once, not into every fragment variant (minutes saved)
+def _sample(maps, setup, t, w1, w2, tex):
+    """RGBA of texture entry tex at the sample, filtered at GL's level of detail."""
+    u, v, lod = _uv_lod(maps, setup, t, w1, w2, tex)
+    return sample_texture(_atlas(maps), tex, u, v, lod)
+
+
+@by_type
+def textured(maps, setup, t, w1, w2, side, c):
+    """The fragment colour `c` (primary RGBA, secondary RGB) after the diffuse map's texture
+    environment; unchanged where `maps` is None or the material has no diffuse map."""
+
+
+@textured.register(type(None))
+@kernel(inline=True)
+def _untextured(maps, setup, t, w1, w2, side, c):
+    return c
+
+
+@textured.register(SurfaceMaps)
+@kernel(inline=True)
+def _texture_env(maps, setup, t, w1, w2, side, c):
+    m = maps.obj_mat[maps.face_obj[setup.face[t]], side]
+    tex = maps.mat_maps[m, MAP_DIFFUSE]
+    if tex < 0:
+        return c
+    tr, tg, tb, ta = _sample(maps, setup, t, w1, w2, tex)
+    env = maps.mat_env[m]
+    if env == ENV_MODULATE:
+        return c[0] * tr, c[1] * tg, c[2] * tb, c[3] * ta, c[4], c[5], c[6]
+    if env == ENV_DECAL:
+        k = 1.0 - ta
+        return (c[0] * k + tr * ta, c[1] * k + tg * ta, c[2] * k + tb * ta, c[3],
+                c[4], c[5], c[6])
+    return tr, tg, tb, ta, c[4], c[5], c[6]
+
+
+@by_type
+def mapped_surface(maps, setup, t, w1, w2, m, s):
+    """`Surface` s of material row m with its specular, shininess and emission maps applied
+    at the sample (each texel scales the material's value); s itself without maps."""
+
+
+@mapped_surface.register(type(None))
+@kernel(inline=True)
+def _unmapped(maps, setup, t, w1, w2, m, s):
+    return s
+
+
+@mapped_surface.register(SurfaceMaps)
+@kernel(inline=True)
+def _mapped(maps, setup, t, w1, w2, m, s):
+    spr, spg, spb = s.specular
+    er, eg, eb = s.emission
+    shin = s.shininess
+    for kind in (MAP_SPECULAR, MAP_SHININESS, MAP_EMISSION):  # one sampling call site
+        tex = maps.mat_maps[m, kind]
+        if tex < 0:
+            continue
+        r, g, b, _ = _sample(maps, setup, t, w1, w2, tex)
+        if kind == MAP_SPECULAR:
+            spr, spg, spb = spr * r, spg * g, spb * b
+        elif kind == MAP_SHININESS:
+            shin = shin * r  # a scalar map: its first channel (grey images: all equal)
+        else:
+            er, eg, eb = er * r, eg * g, eb * b
+    return Surface(s.ambient, s.diffuse, (spr, spg, spb), (er, eg, eb), shin)
+
+
+@by_type
+def mapped_normal(maps, setup, t, w1, w2, m, n):
+    """The unit normal n at the sample, perturbed by material row m's normal or bump map
+    (Phong shading); n itself without maps."""
+
+
+@mapped_normal.register(type(None))
+@kernel(inline=True)
+def _plain_normal(maps, setup, t, w1, w2, m, n):
+    return n
+
+
+@mapped_normal.register(SurfaceMaps)
+@kernel(inline=True)
+def _mapped_normal(maps, setup, t, w1, w2, m, n):
+    if maps.mat_maps[m, MAP_NORMAL] < 0 and maps.mat_maps[m, MAP_BUMP] < 0:
+        return n
+    return _perturbed(maps, setup, t, w1, w2, m, n[0], n[1], n[2])
+
+
+@kernel  # not inlined, as `_sample`
+def _perturbed(maps, setup, t, w1, w2, m, nx, ny, nz):
+    f = setup.face[t]
+    i0, i1, i2 = maps.faces[f, 0], maps.faces[f, 1], maps.faces[f, 2]
+    o0, o1, o2 = interpolation_weights(setup, t, w1, w2)
+    g = maps.tangents
+    tx = o0 * g[i0, 0] + o1 * g[i1, 0] + o2 * g[i2, 0]
+    ty = o0 * g[i0, 1] + o1 * g[i1, 1] + o2 * g[i2, 1]
+    tz = o0 * g[i0, 2] + o1 * g[i1, 2] + o2 * g[i2, 2]
+    d = tx * nx + ty * ny + tz * nz  # Gram-Schmidt against the shading normal
+    tx, ty, tz = tx - d * nx, ty - d * ny, tz - d * nz
+    tl = math.sqrt(tx * tx + ty * ty + tz * tz)
+    if not tl > 0.0:
+        return nx, ny, nz
+    tx, ty, tz = tx / tl, ty / tl, tz / tl
+    w = g[i0, 3]
+    bx, by, bz = w * (ny * tz - nz * ty), w * (nz * tx - nx * tz), w * (nx * ty - ny * tx)
+    s = maps.mat_bump[m]
+    tex = maps.mat_maps[m, MAP_NORMAL]
+    if tex >= 0:
+        r, gg, b, _ = _sample(maps, setup, t, w1, w2, tex)
+        x, y, z = (2.0 * r - 1.0) * s, (2.0 * gg - 1.0) * s, 2.0 * b - 1.0
+        px, py, pz = x * tx + y * bx + z * nx, x * ty + y * by + z * ny, x * tz + y * bz + z * nz
+    else:
+        tex = maps.mat_maps[m, MAP_BUMP]
+        atlas = _atlas(maps)
+        u, v, lod = _uv_lod(maps, setup, t, w1, w2, tex)
+        tw, th = texture_size(atlas, tex)
+        h0 = sample_texture(atlas, tex, u, v, lod)[0]
+        hu = sample_texture(atlas, tex, u + 1.0 / tw, v, lod)[0] - h0
+        hv = sample_texture(atlas, tex, u, v + 1.0 / th, lod)[0] - h0
+        px = nx - s * (hu * tx + hv * bx)
+        py = ny - s * (hu * ty + hv * by)
+        pz = nz - s * (hu * tz + hv * bz)
+    pl = math.sqrt(px * px + py * py + pz * pz)
+    if not pl > 0.0:
+        return nx, ny, nz
+    return px / pl, py / pl, pz / pl

@@ -1,0 +1,225 @@
+"""Shadows: S_i from shadow maps, checked against analytic shadows and the unshadowed render.
+
+Geometry of the checks: an orthographic camera looks straight at a plane, so each pixel
+centre is a known point of it; that point is in shadow exactly when the ray from it towards
+the light meets an occluder (a sphere, or a box), computed here in closed form.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import phong
+from phong.errors import InputError
+from phong.scene import shapes
+from phong.scene.camera import look_at
+
+LIT = phong.Material(ambient=(0, 0, 0), diffuse=(1, 1, 1), specular=(0, 0, 0))
+NO_AMBIENT = phong.LightModel(ambient=(0.0, 0.0, 0.0))
+
+
+def _pixel_points(camera: phong.Camera, n: int, plane_offset: float) -> np.ndarray:
+    """(n, n, 3) world points where the pixel centres of an n x n orthographic `camera`
+    meet the plane `plane_offset` in front of the eye (top row first)."""
+    m = look_at(camera.eye, camera.target, camera.up)
+    right, up, back = m[0, :3], m[1, :3], m[2, :3]
+    ndc = (np.arange(n) + 0.5) / n * 2.0 - 1.0
+    x = ndc[None, :, None] * camera.height / 2
+    y = -ndc[:, None, None] * camera.height / 2
+    return np.asarray(camera.eye) - back * plane_offset + x * right + y * up
+
+
+def _floor_scene(direction, resolution=1024, pcf=3, shading="phong"):
+    sphere_c, radius = np.array([0.3, 1.2, -0.2]), 0.8
+    sphere = phong.Object(shapes.sphere(radius=radius, slices=96, stacks=48), LIT,
+                          transform=phong.transform_matrix(translate=sphere_c))
+    floor = phong.Object(shapes.plane(size=8.0, divisions=64), LIT)
+    cam = phong.Camera(eye=(0, 10, 0), target=(0, 0, 0), up=(0, 0, -1),
+                       projection="ortho", height=8.0, near=1.0, far=20.0)
+    light = phong.Light(type="directional", direction=direction, shadows=True)
+    scene = phong.Scene(camera=cam, lights=[light], objects=[sphere, floor],
+                        light_model=NO_AMBIENT,
+                        shadows=phong.ShadowSettings(resolution=resolution, pcf=pcf))
+    return scene, sphere_c, radius
+
+
+@pytest.mark.parametrize("direction", [(1.0, 2.0, 0.5), (-0.5, 1.0, -1.0)])
+def test_a_spheres_shadow_on_the_floor_is_its_analytic_projection(direction):
+    n = 256
+    scene, c, r = _floor_scene(direction)
+    img = phong.render(scene, n, n, shading="phong", passes=["object_id"])
+    q = _pixel_points(scene.camera, n, 10.0)  # the floor, y = 0
+    L = np.asarray(direction) / np.linalg.norm(direction)
+    to_c = c - q
+    along = to_c @ L
+    miss = np.linalg.norm(to_c - along[..., None] * L, axis=-1) - r  # < 0: the ray meets it
+    expected = (miss < 0) & (along > 0)
+    floor = img.object_id == 1
+    lit_value = max(L[1], 0.0)  # n = +y, kd = 1, light diffuse 1
+    shadowed = img.rgb[..., 0] < 0.5 * lit_value
+    wrong = (shadowed != expected) & floor
+    # a texel of the fitted orthographic map, and a pixel, in world units (upper bounds)
+    lo, hi = scene.bounds()
+    texel = np.linalg.norm(hi - lo) / scene.shadows.resolution
+    assert expected[floor].sum() > 500  # the shadow is on the floor, in view
+    assert np.abs(miss[wrong]).max(initial=0.0) < 2.0 * texel + 8.0 / n
+    lit = floor & ~expected & (np.abs(miss) > 3.0 * texel + 8.0 / n)
+    np.testing.assert_allclose(img.rgb[lit, 0], lit_value, atol=2e-6)  # lit: exactly kd·n·L
+
+
+@pytest.mark.parametrize("shading", ["phong", "gouraud", "flat"])
+@pytest.mark.parametrize("pcf", [0, 1, 3, 7])
+def test_a_lit_sphere_has_no_acne(shading, pcf):
+    """Every pixel of a sphere whose normal faces the light (n·L > 0.05) equals the
+    unshadowed render: the biases keep the surface from shadowing itself."""
+    light = phong.Light(type="directional", direction=(0.3, 1.0, 0.6), shadows=True,
+                        specular=(1, 1, 1))
+    mat = phong.Material(diffuse=(0.7, 0.7, 0.7), specular=(0.5, 0.5, 0.5), shininess=30)
+    sphere = phong.Object(shapes.sphere(radius=1.0, slices=64, stacks=32), mat)
+    scene = phong.Scene(camera=phong.Camera(eye=(2.0, 1.0, 4.0)), lights=[light],
+                        objects=[sphere], shadows=phong.ShadowSettings(pcf=pcf))
+    on = phong.render(scene, 160, 160, shading=shading, passes=["normals"])
+    off = phong.render(scene, 160, 160, shading=shading, shadows=False)
+    view = scene.camera.view_from_world()[:3, :3]
+    L = view @ (np.asarray(light.direction) / np.linalg.norm(light.direction))
+    facing = (on.normals @ L) > 0.05
+    assert facing.sum() > 5000
+    np.testing.assert_array_equal(on.rgb[facing], off.rgb[facing])
+
+
+def _box_scene(resolution=512):
+    """A point light at the centre of a closed box of six inward-facing walls, with a small
+    cube between the light and each wall, off the axis."""
+    half = 5.0
+    room = shapes.cube(size=2 * half)
+    inward = phong.Mesh(room.positions, room.faces[:, ::-1], normals=-room.normals)
+    walls = phong.Object(inward, LIT, name="walls")
+    blockers, boxes = [], []
+    for k, axis in enumerate(np.vstack([np.eye(3), -np.eye(3)])):
+        centre = 2.0 * axis + 0.6 * np.roll(axis, 1) + 0.3 * np.roll(axis, 2) * (1 + k % 2)
+        blockers.append(phong.Object(shapes.cube(size=1.0), LIT, name=f"blocker{k}",
+                                     transform=phong.transform_matrix(translate=centre)))
+        boxes.append((centre - 0.5, centre + 0.5))
+    light = phong.Light(type="point", position=(0.0, 0.0, 0.0), shadows=True)
+    scene = phong.Scene(lights=[light], objects=[walls, *blockers], light_model=NO_AMBIENT,
+                        shadows=phong.ShadowSettings(resolution=resolution, pcf=1))
+    return scene, half, boxes
+
+
+def _segment_hits_box(p, lo, hi):
+    """(N,) bool: whether the segment from the origin to each point p meets the box."""
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t0, t1 = lo / p, hi / p
+    tmin = np.nanmax(np.minimum(t0, t1), axis=-1)
+    tmax = np.nanmin(np.maximum(t0, t1), axis=-1)
+    return (tmax >= np.maximum(tmin, 0.0)) & (tmin <= 1.0)
+
+
+@pytest.mark.parametrize("wall", range(6))
+def test_a_point_light_in_a_box_shadows_each_wall_behind_its_blocker(wall):
+    """All six faces of the cube map: each wall is seen from outside (the near wall culled,
+    its front faces point inwards) by an orthographic camera along its axis."""
+    scene, half, boxes = _box_scene()
+    axis = np.vstack([np.eye(3), -np.eye(3)])[wall]
+    up = np.roll(axis, 1)
+    cam = phong.Camera(eye=tuple(-20.0 * axis), target=(0, 0, 0), up=tuple(up),
+                       projection="ortho", height=2 * half, near=1.0, far=40.0)
+    n = 200
+    img = phong.render(scene.replace(camera=cam), n, n, shading="phong", cull=True,
+                       passes=["object_id"])
+    points = _pixel_points(cam, n, 20.0 + half)  # on the wall at +half·axis
+    expected = np.zeros((n, n), dtype=bool)
+    for lo, hi in boxes:
+        expected |= _segment_hits_box(points, lo, hi)
+    on_wall = img.object_id == 0
+    shadowed = img.rgb[..., 0] < 1e-3
+    # away from the shadow's outline by more than a texel of the cube face there (the face
+    # spans 2·half at distance half: its texel is 2·half / 512 at most, times 1.5 at corners)
+    ring = np.zeros((n, n), dtype=bool)
+    for dy in range(-2, 3):
+        for dx in range(-2, 3):
+            ring |= np.roll(np.roll(expected, dy, 0), dx, 1) != expected
+    check = on_wall & ~ring
+    assert expected[check].sum() > 200, "the blocker's shadow lies on the wall"
+    assert (~expected[check]).sum() > 10000
+    np.testing.assert_array_equal(shadowed[check], expected[check])
+
+
+def test_shadows_off_gives_the_unshadowed_image_exactly():
+    scene, _, _ = _floor_scene((1.0, 2.0, 0.5))
+    plain = scene.replace(lights=[li.replace(shadows=False) for li in scene.lights])
+    for shading in ("constant", "flat", "gouraud", "phong"):
+        a = phong.render(scene, 64, 64, shading=shading, shadows=False)
+        b = phong.render(plain, 64, 64, shading=shading)
+        np.testing.assert_array_equal(a.rgb, b.rgb)
+    # the scene-wide default: lights that do not say follow ShadowSettings.enabled
+    unset = scene.replace(lights=[li.replace(shadows=None) for li in scene.lights])
+    np.testing.assert_array_equal(phong.render(unset, 64, 64).rgb,
+                                  phong.render(plain, 64, 64).rgb)
+    on = unset.replace(shadows=unset.shadows.replace(enabled=True))
+    np.testing.assert_array_equal(phong.render(on, 64, 64).rgb,
+                                  phong.render(scene, 64, 64).rgb)
+    np.testing.assert_array_equal(phong.render(unset, 64, 64, shadows=True).rgb,
+                                  phong.render(scene, 64, 64).rgb)
+
+
+def test_shadows_dim_only_diffuse_and_specular():
+    """In full shadow a point keeps its emission, the global ambient and each light's
+    ambient term: the lecture's I = ka·Ia + Σ S_i·(kd·Id_i + ks·Is_i)."""
+    scene, _, _ = _floor_scene((1.0, 1.0, 0.0))
+    mat = phong.Material(ambient=(0.5, 0.5, 0.5), diffuse=(1, 1, 1), specular=(1, 1, 1),
+                         shininess=10, emission=(0.05, 0.0, 0.0))
+    light = scene.lights[0].replace(ambient=(0.2, 0.2, 0.2))
+    scene = scene.replace(lights=[light], light_model=phong.LightModel(ambient=(0.1, 0.1, 0.1)),
+                          objects=[o.replace(material=mat) for o in scene.objects])
+    img = phong.render(scene, 128, 128, shading="phong", passes=["object_id"])
+    # the middle of the shadow, (-0.9, 0, -0.2) (the sphere's centre (0.3, 1.2, -0.2) moved
+    # along -L to the floor), beside the sphere as the camera sees it from above
+    col, row = int((-0.9 + 4) / 8 * 128), int((-0.2 + 4) / 8 * 128)
+    assert img.object_id[row, col] == 1
+    expected = 0.05 + 0.5 * 0.1 + 0.5 * 0.2
+    np.testing.assert_allclose(img.rgb[row, col], [expected, 0.5 * 0.3, 0.5 * 0.3], atol=1e-5)
+
+
+@pytest.mark.parametrize("kind", ["spot", "wide_spot"])
+def test_spot_lights_cast_the_same_shadow_as_a_point_light(kind):
+    """A spot's single perspective map (or, for a cone wider than 60°, a cube) gives the
+    shadow a point light at the same place gives, inside the cone."""
+    scene, _, _ = _floor_scene((0, 1, 0))
+    cutoff = 40.0 if kind == "spot" else 80.0
+    spot = phong.Light(type="spot", position=(1.0, 4.0, 0.5), spot_direction=(-0.2, -1, -0.1),
+                       spot_cutoff=cutoff, shadows=True)
+    point = phong.Light(type="point", position=(1.0, 4.0, 0.5), shadows=True)
+    a = phong.render(scene.replace(lights=[spot]), 128, 128, shading="phong")
+    b = phong.render(scene.replace(lights=[point]), 128, 128, shading="phong")
+    inside = a.rgb[..., 0] > 0
+    assert (b.rgb[..., 0] < 1e-3).sum() > 300  # the point light's shadow is in view
+    close = np.abs(a.rgb[inside] - b.rgb[inside]) < 0.02
+    assert close.mean() > 0.995
+
+
+def test_gouraud_shadows_are_per_vertex():
+    """Under Gouraud shading S_i is looked up at the vertices and interpolated with the
+    colour: a finely divided floor shows the shadow, a two-triangle floor does not."""
+    scene, _, _ = _floor_scene((1.0, 2.0, 0.5))
+    fine = phong.render(scene, 128, 128, shading="gouraud", passes=["object_id"])
+    coarse_floor = phong.Object(shapes.plane(size=8.0, divisions=1), LIT)
+    coarse = phong.render(scene.replace(objects=[scene.objects[0], coarse_floor]), 128, 128,
+                          shading="gouraud", passes=["object_id"])
+    floor_fine, floor_coarse = fine.object_id == 1, coarse.object_id == 1
+    assert (fine.rgb[floor_fine, 0] < 0.2).sum() > 200
+    assert (coarse.rgb[floor_coarse, 0] < 0.2).sum() == 0
+
+
+def test_shadow_settings_are_checked():
+    for kw, where in [({"resolution": 8}, "resolution"), ({"resolution": 2.5}, "resolution"),
+                      ({"pcf": 2}, "pcf"), ({"pcf": -1}, "pcf"), ({"bias": -1.0}, "bias"),
+                      ({"slope_bias": float("nan")}, "slope_bias"),
+                      ({"enabled": "yes"}, "enabled"), ({"normal_bias": "1"}, "normal_bias")]:
+        with pytest.raises(InputError, match=where):
+            phong.ShadowSettings(**kw)
+    with pytest.raises(InputError, match="Scene.shadows"):
+        phong.Scene(shadows={"resolution": 512})
+    with pytest.raises(InputError, match="argument shadows"):
+        phong.render(phong.Scene(), 8, 8, shadows="on")
