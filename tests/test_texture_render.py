@@ -225,3 +225,19 @@ def test_a_bump_map_tilts_the_normal_down_its_slope():
     b = phong.render(scene.replace(lights=[right]), 32, 32, shading="phong").rgb[16, 8:24, 0]
     flat = np.sqrt(0.5)  # n·L of the unbumped plane
     assert (a > flat + 0.05).all() and (b < flat - 0.05).all()
+
+
+def test_srgb_output_decodes_8_bit_textures_and_linear_keeps_them(tmp_path):
+    """GL uses texels as stored; an sRGB-encoded output asks for linear texels first."""
+    from phong.texture import srgb_to_linear
+
+    grey = np.full((2, 2, 3), 128, np.uint8)
+    Image.fromarray(grey).save(tmp_path / "grey.png")
+    for texture in (str(tmp_path / "grey.png"), Texture(grey)):
+        scene = _quad_scene(texture)
+        kept = phong.render(scene, 8, 8).rgb[4, 4]
+        decoded = phong.render(scene, 8, 8, srgb=True).rgb[4, 4]
+        np.testing.assert_allclose(kept, 128 / 255, atol=1e-6)
+        np.testing.assert_allclose(decoded, srgb_to_linear(128 / 255), atol=1e-6)
+        on = scene.replace(settings=phong.RenderSettings(srgb=True))
+        np.testing.assert_allclose(phong.render(on, 8, 8).rgb[4, 4], decoded, atol=0)

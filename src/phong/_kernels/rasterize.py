@@ -22,6 +22,7 @@ from phong._kernels.state import (
     DEPTH_NEVER,
     DEPTH_NOTEQUAL,
 )
+from phong._kernels.surface_maps import cut_out, cutout_texture
 
 
 class TileVisibility(NamedTuple):
@@ -67,14 +68,15 @@ def _depth_pass(func, z, d):
 
 
 @kernel
-def rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, depth, vis):
+def rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, depth, vis, maps):
     """Rasterize tile `tile`, the samples [x0, x1) x [y0, y1), of `bins` into `vis`.
 
     setup : `SetupTriangles`; bins : `TileBins`; state : `RasterState` (depth function,
     depth mask, 24-bit quantisation, whether a polygon offset is on); depth : (TILE, TILE)
     float32, the target's depth on entry, the nearest passing fragment's on return
     (unchanged where the mask is off); vis : the tile's `TileVisibility`, its `tri` all -1
-    on entry.
+    on entry; maps : the frame's `SurfaceMaps` or None: samples an alpha map cuts out
+    (`surface_maps.cut_out`) are not drawn.
 
     Edge functions are exact int64 on snapped coordinates, with the top-left fill rule (in
     image space; see `_is_top_left`), so a sample on an edge shared by two triangles is
@@ -89,17 +91,18 @@ def rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, depth, vis):
     # the common depth states are compiled apart, so that their samples test one comparison
     if f == DEPTH_LESS and w and q == 0.0 and not offset:  # phong.render's
         _rasterize(setup, bins.items, lo, hi, x0, y0, x1, y1, depth, tri, bw, DEPTH_LESS,
-                   True, 0.0, False)
+                   True, 0.0, False, maps, state.two_side)
     elif f == DEPTH_LESS and w and not offset:  # phong.gl's usual
         _rasterize(setup, bins.items, lo, hi, x0, y0, x1, y1, depth, tri, bw, DEPTH_LESS,
-                   True, q, False)
+                   True, q, False, maps, state.two_side)
     else:
-        _rasterize(setup, bins.items, lo, hi, x0, y0, x1, y1, depth, tri, bw, f, w, q, offset)
+        _rasterize(setup, bins.items, lo, hi, x0, y0, x1, y1, depth, tri, bw, f, w, q, offset,
+                   maps, state.two_side)
 
 
 @kernel(inline=True)
 def _rasterize(setup, items, lo, hi, x0, y0, x1, y1, depth, tri, bw, depth_func, write_depth,
-               zquant, clamp_depth):
+               zquant, clamp_depth, maps, two_side):
     xy, z, bbox = setup.xy, setup.z, setup.bbox
     for it in range(lo, hi):
         t = items[it]
@@ -132,6 +135,7 @@ def _rasterize(setup, items, lo, hi, x0, y0, x1, y1, depth, tri, bw, depth_func,
         e0_dy = (X2 - X1) * SUBPIXEL
         e1_dy = (X0 - X2) * SUBPIXEL
         e2_dy = (X1 - X0) * SUBPIXEL
+        cut = cutout_texture(maps, setup, t, two_side)  # -1, compiled away, without maps
         z0 = np.float64(z[t, 0])
         dz1 = np.float64(z[t, 1]) - z0
         dz2 = np.float64(z[t, 2]) - z0
@@ -150,7 +154,8 @@ def _rasterize(setup, items, lo, hi, x0, y0, x1, y1, depth, tri, bw, depth_func,
                     if zquant != 0.0:
                         zz = np.float32(np.floor(zz * zquant + 0.5) / zquant)
                     lx = sx - x0
-                    if _depth_pass(depth_func, zz, depth[ly, lx]):
+                    if _depth_pass(depth_func, zz, depth[ly, lx]) and (
+                            cut < 0 or not cut_out(maps, setup, t, w1, w2, cut, two_side)):
                         if write_depth:
                             depth[ly, lx] = zz
                         tri[ly, lx] = t

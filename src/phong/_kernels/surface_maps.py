@@ -6,6 +6,10 @@ Two steps use it, both compiled away when a frame has no maps (None):
 
     mapped_surface  Phong shading, before the equation: map_Ks scales s_cm, map_Ns s_rm,
                     map_Ke e_cm (each texel times the material's value, as the MTL spec says)
+    cutout_texture, cut_out
+                    the rasterizer, every shading model: a sample of a material with an alpha
+                    map (map_d) whose value there is below 1/2 is not drawn (GL's alpha test,
+                    GL_GEQUAL 0.5), so what lies behind it shows, and it casts no shadow
     mapped_normal   Phong shading: a tangent-space normal map (OpenGL's convention, +Y up:
                     n = normalize(x·T + y·B + z·N), (x, y, z) = 2·texel - 1, x and y times
                     the material's bump_scale) or a height map (Blinn's bump mapping:
@@ -57,6 +61,8 @@ class SurfaceMaps(NamedTuple):
     texels ... mag_filter : the frame's `TextureData`, field by field
     tangents : (V, 4) float32 view-space tangent and handedness per vertex, or (0, 4) when no
         material has a normal or bump map; mat_bump : (M,) float32 bump_scale per row
+    mat_alpha : (M,) int32 the channel of the alpha map that cuts out (3: its alpha, 0: its
+        first channel, for grey maps), or (0,) when no material has an alpha map
     """
 
     faces: np.ndarray
@@ -78,6 +84,7 @@ class SurfaceMaps(NamedTuple):
     mag_filter: np.ndarray
     tangents: np.ndarray = np.zeros((0, 4), dtype=np.float32)
     mat_bump: np.ndarray = np.zeros(0, dtype=np.float32)
+    mat_alpha: np.ndarray = np.zeros(0, dtype=np.int32)
 
 
 @kernel(inline=True)
@@ -257,3 +264,55 @@ def _perturbed(maps, setup, t, w1, w2, m, nx, ny, nz):
     if not pl > 0.0:
         return nx, ny, nz
     return px / pl, py / pl, pz / pl
+
+
+@by_type
+def cutout_texture(maps, setup, t, two_side):
+    """The texture entry whose value cuts out samples of set-up triangle t (the alpha map of
+    the material of the side it shows), -1 for none; always -1 without maps."""
+
+
+@cutout_texture.register(type(None))
+@kernel(inline=True)
+def _no_cutout(maps, setup, t, two_side):
+    return np.int64(-1)
+
+
+@cutout_texture.register(SurfaceMaps)
+@kernel(inline=True)
+def _cutout(maps, setup, t, two_side):
+    return _alpha_entry(maps, setup, t, two_side)
+
+
+@kernel  # once per triangle, not inlined: branches inside an inlined callee upset numba
+def _alpha_entry(maps, setup, t, two_side):
+    if maps.mat_alpha.shape[0] == 0:
+        return np.int64(-1)
+    side = 1 if (two_side and setup.back[t] != 0) else 0
+    return np.int64(maps.mat_maps[maps.obj_mat[maps.face_obj[setup.face[t]], side], MAP_ALPHA])
+
+
+@by_type
+def cut_out(maps, setup, t, w1, w2, tex, two_side):
+    """Whether the sample at (w1, w2) of triangle t is cut out: the value of its alpha map
+    (texture entry tex) there is below 1/2; never without maps."""
+
+
+@cut_out.register(type(None))
+@kernel(inline=True)
+def _never_cut(maps, setup, t, w1, w2, tex, two_side):
+    return False
+
+
+@cut_out.register(SurfaceMaps)
+@kernel(inline=True)
+def _maybe_cut(maps, setup, t, w1, w2, tex, two_side):
+    return _cut(maps, setup, t, w1, w2, tex, two_side)
+
+
+@kernel  # not inlined, as `_sample`
+def _cut(maps, setup, t, w1, w2, tex, two_side):
+    side = 1 if (two_side and setup.back[t] != 0) else 0
+    m = maps.obj_mat[maps.face_obj[setup.face[t]], side]
+    c = _sample(maps, setup, t, np.float32(w1), np.float32(w2), tex)
+    return c[3] < 0.5 if maps.mat_alpha[m] == 3 else c[0] < 0.5

@@ -142,7 +142,8 @@ def _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, e
         zbuf = np.ones((TILE, TILE), dtype=np.float32)  # a render starts cleared
         tri = np.full((TILE, TILE), -1, dtype=np.int32)
         bw = np.empty((TILE, TILE, 2), dtype=np.float32)
-        rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw))
+        rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw),
+                       maps)
         _resolve_tile(rgb, depth, coverage, s, bg, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs,
                       maps, env, two_side, state.clamp)
 
@@ -192,7 +193,8 @@ def _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, map
                 zbuf[sy - y0, sx - x0] = fb_depth[sy, sx]
         tri = np.full((TILE, TILE), -1, dtype=np.int32)
         bw = np.empty((TILE, TILE, 2), dtype=np.float32)
-        rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw))
+        rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw),
+                       maps)
         _store_tile(fb_color, fb_depth, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs, maps,
                     env, state.depth_write, two_side)
 
@@ -217,7 +219,8 @@ def _draw_visibility(target, tile_lo, tile_hi, setup, bins, state, inputs, maps,
         zbuf = np.ones((TILE, TILE), dtype=np.float32)
         tri = np.full((TILE, TILE), -1, dtype=np.int32)
         bw = np.empty((TILE, TILE, 2), dtype=np.float32)
-        rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw))
+        rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw),
+                       maps)
         for sy in range(y0, y1):
             row = hs - 1 - sy
             for sx in range(x0, x1):
@@ -248,7 +251,8 @@ def _draw_depth(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env)
         zbuf = np.ones((TILE, TILE), dtype=np.float32)
         tri = np.full((TILE, TILE), -1, dtype=np.int32)
         bw = np.empty((TILE, TILE, 2), dtype=np.float32)
-        rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw))
+        rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw),
+                       maps)
         for sy in range(y0, y1):
             for sx in range(x0, x1):
                 depth[sy, sx] = zbuf[sy - y0, sx - x0]

@@ -79,7 +79,8 @@ def _parser() -> argparse.ArgumentParser:
                    help="blinn: (N·H)^n as OpenGL; phong: (R·V)^n as the lecture")
     r.add_argument("--samples", type=int, choices=[1, 4, 16], help="supersamples per pixel")
     r.add_argument("--srgb", action="store_true",
-                   help="sRGB-encode a PNG (GL applies none; .npy stays linear)")
+                   help="sRGB-encode a PNG, and decode 8-bit textures from sRGB (GL applies "
+                        "neither; [render] srgb = true in the scene does the same)")
     r.add_argument("--bits", type=int, choices=[8, 16], default=8,
                    help="PNG bit depth (default: 8)")
     r.add_argument("--cull", action="store_true", default=None, help="cull back faces")
@@ -194,9 +195,10 @@ def _render(args) -> int:
     phong._jit.ANNOUNCE = not args.quiet  # render() says so on the first compile
     progress = _Progress(not args.quiet)
     try:
+        srgb = bool(args.srgb or (scene.settings.srgb and out.suffix.lower() != ".npy"))
         img = phong.render(scene, width=args.width, height=args.height, shading=args.shading,
                            specular=args.specular, samples=args.samples, cull=args.cull,
-                           progress=progress, passes=args.passes)
+                           progress=progress, passes=args.passes, srgb=srgb)
     except InputError as e:
         if e.source:
             raise
@@ -208,7 +210,7 @@ def _render(args) -> int:
                                   "a smaller size or fewer samples") from None
     finally:
         progress.close()
-    img.save(out, bits=args.bits, srgb=args.srgb)
+    img.save(out, bits=args.bits, srgb=srgb)
     for name in args.passes:
         img.save_pass(name, pass_path(out, name))
     if not args.quiet:

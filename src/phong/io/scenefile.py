@@ -37,7 +37,8 @@ from phong.scene.scene import (
     transform_matrix,
 )
 
-RENDER_KEYS = {"width", "height", "shading", "specular", "background", "method", "samples", "cull"}
+RENDER_KEYS = {"width", "height", "shading", "specular", "background", "method", "samples", "cull",
+               "srgb"}
 MATERIAL_KEYS = {"ambient", "diffuse", "specular", "emission", "shininess", "reflective",
                  "transmissive", "ior", *MAP_KEYS, "bump_scale", *TEXTURE_CHOICES}
 OBJECT_KEYS = {"mesh", "segments", "material", "back_material", "translate", "rotate", "scale",
@@ -314,6 +315,7 @@ def load_scene(path) -> Scene:
         samples=samples,
         cull=rr.boolean("cull", _SETTINGS.cull),
         method=method,
+        srgb=rr.boolean("srgb", _SETTINGS.srgb),
     )
     camera = read_camera(TableReader(src, "camera", _section(src, data, "camera", dict,
                                                              "a table [camera]"), CAMERA_KEYS),

@@ -60,17 +60,18 @@ def check_passes(passes) -> tuple[str, ...]:
 
 def compute_passes(names: tuple[str, ...], scene: Scene, geo: FrameGeometry, shading: str,
                    view_from_world: np.ndarray, width: int, height: int, cull: int,
-                   two_side: bool) -> dict[str, np.ndarray]:
+                   two_side: bool, maps=None) -> dict[str, np.ndarray]:
     """The point-sampled passes among `names` (not depth or mask, which the colour's
     resolve gives), from a visibility buffer at pixel centres over the frame's geometry
-    (`phong._kernels.passes.fill_passes`)."""
+    (`phong._kernels.passes.fill_passes`), with the holes the frame's alpha maps (`maps`)
+    cut."""
     wanted = [n for n in names if n not in ("depth", "mask")]
     if not wanted:
         return {}
     state = raster_state(width, height, cull=cull, two_side=two_side)
     setup = clip_stage(geo.vertices.clip, geo.faces, state)
     target = visibility_target(width, height)
-    draw_stage(setup, bin_stage(setup, width, height), state, None, target)
+    draw_stage(setup, bin_stage(setup, width, height), state, None, target, maps=maps)
 
     def plane(name: str, dtype, channels: int = 0) -> np.ndarray:
         shape = (height, width) if name in wanted else (0, 0)

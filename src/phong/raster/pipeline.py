@@ -93,7 +93,7 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
            background: Sequence[float] | None = None, cull: bool | None = None,
            clamp: bool = False,
            progress: Progress | None = None, passes: Sequence[str] = (),
-           shadows: bool | None = None) -> Image:
+           shadows: bool | None = None, srgb: bool | None = None) -> Image:
     """Render `scene` by rasterization; arguments left None come from the scene's settings.
 
     Parameters
@@ -109,6 +109,9 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
         "albedo", "object_id", "material_id", "mask"): planes to fill besides the colour
     shadows : None: each light casts shadows as it says (`Light.shadows`, else the scene's
         `ShadowSettings.enabled`); True: lights that do not say cast them too; False: none
+    srgb : the image will be sRGB-encoded (`Image.save(srgb=True)`): 8-bit texture maps are
+        decoded from sRGB to linear first; None: the scene's `RenderSettings.srgb`. Off (GL's
+        behaviour), texels are used as stored
 
     Returns
     -------
@@ -118,9 +121,10 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     if not isinstance(scene, Scene):
         raise InputError(f"scene is {type(scene).__name__}; expected a phong.Scene (build one, "
                          "or phong.load_scene(path))", where="argument scene")
-    if shadows is not None and not isinstance(shadows, bool):
-        raise InputError(f"shadows = {shadows!r}; expected None, True or False",
-                         where="argument shadows")
+    for key, value in (("shadows", shadows), ("srgb", srgb)):
+        if value is not None and not isinstance(value, bool):
+            raise InputError(f"{key} = {value!r}; expected None, True or False",
+                             where=f"argument {key}")
     st = scene.settings
     width = st.width if width is None else width
     height = st.height if height is None else height
@@ -149,12 +153,13 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     lighting = FrameLighting(lights=pack_lights(scene.lights, view_from_world),
                              model=pack_model(scene.light_model, specular),
                              mats=pack_materials(geo.materials), two_sided=two_side, clamp=clamp)
+    maps = surface_maps(scene, geo, shading, s, view_from_world,
+                        srgb=st.srgb if srgb is None else srgb)
     shadowed = casting_lights(scene, shadows)
     if shadowed.any() and shading != "constant":
         lighting = dataclasses.replace(lighting, shadows=shadow_maps(
-            geo.vertices.view_pos, geo.faces, lighting.lights, shadowed, scene.shadows))
+            geo.vertices.view_pos, geo.faces, lighting.lights, shadowed, scene.shadows, maps))
     inputs = SHADING_MODELS[shading].prepare(geo, lighting)
-    maps = surface_maps(scene, geo, shading, s, view_from_world)
     env = environment_lighting(scene.environment, geo, scene.camera, view_from_world)
     sky = scene.environment if (scene.environment is not None and scene.environment.background
                                 and not background_given) else None
@@ -167,7 +172,7 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     if sky is not None:
         paint_background(target.rgb, target.coverage, sky, scene.camera)
     planes = compute_passes(passes, scene, geo, shading, view_from_world, width, height,
-                            state.cull, two_side)
+                            state.cull, two_side, maps)
     if "mask" in passes:
         planes["mask"] = target.coverage
     if first:

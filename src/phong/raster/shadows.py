@@ -75,7 +75,7 @@ class _Maps:
     """The maps being made: per map its eye matrix, projection row and (R, R) depth."""
 
     def __init__(self, pos: np.ndarray, faces: np.ndarray, resolution: int, margin: int,
-                 n_maps: int, slope: float):
+                 n_maps: int, slope: float, surface_maps=None):
         self.pos = np.column_stack([pos.astype(np.float64), np.ones(pos.shape[0])])
         self.faces = faces
         self.res = resolution
@@ -85,12 +85,14 @@ class _Maps:
         self.depth = np.empty((n_maps, resolution, resolution), dtype=np.float32)
         self.window = np.empty((resolution, resolution), dtype=np.float32)
         self.slope = slope  # polygon offset factor of the map's triangles
+        self.surface_maps = surface_maps  # alpha maps cut holes in the maps too
 
     def _draw(self, clip: np.ndarray, near: float, far: float, perspective: bool) -> None:
         r = self.res
         state = raster_state(r, r, polygon_offset=(self.slope, 0.0))
         setup = clip_stage(clip, self.faces, state)
-        draw_stage(setup, bin_stage(setup, r, r), state, None, DepthTarget(self.window))
+        draw_stage(setup, bin_stage(setup, r, r), state, None, DepthTarget(self.window),
+                   maps=self.surface_maps)
         linearize_depth(self.window, np.float32(near), np.float32(far), perspective,
                         self.depth[len(self.eye) - 1])
 
@@ -179,11 +181,13 @@ def check_shadow_memory(rows: np.ndarray, shadowed: np.ndarray,
 
 
 def shadow_maps(view_pos: np.ndarray, faces: np.ndarray, rows: np.ndarray,
-                shadowed: np.ndarray, settings: ShadowSettings) -> ShadowMaps | None:
+                shadowed: np.ndarray, settings: ShadowSettings,
+                surface_maps=None) -> ShadowMaps | None:
     """The `ShadowMaps` of the lights whose `shadowed` flag is set, None when none is.
 
     view_pos : (V, 3) float32 view-space vertices; faces : (F, 3) int32 (every object's)
     rows : (L, LIGHT_SIZE) float32 packed lights (view space); shadowed : (L,) bool
+    surface_maps : the frame's `SurfaceMaps` (its alpha maps cut holes in the maps), or None
     """
     n_lights = rows.shape[0]
     if not shadowed.any() or faces.shape[0] == 0:
@@ -192,7 +196,7 @@ def shadow_maps(view_pos: np.ndarray, faces: np.ndarray, rows: np.ndarray,
     pcf = settings.pcf
     radius = (pcf - 1) // 2 if pcf > 0 else 0
     maps = _Maps(view_pos, faces, settings.resolution, radius + 3, map_count(rows, shadowed),
-                 2.0 * settings.slope_bias * (radius + 1.5))
+                 2.0 * settings.slope_bias * (radius + 1.5), surface_maps)
     lo = view_pos.min(axis=0).astype(np.float64)
     hi = view_pos.max(axis=0).astype(np.float64)
     corners = _corners(lo, hi)

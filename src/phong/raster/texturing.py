@@ -2,7 +2,9 @@
 fragment stage (`phong._kernels.surface_maps`).
 
 Which maps act where: the diffuse map (`Material.texture`) under every shading model, by
-the material's texture environment after lighting (GL's order); the specular, shininess and
+the material's texture environment after lighting (GL's order); the alpha map (map_d) in
+the rasterizer, under every model: a sample whose value is below 1/2 is not drawn (and
+casts no shadow); the specular, shininess and
 emission maps and the normal and bump maps under Phong shading, per sample, before the
 equation (Gouraud, flat and constant shading light before any texel is known: there they
 are left out, with a warning). A bump map whose image is not grey (its channels differ) is
@@ -13,6 +15,7 @@ from __future__ import annotations
 
 import math
 import warnings
+import weakref
 
 import numpy as np
 
@@ -37,21 +40,26 @@ from phong.texture.atlas import Sampler, pack_textures
 from phong.texture.images import Texture
 
 ENVS = {"modulate": ENV_MODULATE, "decal": ENV_DECAL, "replace": ENV_REPLACE}
-# maps this version does not draw yet
-NOT_DRAWN = {MAP_ALPHA: "alpha_map"}
 PER_SAMPLE_ONLY = ("specular_map", "shininess_map", "emission_map", "normal_map", "bump_map")
 
 
 def _texture(value, srgb: bool) -> Texture:
-    return value if isinstance(value, Texture) else Texture.load(value, srgb=srgb)
+    """The Texture of a map's path (loaded once per file and srgb) or Texture (decoded from
+    sRGB into a copy kept beside it, when srgb)."""
+    if not isinstance(value, Texture):
+        return Texture.load(value, srgb=srgb)
+    if not srgb:
+        return value
+    if value not in _DECODED:
+        _DECODED[value] = Texture.from_srgb(value.texels, value.name)
+    return _DECODED[value]
+
+
+_DECODED: weakref.WeakKeyDictionary[Texture, Texture] = weakref.WeakKeyDictionary()
 
 
 def _warn(scene: Scene, geo: FrameGeometry, shading: str, drawn_rows: set[int]) -> None:
     used = {key for m in geo.materials for key in MAP_KEYS if getattr(m, key) is not None}
-    later = sorted(used & set(NOT_DRAWN.values()))
-    if later:
-        warnings.warn(f"{', '.join(later)} are not drawn by this version's rasterizer",
-                      PhongWarning, stacklevel=4)
     per_sample = sorted(used & set(PER_SAMPLE_ONLY))
     if per_sample and shading != "phong":
         warnings.warn(f"{', '.join(per_sample)} act per sample, under Phong shading only; "
@@ -74,9 +82,10 @@ def surface_maps(scene: Scene, geo: FrameGeometry, shading: str, samples: int,
     rows = len(geo.materials)
     mat_maps = np.full((max(rows, 1), MAP_KINDS), -1, dtype=np.int32)
     mat_env = np.zeros(max(rows, 1), dtype=np.int32)
+    mat_alpha = np.zeros(max(rows, 1), dtype=np.int32)
     entries: list[tuple[Texture, Sampler]] = []
     index: dict[tuple, int] = {}
-    kinds = [MAP_DIFFUSE] + ([MAP_KEYS.index(k) for k in PER_SAMPLE_ONLY]
+    kinds = [MAP_DIFFUSE, MAP_ALPHA] + ([MAP_KEYS.index(k) for k in PER_SAMPLE_ONLY]
                              if shading == "phong" else [])  # normal maps before bump maps
     drawn_rows: set[int] = set()
     for row, mat in enumerate(geo.materials):
@@ -92,6 +101,8 @@ def surface_maps(scene: Scene, geo: FrameGeometry, shading: str, samples: int,
             if key not in index:
                 index[key] = len(entries)
                 entries.append((tex, sampler))
+            if kind == MAP_ALPHA and float(tex.texels[..., 3].min()) < 1.0:
+                mat_alpha[row] = 3  # an image with alpha cuts by its alpha, else its grey
             if kind == MAP_BUMP and _coloured(tex):
                 kind = MAP_NORMAL if mat_maps[row, MAP_NORMAL] < 0 else MAP_BUMP
             mat_maps[row, kind] = index[key]
@@ -106,7 +117,9 @@ def surface_maps(scene: Scene, geo: FrameGeometry, shading: str, samples: int,
     bump = np.array([m.bump_scale for m in geo.materials] or [1.0], dtype=np.float32)
     return SurfaceMaps(geo.faces, _uvs(geo), geo.face_obj, geo.obj_mat, mat_maps, mat_env,
                        np.array([math.log2(samples)], dtype=np.float32), *atlas,
-                       tangents=tangents, mat_bump=bump)
+                       tangents=tangents, mat_bump=bump,
+                       mat_alpha=mat_alpha if (mat_maps[:, MAP_ALPHA] >= 0).any()
+                       else np.zeros(0, dtype=np.int32))
 
 
 def _coloured(tex: Texture) -> bool:

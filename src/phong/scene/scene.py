@@ -135,6 +135,7 @@ class RenderSettings:
     samples: int = 1
     cull: bool = False
     method: str = "raster"
+    srgb: bool = False  # sRGB output: textures decoded from sRGB to linear, PNGs encoded
 
 
 @dataclass(frozen=True)
