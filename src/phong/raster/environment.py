@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from phong._kernels.reflection import EnvironmentLighting
+from phong._kernels.reflection import EnvironmentLighting, paint_sky
 from phong.raster.vertex import FrameGeometry
 from phong.scene.camera import Camera
 from phong.texture.environment import Environment
@@ -30,33 +30,15 @@ def environment_lighting(env: Environment | None, geo: FrameGeometry, camera: Ca
                                reflect, view, *env.data)
 
 
-def background_directions(camera: Camera, width: int, height: int) -> np.ndarray:
-    """(H, W, 3) world-space unit directions of the camera's rays through the pixel centres
-    (top row first); every pixel looks along the axis under an orthographic camera."""
-    clip_from_view = camera.clip_from_view(width / height)
-    view_from_clip = np.linalg.inv(clip_from_view)
-    x = (np.arange(width) + 0.5) / width * 2.0 - 1.0
-    y = 1.0 - (np.arange(height) + 0.5) / height * 2.0
-    ndc = np.stack(np.broadcast_arrays(x[None, :], y[:, None], np.ones((height, width))), -1)
-    far = np.concatenate([ndc, np.ones((height, width, 1))], -1) @ view_from_clip.T
-    far = far[..., :3] / far[..., 3:]
-    near = np.concatenate([ndc[..., :2], -np.ones((height, width, 1)),
-                           np.ones((height, width, 1))], -1) @ view_from_clip.T
-    near = near[..., :3] / near[..., 3:]
-    d = far - near
-    world_from_view = np.linalg.inv(camera.view_from_world())[:3, :3]
-    d = d @ world_from_view.T
-    return d / np.linalg.norm(d, axis=-1, keepdims=True)
-
-
 def paint_background(rgb: np.ndarray, coverage: np.ndarray, env: Environment,
                      camera: Camera) -> None:
     """Where a pixel's samples show no object, the environment along its ray: rgb +=
     (1 - coverage)·env(d), in place (the image was drawn over a black background). A sphere
     map, an eye-space map, shows along the eye-space ray."""
     h, w = coverage.shape
-    d = background_directions(camera, w, h)
-    if env.kind == "sphere_map":
-        d = d @ np.asarray(camera.view_from_world())[:3, :3].T
-    sky = env.sample(d.reshape(-1, 3)).reshape(h, w, 3)
-    rgb += (1.0 - coverage)[..., None] * sky
+    world_from_view = (np.eye(3) if env.kind == "sphere_map"
+                       else np.linalg.inv(camera.view_from_world())[:3, :3])
+    m = np.linalg.inv(camera.clip_from_view(w / h))
+    ray = np.stack([m[:, 0], m[:, 1], m[:, 2] + m[:, 3]], axis=1)  # (4, 3): x, y, const
+    paint_sky(rgb, coverage, env.data, np.ascontiguousarray(ray),
+              np.ascontiguousarray(world_from_view), camera.projection == "perspective")
