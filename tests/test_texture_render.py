@@ -241,3 +241,21 @@ def test_srgb_output_decodes_8_bit_textures_and_linear_keeps_them(tmp_path):
         np.testing.assert_allclose(decoded, srgb_to_linear(128 / 255), atol=1e-6)
         on = scene.replace(settings=phong.RenderSettings(srgb=True))
         np.testing.assert_allclose(phong.render(on, 8, 8).rgb[4, 4], decoded, atol=0)
+
+
+@pytest.mark.parametrize("wrap", ["repeat", "clamp", "mirror"])
+def test_huge_texture_coordinates_sample_inside_the_texture(wrap):
+    """UVs up to float32's limit (their texel index beyond int64) give finite texels of the
+    texture, under every filter and map, never a read outside it."""
+    rng = np.random.default_rng(0)
+    tex = Texture(rng.integers(0, 255, (16, 16, 4)).astype(np.uint8))
+    light = phong.Light(type="directional", direction=(0, 0, 1))
+    for big in (1e30, -3e38, 5e6):
+        uvs = np.array([[0, 0], [big, 0], [big, big], [0, big]], np.float32)
+        for filt in ("nearest", "bilinear", "trilinear"):
+            mat = phong.Material(texture=tex, texture_filter=filt, texture_wrap=wrap,
+                                 specular_map=tex, normal_map=tex, alpha_map=tex)
+            scene = _quad_scene(tex, uvs=uvs, material=mat).replace(lights=[light])
+            for shading in ("phong", "gouraud"):
+                rgb = phong.render(scene, 16, 16, shading=shading).rgb
+                assert np.isfinite(rgb).all() and rgb.min() >= 0 and rgb.max() <= 2.5

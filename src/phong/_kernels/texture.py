@@ -110,10 +110,23 @@ def texture_size(atlas, tex):
     return atlas.level_w[lvl], atlas.level_h[lvl]
 
 
+BIG = 1048576.0  # 2^20: beyond it a coordinate is first reduced (its index fits int64)
+
+
 @kernel(inline=True)
-def _finite(s):
-    """s, or 0 where it is NaN or infinite (its texel index would be undefined)."""
-    return s if abs(s) < 1e30 else 0.0
+def _finite(s, wrap):
+    """s, or 0 where it is NaN or infinite (its texel index would be undefined); a |s| beyond
+    2^20 reduced first to what its wrap makes of it (mod 1 for repeat, mod 2 for mirrored
+    repeat, to [-1, 2] for clamp), so that s·n stays far inside int64."""
+    if not (abs(s) < np.inf):
+        return 0.0
+    if abs(s) <= BIG:
+        return s
+    if wrap == WRAP_REPEAT:  # np.floor: numba's math.floor returns an int64, which overflows
+        return s - np.floor(s)
+    if wrap == WRAP_MIRRORED_REPEAT:
+        return s - 2.0 * np.floor(0.5 * s)
+    return min(max(s, -1.0), 2.0)
 
 
 @kernel(inline=True)
@@ -134,7 +147,7 @@ def _clamp_index(i, n):
 def _axis(s, n, wrap, linear):
     """Along one axis of n texels: the texels i0, i1 to blend and the weight alpha of i1.
     Nearest: i0 = i1 = floor(u), u = s·n; linear: i0 = floor(u - 1/2), i1 = i0 + 1."""
-    s = _finite(np.float64(s))
+    s = _finite(np.float64(s), wrap)
     if wrap == WRAP_MIRRORED_REPEAT:
         s = _mirror(s)
     x = s * n - 0.5 if linear else s * n

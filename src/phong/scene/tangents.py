@@ -42,7 +42,7 @@ def tangent_frames(mesh: Mesh) -> np.ndarray:
     n = n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-30)
     tv -= n * np.einsum("ij,ij->i", n, tv)[:, None]
     length = np.linalg.norm(tv, axis=1)
-    flat = length < 1e-12
+    flat = ~(length > 0.0) | ~np.isfinite(length)  # any scale of UVs, however large
     if flat.any():  # any direction orthogonal to the normal
         other = np.where(np.abs(n[flat, 0:1]) < 0.9, [[1.0, 0.0, 0.0]], [[0.0, 1.0, 0.0]])
         tv[flat] = np.cross(n[flat], other)
