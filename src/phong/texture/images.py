@@ -124,6 +124,9 @@ class Texture:
 
     def __post_init__(self) -> None:
         t = self.texels
+        if isinstance(t, str | os.PathLike | bytes) or t is None:
+            raise InputError(f"texels = {t!r}; expected an array of texels (for an image file, "
+                             "Texture.load(path))", source=self.name)
         if not (isinstance(t, np.ndarray) and t.dtype == np.float32 and t.ndim == 3
                 and t.shape[2] == 4 and t.flags.c_contiguous and not t.flags.writeable
                 and t.size > 0):
