@@ -263,3 +263,26 @@ def test_nearest_power_and_halving():
         [1, 2, 4, 4, 8, 8, 128, 64, 64]
     a = np.array([[[0], [3]], [[1], [2]]], np.uint8)
     assert halve(a)[0, 0, 0] == (0 + 3 + 1 + 2 + 2) // 4
+
+
+def test_nan_float_texels_are_stored_as_zero():
+    """GL_FLOAT image data with NaN: stored as 0 (as Mesa does), and every draw still draws."""
+    gl.Context(8, 8)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+    texels = np.full((2, 2, 3), 0.5, np.float32)
+    texels[0, 0] = math.nan
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGB, 2, 2, 0, gl.GL_RGB, gl.GL_FLOAT, texels)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    for _ in range(2):
+        gl.glBegin(gl.GL_QUADS)
+        for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+            gl.glTexCoord2f(s, t)
+            gl.glVertex2f(2 * s - 1, 2 * t - 1)
+        gl.glEnd()
+        gl.glFinish()
+    rgb = np.frombuffer(bytes(gl.glReadPixels(0, 0, 8, 8, gl.GL_RGB, gl.GL_UNSIGNED_BYTE)),
+                        np.uint8).reshape(8, 8, 3)
+    assert gl.glGetError() == 0
+    assert (rgb[0, 0] == 0).all() and (rgb[7, 7] == 128).all()

@@ -216,7 +216,9 @@ def test_shadow_settings_are_checked():
     for kw, where in [({"resolution": 8}, "resolution"), ({"resolution": 2.5}, "resolution"),
                       ({"pcf": 2}, "pcf"), ({"pcf": -1}, "pcf"), ({"bias": -1.0}, "bias"),
                       ({"slope_bias": float("nan")}, "slope_bias"),
-                      ({"enabled": "yes"}, "enabled"), ({"normal_bias": "1"}, "normal_bias")]:
+                      ({"enabled": "yes"}, "enabled"), ({"normal_bias": "1"}, "normal_bias"),
+                      ({"resolution": 16, "pcf": 11}, "no room"),
+                      ({"resolution": 20, "pcf": 15}, "no room")]:
         with pytest.raises(InputError, match=where):
             phong.ShadowSettings(**kw)
     with pytest.raises(InputError, match="Scene.shadows"):

@@ -123,6 +123,8 @@ def shadow_factor(maps, i, p, n, ndl):
     else:
         u = (maps.proj[f, PROJ_SX] * qx + maps.proj[f, PROJ_OX] + 1.0) * 0.5 * res
         v = (maps.proj[f, PROJ_SY] * qy + maps.proj[f, PROJ_OY] + 1.0) * 0.5 * res
+    if not (abs(u) < 4.0 * res and abs(v) < 4.0 * res):
+        return F1  # far outside the map (a point beside a perspective map's plane): no index
     width = np.int64(maps.params[PARAM_PCF])
     r = (width - 1) // 2 if width > 0 else 0
     ref = d - texel * maps.params[PARAM_BIAS]

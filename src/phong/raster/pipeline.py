@@ -88,6 +88,12 @@ def _warn_nothing_in_view(scene: Scene, face) -> None:
                       "only", PhongWarning, stacklevel=3)
 
 
+def _one_sample(maps):
+    """`maps` for a draw at one sample per pixel (passes, shadow maps): no level-of-detail
+    bias from supersampling."""
+    return None if maps is None else maps._replace(lod_bias=np.zeros(1, dtype=np.float32))
+
+
 def render(scene: Scene, width: int | None = None, height: int | None = None,
            shading: str | None = None, specular: str | None = None, samples: int | None = None,
            background: Sequence[float] | None = None, cull: bool | None = None,
@@ -109,9 +115,10 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
         "albedo", "object_id", "material_id", "mask"): planes to fill besides the colour
     shadows : None: each light casts shadows as it says (`Light.shadows`, else the scene's
         `ShadowSettings.enabled`); True: lights that do not say cast them too; False: none
-    srgb : the image will be sRGB-encoded (`Image.save(srgb=True)`): 8-bit texture maps are
-        decoded from sRGB to linear first; None: the scene's `RenderSettings.srgb`. Off (GL's
-        behaviour), texels are used as stored
+    srgb : the image will be sRGB-encoded (`Image.save(srgb=True)`): colour maps (not the
+        alpha, shininess, normal and bump maps, which hold values) are decoded from sRGB to
+        linear first; None: the scene's `RenderSettings.srgb`. Off (GL's behaviour), texels
+        are used as stored
 
     Returns
     -------
@@ -158,7 +165,8 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     shadowed = casting_lights(scene, shadows)
     if shadowed.any() and shading != "constant":
         lighting = dataclasses.replace(lighting, shadows=shadow_maps(
-            geo.vertices.view_pos, geo.faces, lighting.lights, shadowed, scene.shadows, maps))
+            geo.vertices.view_pos, geo.faces, lighting.lights, shadowed, scene.shadows,
+            _one_sample(maps)))
     inputs = SHADING_MODELS[shading].prepare(geo, lighting)
     env = environment_lighting(scene.environment, geo, scene.camera, view_from_world)
     sky = scene.environment if (scene.environment is not None and scene.environment.background
@@ -172,7 +180,7 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     if sky is not None:
         paint_background(target.rgb, target.coverage, sky, scene.camera)
     planes = compute_passes(passes, scene, geo, shading, view_from_world, width, height,
-                            state.cull, two_side, maps)
+                            state.cull, two_side, _one_sample(maps))
     if "mask" in passes:
         planes["mask"] = target.coverage
     if first:

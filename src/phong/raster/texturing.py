@@ -95,7 +95,7 @@ def surface_maps(scene: Scene, geo: FrameGeometry, shading: str, samples: int,
             value = getattr(mat, MAP_KEYS[kind])
             if value is None:
                 continue
-            data = kind in (MAP_KEYS.index("shininess_map"), MAP_NORMAL, MAP_BUMP)
+            data = kind in (MAP_KEYS.index("shininess_map"), MAP_ALPHA, MAP_NORMAL, MAP_BUMP)
             tex = _texture(value, srgb and not data)  # values, not colours: never decoded
             key = (id(tex), sampler)
             if key not in index:

@@ -53,6 +53,11 @@ class ShadowSettings(Replaceable):
         if self.pcf > 0 and self.pcf % 2 == 0:
             raise InputError(f"pcf = {self.pcf}; expected 0 (hard) or an odd box width "
                              "(1, 3, 5, ...)", where="key pcf")
+        need = 2 * (max(self.pcf - 1, 0) // 2 + 3) + 8  # the maps keep a PCF margin free
+        if self.resolution < need:
+            raise InputError(f"resolution = {self.resolution} leaves no room for a pcf = "
+                             f"{self.pcf} box at the maps' edges; expected >= {need}",
+                             where="key resolution")
         for key in ("bias", "slope_bias", "normal_bias"):
             object.__setattr__(self, key, number(key, getattr(self, key), lo=0.0, hi=1e6))
 

@@ -81,6 +81,7 @@ def _texels(rgba: np.ndarray, base: int) -> np.ndarray:
     else:
         out[..., :3] = rgba[..., :3]
         out[..., 3] = rgba[..., 3] if base == _RGBA else 1.0
+    out = np.nan_to_num(out, nan=0.0)  # NaN is stored as 0, as Mesa does
     return (np.rint(np.clip(out, 0.0, 1.0) * 255.0) / 255.0).astype(np.float32)
 
 
