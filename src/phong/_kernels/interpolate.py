@@ -23,6 +23,17 @@ def interpolation_weights(setup, t, w1, w2):
 
 
 @kernel(inline=True)
+def face_uv(faces, uvs, setup, t, w1, w2):
+    """Perspective-correct (u, v) of set-up triangle t at screen barycentrics (w1, w2), from
+    the per-vertex `uvs` (V, 2) of its face's vertices (`faces` (F, 3))."""
+    f = setup.face[t]
+    i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+    o0, o1, o2 = interpolation_weights(setup, t, w1, w2)
+    return (o0 * uvs[i0, 0] + o1 * uvs[i1, 0] + o2 * uvs[i2, 0],
+            o0 * uvs[i0, 1] + o1 * uvs[i1, 1] + o2 * uvs[i2, 1])
+
+
+@kernel(inline=True)
 def face_weights(setup, t, q0, q1, q2):
     """Weights of the original face's vertices from those of set-up triangle t's vertices.
 

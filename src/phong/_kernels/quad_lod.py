@@ -36,7 +36,7 @@ import math
 import numpy as np
 
 from phong._jit import kernel
-from phong._kernels.interpolate import interpolation_weights
+from phong._kernels.interpolate import face_uv
 from phong._kernels.texture import (
     FILTER_LINEAR_MIPMAP_NEAREST,
     FILTER_NEAREST_MIPMAP_NEAREST,
@@ -77,17 +77,6 @@ def llvmpipe_lambda(rho2, min_filter):
 
 
 @kernel(inline=True)
-def _quad_uv(maps, setup, t, w1, w2):
-    """Perspective-correct (u, v) of set-up triangle t at screen barycentrics (w1, w2)."""
-    f = setup.face[t]
-    i0, i1, i2 = maps.faces[f, 0], maps.faces[f, 1], maps.faces[f, 2]
-    o0, o1, o2 = interpolation_weights(setup, t, w1, w2)
-    uv = maps.uvs
-    return (o0 * uv[i0, 0] + o1 * uv[i1, 0] + o2 * uv[i2, 0],
-            o0 * uv[i0, 1] + o1 * uv[i1, 1] + o2 * uv[i2, 1])
-
-
-@kernel(inline=True)
 def quad_offsets(setup, t, w1, w2, height):
     """(dx, dy): the sample steps from the sample at barycentrics (w1, w2) of set-up
     triangle t to the top-left pixel of its llvmpipe quad, in a framebuffer height rows
@@ -113,9 +102,9 @@ def quad_lod(maps, setup, t, w1, w2, a1x, a1y, a2x, a2y, tex, w, h, height):
     dx, dy = quad_offsets(setup, t, w1, w2, height)
     tl1 = w1 + dx * a1x + dy * a1y
     tl2 = w2 + dx * a2x + dy * a2y
-    u, v = _quad_uv(maps, setup, t, tl1, tl2)
-    ur, vr = _quad_uv(maps, setup, t, tl1 + a1x, tl2 + a2x)  # top right
-    ub, vb = _quad_uv(maps, setup, t, tl1 - a1y, tl2 - a2y)  # bottom left: one row down
+    u, v = face_uv(maps.faces, maps.uvs, setup, t, tl1, tl2)
+    ur, vr = face_uv(maps.faces, maps.uvs, setup, t, tl1 + a1x, tl2 + a2x)  # top right
+    ub, vb = face_uv(maps.faces, maps.uvs, setup, t, tl1 - a1y, tl2 - a2y)  # bottom left
     sx, tx = (ur - u) * w, (vr - v) * h
     sy, ty = (ub - u) * w, (vb - v) * h
     rho2 = max(sx * sx + tx * tx, sy * sy + ty * ty)

@@ -35,7 +35,7 @@ from typing import NamedTuple
 import numpy as np
 
 from phong._jit import by_type, kernel
-from phong._kernels.interpolate import interpolation_weights
+from phong._kernels.interpolate import face_uv, interpolation_weights
 from phong._kernels.lighting import Surface
 from phong._kernels.quad_lod import quad_lod
 from phong._kernels.texture import TextureData, sample_texture, texture_lod, texture_size
@@ -97,12 +97,7 @@ def _atlas(maps):
 @kernel(inline=True)
 def _uv(maps, setup, t, w1, w2):
     """Perspective-correct (u, v) of set-up triangle t at screen barycentrics (w1, w2)."""
-    f = setup.face[t]
-    i0, i1, i2 = maps.faces[f, 0], maps.faces[f, 1], maps.faces[f, 2]
-    o0, o1, o2 = interpolation_weights(setup, t, w1, w2)
-    uv = maps.uvs
-    return (o0 * uv[i0, 0] + o1 * uv[i1, 0] + o2 * uv[i2, 0],
-            o0 * uv[i0, 1] + o1 * uv[i1, 1] + o2 * uv[i2, 1])
+    return face_uv(maps.faces, maps.uvs, setup, t, w1, w2)
 
 
 @kernel(inline=True)
