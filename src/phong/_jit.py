@@ -136,6 +136,11 @@ FASTMATH = {"contract", "arcp", "reassoc", "afn", "nsz"}
 # 2. In per-sample code, read arrays as ``inputs.colors[i, k]``; an array bound to a local
 #    name across a branch is reference-counted per sample, atomics that the threads contend
 #    on (a third slower, measured). Straight-line bindings are pruned by numba.
+# 3. A helper called per sample that is not inlined takes its tuples whole (passing
+#    `maps`, never a tuple built at the call, whose arrays each count a reference) and is
+#    compiled uncounted (``kernel(counted=False)``: no reference counting inside, so none
+#    of its arrays' counts change per call; it must not allocate). Textured Spot in
+#    phong.gl: 383 ms with two threads counting on the same arrays, 113 ms uncounted.
 # tests/test_jit_policy.py checks rule 1's numba behaviour and that phong keeps to it.
 THREADING_LAYERS = ["tbb", "omp", "workqueue"]  # tried in this order
 numba.config.THREADING_LAYER_PRIORITY = THREADING_LAYERS  # type: ignore[attr-defined]
@@ -168,17 +173,22 @@ KERNELS: list = []
 """Every kernel compiled under this policy (a test checks that phong has no other)."""
 
 
-def kernel(fn=None, *, parallel: bool = False, inline: bool = False):
+def kernel(fn=None, *, parallel: bool = False, inline: bool = False, counted: bool = True):
     """Compile `fn` with the project's numba settings (``cache=True``, one fastmath policy).
 
     inline : inline into callers at the IR level; used for the per-sample helpers, so that
         numba can prune the reference counting of the arrays they touch (atomic updates that
         threads would otherwise contend on).
+    counted : False compiles `fn` without numba's reference counting (NRT off), for the
+        per-sample helpers that are not inlined (rule 3 above): each call otherwise adds
+        and drops a reference to every array of its tuples, atomically. Such a kernel reads
+        and writes arrays its caller holds, and allocates none.
     """
 
     def wrap(f):
         k = numba.njit(cache=True, nogil=True, fastmath=FASTMATH, parallel=parallel,
-                       inline="always" if inline else "never")(f)
+                       inline="always" if inline else "never",
+                       **({} if counted else {"_nrt": False}))(f)
         KERNELS.append(k)
         return k
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from gl.programs import H, W, material, program, setup_view
+from gl.programs import H, W, material, program, setup_view, sphere
 
 
 def checker(n=8, cells=2, a=(230, 40, 40), b=(40, 60, 220)) -> bytes:
@@ -346,3 +346,220 @@ def tex_flat_incomplete_and_subimage(g):
     g.glDisable(g.GL_TEXTURE_2D)
     g.glColor3f(0.3, 0.8, 0.3)
     quad(g, 1.2, -1.5, 2.2, -0.2)
+
+
+def cube_faces(n=16) -> list[np.ndarray]:
+    """Six n x n RGB faces (+X, -X, +Y, -Y, +Z, -Z) that tell a wrong face or orientation
+    apart: three solid colours, a checker, and two smooth patterns ramped along s and t."""
+    s, t = np.mgrid[0:n, 0:n][::-1] / max(n - 1, 1)  # row 0 first: t = 0
+    ramp = np.stack([40 + 200 * s, 40 + 200 * t, 200 - 150 * s * t], axis=-1)
+    i, j = np.mgrid[0:n, 0:n]
+    check = np.where((((i // 4) + (j // 3)) % 2).astype(bool)[..., None],
+                     np.array([40, 180, 60]), np.array([230, 230, 90]))
+    solid = [np.broadcast_to(np.array(c, float), (n, n, 3))
+             for c in ((220, 60, 50), (60, 90, 230), (240, 160, 40))]
+    faces = [solid[0], check, solid[1], pattern(n, seed=23).astype(float), ramp, solid[2]]
+    return [np.clip(f, 0, 255).astype(np.uint8) for f in faces]
+
+
+def bind_cube(g, n=16, min_filter=None, mipmaps=False):
+    """A cube map of `cube_faces` (by glTexImage2D per face, or gluBuild2DMipmaps per face
+    with mipmaps), GL_LINEAR magnified, `min_filter` (GL_LINEAR) minified."""
+    name = g.glGenTextures(1)
+    g.glBindTexture(g.GL_TEXTURE_CUBE_MAP, name)
+    for k, img in enumerate(cube_faces(n)):
+        target = g.GL_TEXTURE_CUBE_MAP_POSITIVE_X + k
+        if mipmaps:
+            g.gluBuild2DMipmaps(target, g.GL_RGB, n, n, g.GL_RGB, g.GL_UNSIGNED_BYTE,
+                                img.tobytes())
+        else:
+            g.glTexImage2D(target, 0, g.GL_RGB, n, n, 0, g.GL_RGB, g.GL_UNSIGNED_BYTE,
+                           img.tobytes())
+    g.glTexParameteri(g.GL_TEXTURE_CUBE_MAP, g.GL_TEXTURE_MIN_FILTER,
+                      g.GL_LINEAR if min_filter is None else min_filter)
+    g.glTexParameteri(g.GL_TEXTURE_CUBE_MAP, g.GL_TEXTURE_MAG_FILTER, g.GL_LINEAR)
+    for wrap in (g.GL_TEXTURE_WRAP_S, g.GL_TEXTURE_WRAP_T):
+        g.glTexParameteri(g.GL_TEXTURE_CUBE_MAP, wrap, g.GL_CLAMP_TO_EDGE)
+    return name
+
+
+def _texgen(g, mode):
+    for coord, cap in ((g.GL_S, g.GL_TEXTURE_GEN_S), (g.GL_T, g.GL_TEXTURE_GEN_T),
+                       (g.GL_R, g.GL_TEXTURE_GEN_R)):
+        g.glTexGeni(coord, g.GL_TEXTURE_GEN_MODE, mode)
+        g.glEnable(cap)
+
+
+@program(W, 120)
+def tex_cube_reflection_sphere(g):
+    """A lit gluSphere reflecting a cube map (GL_REFLECTION_MAP on S, T and R, GL_LINEAR,
+    GL_MODULATE): every face shows, each in its orientation; a 2D texture enabled too loses
+    to the cube map (GL 2.1 §3.8.15)."""
+    setup_view(g)
+    g.glEnable(g.GL_LIGHTING)
+    g.glEnable(g.GL_LIGHT0)
+    g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, (1.0, 1.5, 2.0, 0.0))
+    material(g, ambient=(0.3, 0.3, 0.3, 1), diffuse=(0.9, 0.9, 0.9, 1))
+    bind_texture(g, checker(8, 2), 8, 8)
+    g.glEnable(g.GL_TEXTURE_2D)
+    bind_cube(g)
+    _texgen(g, g.GL_REFLECTION_MAP)
+    g.glEnable(g.GL_TEXTURE_CUBE_MAP)
+    g.glRotatef(25.0, 1.0, 0.0, 0.0)
+    g.glRotatef(-30.0, 0.0, 1.0, 0.0)
+    sphere(g, 1.5, 40, 20)
+
+
+@program(W, 120)
+def tex_cube_normal_map_and_coords(g):
+    """GL_NORMAL_MAP texgen on a sphere and explicit (s, t, r) coordinates (glTexCoord3f in
+    glBegin/glEnd, glTexCoordPointer(3, ...) with glDrawArrays, glTexCoord4f whose q < 0
+    only turns the direction round) under a rotated texture matrix, GL_REPLACE."""
+    setup_view(g, eye=(0.0, 0.0, 5.5))
+    g.glTexEnvi(g.GL_TEXTURE_ENV, g.GL_TEXTURE_ENV_MODE, g.GL_REPLACE)
+    bind_cube(g)
+    g.glEnable(g.GL_TEXTURE_CUBE_MAP)
+    g.glMatrixMode(g.GL_TEXTURE)
+    g.glRotatef(35.0, 0.3, 1.0, 0.2)
+    g.glMatrixMode(g.GL_MODELVIEW)
+    g.glPushMatrix()
+    g.glTranslatef(-1.3, 0.0, 0.0)
+    _texgen(g, g.GL_NORMAL_MAP)
+    sphere(g, 1.1, 32, 16)
+    for cap in (g.GL_TEXTURE_GEN_S, g.GL_TEXTURE_GEN_T, g.GL_TEXTURE_GEN_R):
+        g.glDisable(cap)
+    g.glPopMatrix()
+    g.glBegin(g.GL_QUADS)  # a quad looking across the +Z, +X and -Y faces
+    for (x, y), r in zip(((0.3, 0.1), (2.4, 0.1), (2.4, 1.4), (0.3, 1.4)),
+                         ((-0.4, -0.9, 1.0), (1.0, -0.8, 0.4), (1.0, 0.5, 0.3),
+                          (-0.5, 0.4, 1.0)), strict=True):
+        g.glTexCoord3f(*r)
+        g.glVertex2f(x, y)
+    g.glEnd()
+    verts = np.array([[0.3, -1.4], [2.4, -1.4], [2.4, -0.1], [0.3, -0.1]], np.float32)
+    coords = np.array([[-1.0, 0.6, -0.5], [0.2, 1.0, -0.6], [0.5, 0.3, -1.0],
+                       [-0.9, -0.2, -0.8]], np.float32)  # -X, +Y and -Z
+    g.glEnableClientState(g.GL_VERTEX_ARRAY)
+    g.glEnableClientState(g.GL_TEXTURE_COORD_ARRAY)
+    g.glVertexPointer(2, g.GL_FLOAT, 0, verts)
+    g.glTexCoordPointer(3, g.GL_FLOAT, 0, coords)
+    g.glDrawArrays(g.GL_QUADS, 0, 4)
+    g.glDisableClientState(g.GL_TEXTURE_COORD_ARRAY)
+    g.glDisableClientState(g.GL_VERTEX_ARRAY)
+    g.glBegin(g.GL_TRIANGLES)  # q = -2: Mesa divides by q, which turns the direction round
+    for (x, y), r in zip(((-2.4, -1.5), (-0.5, -1.5), (-1.4, -0.9)),
+                         ((0.3, -1.0, 0.2), (-0.4, -1.0, -0.3), (0.1, -0.6, 0.8)), strict=True):
+        g.glTexCoord4f(*r, -2.0)
+        g.glVertex2f(x, y)
+    g.glEnd()
+
+
+@program()
+def tex_cube_mipmapped_sphere(g):
+    """gluBuild2DMipmaps on each face target and GL_LINEAR_MIPMAP_LINEAR on a small
+    reflecting sphere, minified most at its rim: llvmpipe's per-pixel level of detail of a
+    cube map (its quad derivatives through each pixel's face projection, `cube_texture`)."""
+    setup_view(g)
+    bind_cube(g, 64, min_filter=g.GL_LINEAR_MIPMAP_LINEAR, mipmaps=True)
+    _texgen(g, g.GL_REFLECTION_MAP)
+    g.glEnable(g.GL_TEXTURE_CUBE_MAP)
+    g.glRotatef(25.0, 1.0, 0.0, 0.0)
+    sphere(g, 0.8, 40, 20)
+
+
+@program()
+def tex_cube_mipmap_level_colours(g):
+    """A cube map whose level k is one colour (green 36 k, blue 30 per face) under
+    GL_LINEAR_MIPMAP_LINEAR on a receding plane looking across five faces: the blend shows
+    lambda itself, per pixel, on each face and across the edges."""
+    setup_view(g, eye=(0.0, 0.0, 4.0))
+    name = g.glGenTextures(1)
+    g.glBindTexture(g.GL_TEXTURE_CUBE_MAP, name)
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+    for face in range(6):
+        n, k = 64, 0
+        while n >= 1:
+            img = np.zeros((n, n, 3), np.uint8)
+            img[..., 0], img[..., 1], img[..., 2] = 200, LEVEL_STEP * k, 30 * face
+            g.glTexImage2D(g.GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, k, g.GL_RGB, n, n, 0,
+                           g.GL_RGB, g.GL_UNSIGNED_BYTE, img.tobytes())
+            n, k = n // 2, k + 1
+    g.glTexParameteri(g.GL_TEXTURE_CUBE_MAP, g.GL_TEXTURE_MIN_FILTER,
+                      g.GL_LINEAR_MIPMAP_LINEAR)
+    g.glTexParameteri(g.GL_TEXTURE_CUBE_MAP, g.GL_TEXTURE_MAG_FILTER, g.GL_NEAREST)
+    g.glEnable(g.GL_TEXTURE_CUBE_MAP)
+    g.glRotatef(-60.0, 1.0, 0.0, 0.0)
+    g.glRotatef(20.0, 0.0, 0.0, 1.0)
+    g.glBegin(g.GL_QUADS)
+    for x, y in ((-2.0, -2.0), (2.0, -2.0), (2.0, 2.0), (-2.0, 2.0)):
+        g.glTexCoord3f(0.8 * x, 0.8 * y, 1.0)  # +Z in the middle, +-X and +-Y around
+        g.glVertex2f(x, y)
+    g.glEnd()
+
+
+# GL 2.1 table 3.22 per base internal format: the channels of one RGBA pattern each texture
+# is given (as GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_RGB or GL_RGBA data; GL_ALPHA's as
+# GL_ALPHA), by internal format
+ENV_FORMATS = (("GL_RGB", (0, 1, 2)), ("GL_RGBA", (0, 1, 2, 3)), ("GL_LUMINANCE", (0,)),
+               ("GL_LUMINANCE_ALPHA", (0, 3)), ("GL_INTENSITY", (1,)), ("GL_ALPHA", (3,)))
+ENV_COLOR = (0.9, 0.35, 0.1, 0.75)  # GL_TEXTURE_ENV_COLOR (Cc, Ac) of GL_BLEND
+
+
+def env_format_textures(g, n=8, seed=11) -> list[int]:
+    """One n x n GL_LINEAR texture per base format of ENV_FORMATS, from one RGBA pattern."""
+    img = pattern(n, seed=seed, channels=4)
+    names = []
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+    for internal, channels in ENV_FORMATS:
+        data = np.ascontiguousarray(img[..., list(channels)])
+        fmt = {1: g.GL_ALPHA if internal == "GL_ALPHA" else g.GL_LUMINANCE,
+               2: g.GL_LUMINANCE_ALPHA, 3: g.GL_RGB, 4: g.GL_RGBA}[len(channels)]
+        names.append(bind_texture(g, data.tobytes(), n, n, fmt=fmt,
+                                  internal=getattr(g, internal), min_filter=g.GL_LINEAR,
+                                  mag_filter=g.GL_LINEAR))
+    return names
+
+
+@program(256, 128)
+def tex_env_add_blend_formats(g):
+    """GL_ADD, GL_BLEND (GL_TEXTURE_ENV_COLOR ENV_COLOR), GL_REPLACE and GL_MODULATE (rows,
+    bottom up) on RGB, RGBA, LUMINANCE, LUMINANCE_ALPHA, INTENSITY and ALPHA textures
+    (columns) in the bottom half: quads with smooth colours whose alpha varies, bright enough
+    that GL_ADD saturates in places. The suite compares RGB only, so the top half shows the
+    bottom half's alpha: read back with glReadPixels(GL_ALPHA) and drawn texel for pixel as a
+    GL_LUMINANCE texture (GL_REPLACE, GL_NEAREST), which checks each row's A of table 3.22
+    too (GL_ADD's Af + It on an intensity texture, GL_BLEND's Af(1 - It) + Ac·It, GL_REPLACE's
+    At on an alpha texture)."""
+    w, h = 256, 128
+    g.glViewport(0, 0, w, h)
+    g.glClearColor(0.05, 0.05, 0.1, 0.5)
+    g.glClear(g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT)
+    g.glEnable(g.GL_DEPTH_TEST)
+    g.glMatrixMode(g.GL_PROJECTION)
+    g.glLoadIdentity()
+    g.glOrtho(0.0, w, 0.0, h, -1.0, 1.0)
+    g.glMatrixMode(g.GL_MODELVIEW)
+    g.glLoadIdentity()
+    names = env_format_textures(g)
+    g.glTexEnvfv(g.GL_TEXTURE_ENV, g.GL_TEXTURE_ENV_COLOR, ENV_COLOR)
+    g.glEnable(g.GL_TEXTURE_2D)
+    colours = ((0.9, 0.3, 0.2, 0.9), (0.2, 0.8, 0.3, 0.35), (0.3, 0.3, 0.9, 0.7),
+               (0.8, 0.8, 0.75, 1.0))
+    for row, mode in enumerate((g.GL_ADD, g.GL_BLEND, g.GL_REPLACE, g.GL_MODULATE)):
+        g.glTexEnvi(g.GL_TEXTURE_ENV, g.GL_TEXTURE_ENV_MODE, mode)
+        for col, name in enumerate(names):
+            g.glBindTexture(g.GL_TEXTURE_2D, name)
+            x0, y0 = 4 + 42 * col, 1 + 16 * row
+            g.glBegin(g.GL_QUADS)
+            for (x, y), (s, t), c in zip(((x0, y0), (x0 + 38, y0), (x0 + 38, y0 + 14),
+                                          (x0, y0 + 14)),
+                                         ((0, 0), (1, 0), (1, 1), (0, 1)), colours,
+                                         strict=True):
+                g.glColor4f(*c)
+                g.glTexCoord2f(s, t)
+                g.glVertex3f(x, y, 0.0)
+            g.glEnd()
+    alpha = bytes(g.glReadPixels(0, 0, w, h // 2, g.GL_ALPHA, g.GL_UNSIGNED_BYTE))
+    bind_texture(g, alpha, w, h // 2, fmt=g.GL_LUMINANCE)
+    g.glTexEnvi(g.GL_TEXTURE_ENV, g.GL_TEXTURE_ENV_MODE, g.GL_REPLACE)
+    quad(g, 0.0, h // 2, w, h)

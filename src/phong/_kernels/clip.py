@@ -93,7 +93,7 @@ def _classify(clip, faces, f, guard):
     return 1 if inside_all else 2
 
 
-@kernel
+@kernel(counted=False)
 def _clip_polygon(c, guard, poly, bary, tmp_poly, tmp_bary):
     """Sutherland-Hodgman against the 6 planes; returns the vertex count (0 if culled).
 
@@ -135,7 +135,7 @@ def _clip_polygon(c, guard, poly, bary, tmp_poly, tmp_bary):
     return n
 
 
-@kernel
+@kernel(counted=False)
 def _gather(clip, faces, f, c):
     for k in range(3):
         v = faces[f, k]

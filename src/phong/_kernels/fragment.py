@@ -220,12 +220,13 @@ def color_sum(c, clamp):
 
 
 @kernel(inline=True)
-def shade_sample(inputs, maps, env, setup, two_side, clamp, t, w1, w2):
-    """The RGBA a target stores for set-up triangle t at (w1, w2): the fragment of the side
-    the triangle shows (back faces take the back colour under two-sided lighting), textured
-    (`SurfaceMaps`, or None), with the environment's reflection (`EnvironmentLighting`, or
-    None), summed. Tile loops pass two_side as a constant: per-sample code then indexes one
-    side."""
+def shade_sample(inputs, maps, texels, ly, lx, env, setup, two_side, clamp, t, w1, w2):
+    """The RGBA a target stores for set-up triangle t at (w1, w2), the tile's sample [ly, lx]:
+    the fragment of the side the triangle shows (back faces take the back colour under
+    two-sided lighting), textured (`SurfaceMaps` and the tile's `tile_texels`, or None),
+    with the environment's reflection (`EnvironmentLighting`, or None), summed. Tile loops
+    pass two_side as a constant: per-sample code then indexes one side."""
     side = 1 if (two_side and setup.back[t] != 0) else 0
-    c = textured(maps, setup, t, w1, w2, side, fragment(inputs, maps, setup, t, w1, w2, side))
+    c = textured(maps, texels, ly, lx, setup, t, side,
+                 fragment(inputs, maps, setup, t, w1, w2, side))
     return color_sum(reflected(env, setup, t, w1, w2, side, c), clamp)

@@ -36,7 +36,7 @@ import math
 import numpy as np
 
 from phong._jit import kernel
-from phong._kernels.interpolate import face_uv
+from phong._kernels.interpolate import triangle_uv
 from phong._kernels.texture import (
     FILTER_LINEAR_MIPMAP_NEAREST,
     FILTER_NEAREST_MIPMAP_NEAREST,
@@ -86,26 +86,43 @@ def quad_offsets(setup, t, w1, w2, height):
     y = y0 + w1 * (np.float64(setup.xy[t, 3]) - y0) + w2 * (np.float64(setup.xy[t, 5]) - y0)
     sx = np.int64(math.floor((x - 0.5 * SUBPIXEL) / SUBPIXEL + 0.5))
     sy = np.int64(math.floor((y - 0.5 * SUBPIXEL) / SUBPIXEL + 0.5))
+    return quad_top_left(sx, sy, height)
+
+
+@kernel(inline=True)
+def quad_top_left(sx, sy, height):
+    """(dx, dy): the steps from sample (sx, sy) (GL window coordinates) to the top-left pixel
+    of its llvmpipe quad in a framebuffer height rows high (dy 0 or +1, dx 0 or -1)."""
     h = np.int64(height)
     top = h - 1 - ((h - 1 - sy) & ~np.int64(1))
     return (sx & ~np.int64(1)) - sx, top - sy
 
 
-@kernel  # not inlined: compiled once, not into every fragment variant
-def quad_lod(maps, setup, t, w1, w2, a1x, a1y, a2x, a2y, tex, w, h, height):
-    """llvmpipe's level of detail of texture entry tex (level 0 w x h) at the sample of
-    set-up triangle t at barycentrics (w1, w2), as a lambda for `texture._levels`: from
-    the (u, v) at the top-left, top-right and bottom-left pixels of its 2x2 quad.
-    a1x ... a2y: d(w1, w2)/dx and /dy per sample; height: the framebuffer's rows."""
-    w1 = np.float64(w1)
-    w2 = np.float64(w2)
-    dx, dy = quad_offsets(setup, t, w1, w2, height)
+@kernel(inline=True)
+def quad_lod_from(tri_uv, setup, t, w1, w2, dx, dy, a1x, a1y, a2x, a2y, min_filter, w, h):
+    """llvmpipe's level of detail at the sample of set-up triangle t at barycentrics
+    (w1, w2) of a texture whose level 0 is w x h, as a lambda for `texture._levels`: from
+    the (u, v) at the top-left, top-right and bottom-left pixels of its 2x2 quad, the
+    top-left (dx, dy) samples away (`quad_top_left`). tri_uv : the draw's
+    `interpolate.triangle_uvs` rows; a1x ... a2y: d(w1, w2)/dx and /dy per sample;
+    min_filter: the texture's (FILTER_*)."""
     tl1 = w1 + dx * a1x + dy * a1y
     tl2 = w2 + dx * a2x + dy * a2y
-    u, v = face_uv(maps.faces, maps.uvs, setup, t, tl1, tl2)
-    ur, vr = face_uv(maps.faces, maps.uvs, setup, t, tl1 + a1x, tl2 + a2x)  # top right
-    ub, vb = face_uv(maps.faces, maps.uvs, setup, t, tl1 - a1y, tl2 - a2y)  # bottom left
+    u, v = triangle_uv(tri_uv, setup, t, tl1, tl2)
+    ur, vr = triangle_uv(tri_uv, setup, t, tl1 + a1x, tl2 + a2x)  # top right
+    ub, vb = triangle_uv(tri_uv, setup, t, tl1 - a1y, tl2 - a2y)  # bottom left
     sx, tx = (ur - u) * w, (vr - v) * h
     sy, ty = (ub - u) * w, (vb - v) * h
     rho2 = max(sx * sx + tx * tx, sy * sy + ty * ty)
-    return llvmpipe_lambda(rho2, maps.min_filter[tex])
+    return llvmpipe_lambda(rho2, min_filter)
+
+
+@kernel(inline=True)
+def quad_lod(tri_uv, setup, t, w1, w2, a1x, a1y, a2x, a2y, min_filter, w, h, height):
+    """`quad_lod_from` at a sample known by its barycentrics only (its quad found from its
+    window position); height: the framebuffer's rows."""
+    w1 = np.float64(w1)
+    w2 = np.float64(w2)
+    dx, dy = quad_offsets(setup, t, w1, w2, height)
+    return quad_lod_from(tri_uv, setup, t, w1, w2, dx, dy, a1x, a1y, a2x, a2y, min_filter,
+                         w, h)

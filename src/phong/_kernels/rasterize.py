@@ -67,7 +67,7 @@ def _depth_pass(func, z, d):
     return z >= d
 
 
-@kernel
+@kernel(counted=False)
 def rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, depth, vis, maps):
     """Rasterize tile `tile`, the samples [x0, x1) x [y0, y1), of `bins` into `vis`.
 

@@ -56,7 +56,7 @@ class EnvironmentLighting(NamedTuple):
     mag_filter: np.ndarray
 
 
-@kernel
+@kernel(counted=False)
 def _environment(env, setup, t, w1, w2, side, m):
     """kr·C_r·env(R) at the sample (not inlined: compiled once, not per fragment variant)."""
     f = setup.face[t]

@@ -18,8 +18,10 @@ Two steps use it, both compiled away when a frame has no maps (None):
     textured        every shading model, after it: the diffuse map (map_Kd) combines with the
                     primary colour by GL's texture environment (GL 2.1 §3.8.13, table 3.22,
                     for RGBA textures: modulate C = Cf·Ct, A = Af·At; decal
-                    C = Cf·(1 - At) + Ct·At, A = Af; replace C = Ct, A = At); the secondary
-                    (separate specular) colour is added after texturing, in `color_sum`
+                    C = Cf·(1 - At) + Ct·At, A = Af; replace C = Ct, A = At; and for
+                    phong.gl add and blend, each base format's rows: the ENV_* codes); the
+                    secondary (separate specular) colour is added after texturing, in
+                    `color_sum`
 
 Texture coordinates are interpolated perspective-correct; the level of detail is GL's
 lambda = log2(rho) from the coordinates' change over one pixel, taken by finite differences
@@ -35,17 +37,38 @@ from typing import NamedTuple
 import numpy as np
 
 from phong._jit import by_type, kernel
-from phong._kernels.interpolate import face_uv, interpolation_weights
+from phong._kernels.bin import TILE
+from phong._kernels.cube_texture import sample_cube
+from phong._kernels.interpolate import (
+    TRI_STEPS,
+    TRI_UV_SIZE,
+    interpolation_weights,
+    triangle_uv,
+)
 from phong._kernels.lighting import Surface
-from phong._kernels.quad_lod import quad_lod
+from phong._kernels.quad_lod import quad_lod, quad_lod_from, quad_top_left
 from phong._kernels.texture import TextureData, sample_texture, texture_lod, texture_size
 
 # the kinds of map, columns of SurfaceMaps.mat_maps (the order of Material's MAP_KEYS)
 MAP_DIFFUSE, MAP_SPECULAR, MAP_SHININESS, MAP_ALPHA, MAP_EMISSION, MAP_NORMAL, MAP_BUMP = (
     range(7))
 MAP_KINDS = 7
-# texture environments (glTexEnv GL_TEXTURE_ENV_MODE)
-ENV_MODULATE, ENV_DECAL, ENV_REPLACE = 0, 1, 2
+# texture environments (glTexEnv GL_TEXTURE_ENV_MODE, GL 2.1 table 3.22 on the texels as
+# phong.gl stores them: L (L, L, L, 1), LA (L, L, L, A), I (I, I, I, I), A (1, 1, 1, A));
+# `phong.gl.textures.environment` picks one per mode and base format:
+#   ENV_MODULATE         C = Cf·Ct, A = Af·At
+#   ENV_DECAL            C = Cf·(1 - At) + Ct·At, A = Af
+#   ENV_REPLACE          C = Ct, A = At
+#   ENV_REPLACE_ALPHA    C = Cf, A = At (GL_REPLACE on an alpha texture)
+#   ENV_ADD              C = Cf + Ct, A = Af·At
+#   ENV_ADD_INTENSITY    C = Cf + Ct, A = Af + At
+#   ENV_BLEND            C = Cf·(1 - Ct) + Cc·Ct, A = Af·At (Cc: mat_env_color)
+#   ENV_BLEND_INTENSITY  C as ENV_BLEND, A = Af·(1 - At) + Ac·At
+# ENV_CUBE_MAP OR-ed in marks a cube map (phong.gl), whose six faces are the row's entry and
+# the five after it
+ENV_MODULATE, ENV_DECAL, ENV_REPLACE, ENV_REPLACE_ALPHA = 0, 1, 2, 3
+ENV_ADD, ENV_ADD_INTENSITY, ENV_BLEND, ENV_BLEND_INTENSITY = 4, 5, 6, 7
+ENV_CUBE_MAP = 8
 
 
 class SurfaceMaps(NamedTuple):
@@ -63,6 +86,10 @@ class SurfaceMaps(NamedTuple):
         material has a normal or bump map; mat_bump : (M,) float32 bump_scale per row
     mat_alpha : (M,) int32 the channel of the alpha map that cuts out (3: its alpha, 0: its
         first channel, for grey maps), or (0,) when no material has an alpha map
+    tri_uv : (T, TRI_UV_SIZE) float64 per set-up triangle of the draw its vertices' (u, v) and
+        barycentric steps (`interpolate.triangle_uvs`), filled in by `draw_stage` (`for_draw`)
+    mat_env_color : (M, 4) float32 GL_TEXTURE_ENV_COLOR (Cc, Ac) per material row, read by
+        ENV_BLEND and ENV_BLEND_INTENSITY rows only; (0, 4) when no row blends
     """
 
     faces: np.ndarray
@@ -85,6 +112,8 @@ class SurfaceMaps(NamedTuple):
     tangents: np.ndarray = np.zeros((0, 4), dtype=np.float32)
     mat_bump: np.ndarray = np.zeros(0, dtype=np.float32)
     mat_alpha: np.ndarray = np.zeros(0, dtype=np.int32)
+    tri_uv: np.ndarray = np.zeros((0, TRI_UV_SIZE), dtype=np.float64)
+    mat_env_color: np.ndarray = np.zeros((0, 4), dtype=np.float32)
 
 
 @kernel(inline=True)
@@ -95,77 +124,146 @@ def _atlas(maps):
 
 
 @kernel(inline=True)
-def _uv(maps, setup, t, w1, w2):
-    """Perspective-correct (u, v) of set-up triangle t at screen barycentrics (w1, w2)."""
-    return face_uv(maps.faces, maps.uvs, setup, t, w1, w2)
-
-
-@kernel(inline=True)
-def _steps(setup, t):
-    """d(w1, w2)/dx and d(w1, w2)/dy per sample of set-up triangle t (window xy in 1/256
-    sample units): w1 = ((x - x0)(y2 - y0) - (y - y0)(x2 - x0)) / A, w2 likewise."""
-    xy = setup.xy
-    x0, y0 = np.float64(xy[t, 0]), np.float64(xy[t, 1])
-    x1, y1 = np.float64(xy[t, 2]), np.float64(xy[t, 3])
-    x2, y2 = np.float64(xy[t, 4]), np.float64(xy[t, 5])
-    a = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
-    k = 256.0 / a if a != 0.0 else 0.0
-    return (y2 - y0) * k, -(x2 - x0) * k, -(y1 - y0) * k, (x1 - x0) * k
-
-
-@kernel(inline=True)
-def _uv_lod(maps, setup, t, w1, w2, tex):
-    """(u, v) at the sample and GL's level of detail of texture entry tex there: GL's
-    per-sample lambda, or llvmpipe's per-quad one (`quad_lod`) where lod_bias has a
-    second element, not zero (phong.gl's: the framebuffer's height)."""
-    u, v = _uv(maps, setup, t, w1, w2)
-    a1x, a1y, a2x, a2y = _steps(setup, t)
-    w, h = texture_size(_atlas(maps), tex)
-    if maps.lod_bias.shape[0] > 1 and maps.lod_bias[1] != 0:
+def _uv_lod(atlas, tri_uv, lod_bias, setup, t, w1, w2, tex):
+    """(u, v) at the sample of set-up triangle t at screen barycentrics (w1, w2)
+    (perspective-correct, from the draw's `tri_uv` rows) and GL's level of detail of texture
+    entry tex there: GL's per-sample lambda, or llvmpipe's per-quad one (`quad_lod`) where
+    lod_bias has a second element, not zero (phong.gl's: the framebuffer's height)."""
+    w1 = np.float64(w1)
+    w2 = np.float64(w2)
+    u, v = triangle_uv(tri_uv, setup, t, w1, w2)
+    a1x, a1y = tri_uv[t, TRI_STEPS], tri_uv[t, TRI_STEPS + 1]
+    a2x, a2y = tri_uv[t, TRI_STEPS + 2], tri_uv[t, TRI_STEPS + 3]
+    w, h = texture_size(atlas, tex)
+    if lod_bias.shape[0] > 1 and lod_bias[1] != 0:
         # phong.gl: llvmpipe's per-quad LOD (lod_bias[1]: the framebuffer's height)
-        lod = quad_lod(maps, setup, t, w1, w2, a1x, a1y, a2x, a2y, tex, w, h,
-                       maps.lod_bias[1]) + maps.lod_bias[0]
+        lod = quad_lod(tri_uv, setup, t, w1, w2, a1x, a1y, a2x, a2y, atlas.min_filter[tex],
+                       w, h, lod_bias[1]) + lod_bias[0]
     else:
-        ux, vx = _uv(maps, setup, t, w1 + a1x, w2 + a2x)
-        uy, vy = _uv(maps, setup, t, w1 + a1y, w2 + a2y)
-        lod = texture_lod(ux - u, vx - v, uy - u, vy - v, w, h) + maps.lod_bias[0]
+        ux, vx = triangle_uv(tri_uv, setup, t, w1 + a1x, w2 + a2x)
+        uy, vy = triangle_uv(tri_uv, setup, t, w1 + a1y, w2 + a2y)
+        lod = texture_lod(ux - u, vx - v, uy - u, vy - v, w, h) + lod_bias[0]
     return u, v, lod
 
 
-@kernel  # not inlined: compiled once, not into every fragment variant (minutes saved)
+@kernel(counted=False)  # not inlined: compiled once, not into every fragment variant
 def _sample(maps, setup, t, w1, w2, tex):
-    """RGBA of texture entry tex at the sample, filtered at GL's level of detail."""
-    u, v, lod = _uv_lod(maps, setup, t, w1, w2, tex)
+    """RGBA of texture entry tex at the sample of set-up triangle t at (w1, w2), filtered at
+    GL's level of detail. `maps` is passed whole: a tuple built at the call (`_atlas`) would
+    count a reference to each of its arrays per call, atomics the threads contend on."""
+    u, v, lod = _uv_lod(_atlas(maps), maps.tri_uv, maps.lod_bias, setup, t, w1, w2, tex)
     return sample_texture(_atlas(maps), tex, u, v, lod)
 
 
 @by_type
-def textured(maps, setup, t, w1, w2, side, c):
+def tile_texels(maps, setup, tri, bw, x0, y0, x1, y1, two_side):
+    """The diffuse-map texel (RGBA) of every sample of the rasterized tile [x0, x1) x
+    [y0, y1) whose material has a diffuse map, (TILE, TILE, 4) float32 indexed as the tile's
+    `TileVisibility`; None without maps. Sampled tile by tile, in one compiled loop, so that
+    the fragment code reads a texel instead of calling the sampler per sample."""
+
+
+@tile_texels.register(type(None))
+@kernel(inline=True)
+def _no_tile_texels(maps, setup, tri, bw, x0, y0, x1, y1, two_side):
+    return None
+
+
+@tile_texels.register(SurfaceMaps)
+@kernel(inline=True)
+def _tile_texels(maps, setup, tri, bw, x0, y0, x1, y1, two_side):
+    out = np.empty((TILE, TILE, 4), dtype=np.float32)
+    quads = np.empty((TILE // 2 + 1, 3), dtype=np.float64)  # the per-quad LOD cache
+    _diffuse_texels(maps, setup, tri, bw, x0, y0, x1, y1, two_side, out, quads)
+    return out
+
+
+@kernel(counted=False)  # once per tile: the sampler is inlined here, in one compiled copy
+def _diffuse_texels(maps, setup, tri, bw, x0, y0, x1, y1, two_side, out, quads):
+    """`tile_texels`' loop. phong.gl's level of detail is llvmpipe's, one per 2x2 quad and
+    triangle: kept per quad column in `quads` (triangle, quad's top row, lambda), so that
+    a quad's other samples reuse it."""
+    atlas = _atlas(maps)
+    quad = maps.lod_bias.shape[0] > 1 and maps.lod_bias[1] != 0
+    for k in range(quads.shape[0]):
+        quads[k, 0] = -1.0
+    for ly in range(y1 - y0):
+        for lx in range(x1 - x0):
+            t = tri[ly, lx]
+            if t < 0:
+                continue
+            side = 1 if (two_side and setup.back[t] != 0) else 0
+            m = maps.obj_mat[maps.face_obj[setup.face[t]], side]
+            tex = maps.mat_maps[m, MAP_DIFFUSE]
+            if tex < 0:
+                continue
+            w1, w2 = np.float64(bw[ly, lx, 0]), np.float64(bw[ly, lx, 1])
+            if maps.mat_env[m] & ENV_CUBE_MAP:
+                r, g, b, a = sample_cube(maps, setup, t, w1, w2, tex)
+            elif quad:
+                u, v = triangle_uv(maps.tri_uv, setup, t, w1, w2)
+                dx, dy = quad_top_left(np.int64(x0 + lx), np.int64(y0 + ly), maps.lod_bias[1])
+                q = lx >> 1
+                top = np.float64(y0 + ly + dy)
+                if quads[q, 0] != t or quads[q, 1] != top:
+                    tw, th = texture_size(atlas, tex)
+                    rows = maps.tri_uv
+                    quads[q, 0] = t
+                    quads[q, 1] = top
+                    quads[q, 2] = quad_lod_from(
+                        rows, setup, t, w1, w2, dx, dy, rows[t, TRI_STEPS],
+                        rows[t, TRI_STEPS + 1], rows[t, TRI_STEPS + 2], rows[t, TRI_STEPS + 3],
+                        atlas.min_filter[tex], tw, th) + maps.lod_bias[0]
+                r, g, b, a = sample_texture(atlas, tex, u, v, quads[q, 2])
+            else:
+                u, v, lod = _uv_lod(atlas, maps.tri_uv, maps.lod_bias, setup, t, w1, w2, tex)
+                r, g, b, a = sample_texture(atlas, tex, u, v, lod)
+            out[ly, lx, 0] = r
+            out[ly, lx, 1] = g
+            out[ly, lx, 2] = b
+            out[ly, lx, 3] = a
+
+
+@by_type
+def textured(maps, texels, ly, lx, setup, t, side, c):
     """The fragment colour `c` (primary RGBA, secondary RGB) after the diffuse map's texture
-    environment; unchanged where `maps` is None or the material has no diffuse map."""
+    environment, with the sample's texel from the tile's `tile_texels` (at [ly, lx]);
+    unchanged where `maps` is None or the material has no diffuse map."""
 
 
 @textured.register(type(None))
 @kernel(inline=True)
-def _untextured(maps, setup, t, w1, w2, side, c):
+def _untextured(maps, texels, ly, lx, setup, t, side, c):
     return c
 
 
 @textured.register(SurfaceMaps)
 @kernel(inline=True)
-def _texture_env(maps, setup, t, w1, w2, side, c):
+def _texture_env(maps, texels, ly, lx, setup, t, side, c):
     m = maps.obj_mat[maps.face_obj[setup.face[t]], side]
-    tex = maps.mat_maps[m, MAP_DIFFUSE]
-    if tex < 0:
+    if maps.mat_maps[m, MAP_DIFFUSE] < 0:
         return c
-    tr, tg, tb, ta = _sample(maps, setup, t, w1, w2, tex)
-    env = maps.mat_env[m]
+    tr, tg, tb, ta = texels[ly, lx, 0], texels[ly, lx, 1], texels[ly, lx, 2], texels[ly, lx, 3]
+    env = maps.mat_env[m] & ~ENV_CUBE_MAP
     if env == ENV_MODULATE:
         return c[0] * tr, c[1] * tg, c[2] * tb, c[3] * ta, c[4], c[5], c[6]
     if env == ENV_DECAL:
         k = 1.0 - ta
         return (c[0] * k + tr * ta, c[1] * k + tg * ta, c[2] * k + tb * ta, c[3],
                 c[4], c[5], c[6])
+    if env == ENV_REPLACE_ALPHA:
+        return c[0], c[1], c[2], ta, c[4], c[5], c[6]
+    if env == ENV_ADD or env == ENV_ADD_INTENSITY:
+        # GL clamps the sums to [0, 1] (§3.8.13); the colour sum would clamp them too
+        a = min(c[3] + ta, 1.0) if env == ENV_ADD_INTENSITY else c[3] * ta
+        return (min(c[0] + tr, 1.0), min(c[1] + tg, 1.0), min(c[2] + tb, 1.0), a,
+                c[4], c[5], c[6])
+    if env == ENV_BLEND or env == ENV_BLEND_INTENSITY:
+        cr, cg, cb = maps.mat_env_color[m, 0], maps.mat_env_color[m, 1], maps.mat_env_color[m, 2]
+        a = (c[3] * (1.0 - ta) + maps.mat_env_color[m, 3] * ta
+             if env == ENV_BLEND_INTENSITY else c[3] * ta)
+        return (c[0] * (1.0 - tr) + cr * tr, c[1] * (1.0 - tg) + cg * tg,
+                c[2] * (1.0 - tb) + cb * tb, a, c[4], c[5], c[6])
     return tr, tg, tb, ta, c[4], c[5], c[6]
 
 
@@ -221,7 +319,7 @@ def _mapped_normal(maps, setup, t, w1, w2, m, n):
     return _perturbed(maps, setup, t, w1, w2, m, n[0], n[1], n[2])
 
 
-@kernel  # not inlined, as `_sample`
+@kernel(counted=False)  # not inlined, as `_sample`
 def _perturbed(maps, setup, t, w1, w2, m, nx, ny, nz):
     f = setup.face[t]
     i0, i1, i2 = maps.faces[f, 0], maps.faces[f, 1], maps.faces[f, 2]
@@ -247,7 +345,7 @@ def _perturbed(maps, setup, t, w1, w2, m, nx, ny, nz):
     else:
         tex = maps.mat_maps[m, MAP_BUMP]
         atlas = _atlas(maps)
-        u, v, lod = _uv_lod(maps, setup, t, w1, w2, tex)
+        u, v, lod = _uv_lod(atlas, maps.tri_uv, maps.lod_bias, setup, t, w1, w2, tex)
         tw, th = texture_size(atlas, tex)
         h0 = sample_texture(atlas, tex, u, v, lod)[0]
         hu = sample_texture(atlas, tex, u + 1.0 / tw, v, lod)[0] - h0
@@ -279,7 +377,7 @@ def _cutout(maps, setup, t, two_side):
     return _alpha_entry(maps, setup, t, two_side)
 
 
-@kernel  # once per triangle, not inlined: branches inside an inlined callee upset numba
+@kernel(counted=False)  # once per triangle, not inlined: branches in inlined callees upset numba
 def _alpha_entry(maps, setup, t, two_side):
     if maps.mat_alpha.shape[0] == 0:
         return np.int64(-1)
@@ -305,7 +403,7 @@ def _maybe_cut(maps, setup, t, w1, w2, tex, two_side):
     return _cut(maps, setup, t, w1, w2, tex, two_side)
 
 
-@kernel  # not inlined, as `_sample`
+@kernel(counted=False)  # not inlined, as `_sample`
 def _cut(maps, setup, t, w1, w2, tex, two_side):
     side = 1 if (two_side and setup.back[t] != 0) else 0
     m = maps.obj_mat[maps.face_obj[setup.face[t]], side]

@@ -27,6 +27,7 @@ from phong._kernels.bin import TILE, tile_rect
 from phong._kernels.fragment import shade_sample
 from phong._kernels.interpolate import interpolation_weights
 from phong._kernels.rasterize import TileVisibility, rasterize_tile
+from phong._kernels.surface_maps import tile_texels
 
 
 class ResolveTarget(NamedTuple):
@@ -85,7 +86,7 @@ def _unorm8(c):
 # --------------------------------------------------------------------------- ResolveTarget
 @kernel(inline=True)
 def _resolve_tile(rgb, depth, coverage, s, bg, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs,
-                  maps, env, two_side, clamp):
+                  maps, texels, env, two_side, clamp):
     """Shade a rasterized tile's samples and average each pixel's s x s of them."""
     height = rgb.shape[0]
     keep_coverage = coverage.shape[0] > 0
@@ -105,8 +106,8 @@ def _resolve_tile(rgb, depth, coverage, s, bg, x0, y0, x1, y1, zbuf, tri, bw, se
                         g += bg[1]
                         b += bg[2]
                         continue
-                    c = shade_sample(inputs, maps, env, setup, two_side, clamp, t, bw[sy, sx, 0],
-                                     bw[sy, sx, 1])
+                    c = shade_sample(inputs, maps, texels, sy, sx, env, setup, two_side, clamp,
+                                     t, bw[sy, sx, 0], bw[sy, sx, 1])
                     r += c[0]
                     g += c[1]
                     b += c[2]
@@ -144,8 +145,9 @@ def _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, e
         bw = np.empty((TILE, TILE, 2), dtype=np.float32)
         rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw),
                        maps)
+        texels = tile_texels(maps, setup, tri, bw, x0, y0, x1, y1, two_side)
         _resolve_tile(rgb, depth, coverage, s, bg, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs,
-                      maps, env, two_side, state.clamp)
+                      maps, texels, env, two_side, state.clamp)
 
 
 @kernel(parallel=True)
@@ -161,7 +163,7 @@ def _draw_resolve_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs
 # --------------------------------------------------------------------------- FramebufferTarget
 @kernel(inline=True)
 def _store_tile(fb_color, fb_depth, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs, maps,
-                env, depth_write, two_side):
+                texels, env, depth_write, two_side):
     """Write a rasterized tile's passing fragments: depth (where the mask allows), RGBA8."""
     for sy in range(y0, y1):
         for sx in range(x0, x1):
@@ -171,8 +173,8 @@ def _store_tile(fb_color, fb_depth, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs
             if depth_write:
                 fb_depth[sy, sx] = zbuf[sy - y0, sx - x0]
             # GL clamps: colours are clamped per vertex and in the colour sum
-            c = shade_sample(inputs, maps, env, setup, two_side, True, t, bw[sy - y0, sx - x0, 0],
-                             bw[sy - y0, sx - x0, 1])
+            c = shade_sample(inputs, maps, texels, sy - y0, sx - x0, env, setup, two_side,
+                             True, t, bw[sy - y0, sx - x0, 0], bw[sy - y0, sx - x0, 1])
             fb_color[sy, sx, 0] = _unorm8(c[0])
             fb_color[sy, sx, 1] = _unorm8(c[1])
             fb_color[sy, sx, 2] = _unorm8(c[2])
@@ -195,8 +197,9 @@ def _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, map
         bw = np.empty((TILE, TILE, 2), dtype=np.float32)
         rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw),
                        maps)
+        texels = tile_texels(maps, setup, tri, bw, x0, y0, x1, y1, two_side)
         _store_tile(fb_color, fb_depth, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs, maps,
-                    env, state.depth_write, two_side)
+                    texels, env, state.depth_write, two_side)
 
 
 @kernel(parallel=True)

@@ -156,7 +156,14 @@ def _axis(s, n, wrap, linear):
     alpha = x - f if linear else 0.0
     i1 = i0 + 1 if linear else i0
     if wrap == WRAP_REPEAT:
-        return i0 % n, i1 % n, alpha  # numba's integer % follows Python: never negative
+        # i mod n (never negative), by a division only where i is off the texture: integer
+        # division costs tens of cycles, four of them per bilinear lookup
+        if i0 < 0 or i0 >= n:
+            i0 = i0 % n
+            i1 = i0 + 1 if linear else i0
+        if i1 >= n:
+            i1 = i1 - n
+        return i0, i1, alpha
     # clamp to edge; a mirrored s = 1 lands on the last texel
     return _clamp_index(i0, n), _clamp_index(i1, n), alpha
 

@@ -8,7 +8,8 @@ same raster state goes through the clip, bin and draw stages of `phong.render`
 `VertexColors`, GL_FLAT as `FaceColors` keyed by each triangle's provoking vertex. A
 textured draw carries its texture coordinates and what it samples (`phong.gl.textures`);
 a batch with any becomes one `SurfaceMaps` (`batch_maps`), one material row per texture
-state, for the fragment stage's GL texture environment.
+state, for the fragment stage's GL texture environment (a cube map's row marked by
+ENV_CUBE_MAP, its six faces six texture entries, `_kernels/cube_texture.py`).
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ import numpy as np
 from phong._kernels.fragment import FaceColors, VertexColors
 from phong._kernels.lighting import TRACK_AMBIENT, TRACK_DIFFUSE, TRACK_EMISSION, TRACK_SPECULAR
 from phong._kernels.state import CULL_BACK, CULL_FRONT, DEPTH_ALWAYS
-from phong._kernels.surface_maps import MAP_DIFFUSE, MAP_KINDS, SurfaceMaps
+from phong._kernels.surface_maps import ENV_CUBE_MAP, MAP_DIFFUSE, MAP_KINDS, SurfaceMaps
 from phong.gl import constants as C
 from phong.gl.texcoords import texture_coords
 from phong.gl.textures import draw_state
@@ -49,8 +50,9 @@ def vertex_stage(ctx, positions: np.ndarray, normals: np.ndarray, colors: np.nda
                  materials: tuple | None, texcoords: np.ndarray | None = None) -> tuple:
     """Clip coordinates (n, 4) float64, colours (n, 2, 8) float32 (front/back: primary
     RGBA, secondary RGB, clamped per vertex as GL does) and texturing of one primitive's
-    vertices: (n, 2) float32 texture coordinates and (Texture, Sampler, ENV_*), or None and
-    None when GL_TEXTURE_2D is off.
+    vertices: (n, 2) float32 texture coordinates and (Texture, Sampler, ENV_*), or for a
+    cube map (n, 3) (s, t, r) and (CubeFaces, Sampler, ENV_* | ENV_CUBE_MAP); None and None
+    when texturing is off (`phong.gl.textures.draw_state`).
 
     positions : (n, 2..4); normals : (n, 3) or (1, 3); colors : (n, 4) or (1, 4), glColor
     materials : (front rows, back rows), (n, MAT_SIZE) each, where glMaterial changed
@@ -74,7 +76,8 @@ def vertex_stage(ctx, positions: np.ndarray, normals: np.ndarray, colors: np.nda
     uv = None
     if tex is not None:
         stqr = np.array([ctx.current_texcoord]) if texcoords is None else texcoords
-        uv = texture_coords(ctx, _floats(positions), v.view_nrm, stqr)
+        uv = texture_coords(ctx, _floats(positions), v.view_nrm, stqr,
+                            cube=bool(tex[2] & ENV_CUBE_MAP))
     if not lighting:  # the current colour, clamped, on both sides
         lit = np.zeros((n, 2, 8), dtype=np.float32)
         lit[:, :, :4] = np.clip(colors, 0.0, 1.0)[:, None, :]
@@ -123,34 +126,50 @@ def batch_key(ctx) -> tuple:
 def batch_maps(parts: list, faces: np.ndarray, height: int = 1) -> SurfaceMaps | None:
     """The `SurfaceMaps` of a batch's textured parts, None when no part is textured.
 
-    Each part is one "object" of the maps; each distinct (Texture, Sampler, ENV_*) one
-    material row (row 0: untextured, no map), on both sides. faces : (F, 3) int32 the
-    batch's triangles, indexing its vertices as the parts follow one another. height: the
-    framebuffer's rows; lod_bias is [0, height], its second element asking for llvmpipe's
-    level of detail per 2x2 quad (`phong._kernels.quad_lod`: quads align to llvmpipe's
-    top-down rows, so the framebuffer's height places them).
+    Each part is one "object" of the maps; each distinct (Texture, Sampler, ENV_*, env
+    colour) one material row (row 0: untextured, no map), on both sides; the env colour
+    (GL_TEXTURE_ENV_COLOR, None but for GL_BLEND's rows) goes to mat_env_color, which is
+    (0, 4) when no row blends. A cube map's six faces are six consecutive texture entries
+    (+X, -X, +Y, -Y, +Z, -Z), the row's entry the first. The
+    uvs are (V, 2), or (V, 3) when a part samples a cube map (its (s, t, r); the third
+    column 0 for the others), so that 2D sampling reads them as before. faces : (F, 3)
+    int32 the batch's triangles, indexing its vertices as the parts follow one another.
+    height: the framebuffer's rows; lod_bias is [0, height], its second element asking for
+    llvmpipe's level of detail per 2x2 quad (`phong._kernels.quad_lod`: quads align to
+    llvmpipe's top-down rows, so the framebuffer's height places them).
     """
     if all(p[5] is None for p in parts):
         return None
+    columns = 3 if any(p[5] is not None and p[5][2] & ENV_CUBE_MAP for p in parts) else 2
     entries: list = []  # (Texture, Sampler) per texture entry
     entry_of: dict = {}
     rows: dict = {None: 0}
-    row_entry, row_env = [-1], [0]
+    row_entry, row_env, row_color = [-1], [0], [(0.0, 0.0, 0.0, 0.0)]
     uvs, obj_row, counts = [], [], []
     for clip, _, part_faces, _, uv, tex in parts:
         n = clip.shape[0]
-        uvs.append(np.zeros((n, 2), np.float32) if uv is None else uv)
+        if uv is None or uv.shape[1] != columns:
+            padded = np.zeros((n, columns), np.float32)
+            if uv is not None:
+                padded[:, :uv.shape[1]] = uv
+            uv = padded
+        uvs.append(uv)
         counts.append(part_faces.shape[0])
-        key = None if tex is None else (id(tex[0]), tex[1], tex[2])
+        env_color = tex[3] if tex is not None and len(tex) > 3 else None
+        key = None if tex is None else (id(tex[0]), tex[1], tex[2], env_color)
         if key not in rows:
             pair = (id(tex[0]), tex[1])
             if pair not in entry_of:
                 entry_of[pair] = len(entries)
-                entries.append((tex[0], tex[1]))
+                faces_of = tex[0].faces if tex[2] & ENV_CUBE_MAP else (tex[0],)
+                entries.extend((face, tex[1]) for face in faces_of)
             rows[key] = len(row_entry)
             row_entry.append(entry_of[pair])
             row_env.append(tex[2])
+            row_color.append((0.0, 0.0, 0.0, 0.0) if env_color is None else env_color)
         obj_row.append(rows[key])
+    blending = any(key is not None and key[3] is not None for key in rows)
+    env_colors = np.array(row_color if blending else [], dtype=np.float32).reshape(-1, 4)
     mat_maps = np.full((len(row_entry), MAP_KINDS), -1, dtype=np.int32)
     mat_maps[:, MAP_DIFFUSE] = row_entry
     obj = np.array(obj_row, dtype=np.int32)
@@ -159,7 +178,7 @@ def batch_maps(parts: list, faces: np.ndarray, height: int = 1) -> SurfaceMaps |
                        face_obj, np.ascontiguousarray(np.stack([obj, obj], axis=1)),
                        mat_maps, np.array(row_env, dtype=np.int32),
                        np.array([0.0, max(int(height), 1)], dtype=np.float32),
-                       *pack_textures(entries))
+                       *pack_textures(entries), mat_env_color=env_colors)
 
 
 def draw_batch(ctx, parts: list, key: tuple) -> None:

@@ -10,10 +10,13 @@ GL 2.1 §2.11.4 (glTexGen), per enabled coordinate of (s, t, r, q):
     GL_REFLECTION_MAP  (s, t, r) = r                      (GL 1.3)
     GL_NORMAL_MAP      (s, t, r) = n                      (GL 1.3)
 
-then (s, t, r, q) is multiplied by the texture matrix (§2.11.2). The rasterizer interpolates
-two coordinates, so s/q and t/q are taken per vertex: exact for q = 1 (every texture matrix
-without a projective row); a projective texture matrix interpolates differently from GL's
-per-fragment division.
+then (s, t, r, q) is multiplied by the texture matrix (§2.11.2). For a 2D texture the
+rasterizer interpolates two coordinates, so s/q and t/q are taken per vertex: exact for
+q = 1 (every texture matrix without a projective row); a projective texture matrix
+interpolates differently from GL's per-fragment division. A cube map looks up the direction
+(s, t, r) (§3.8.6), which q only scales; Mesa still divides by q per fragment (a projective
+lookup), which turns the direction round where q < 0, so (s, t, r) are taken times the sign
+of q: as Mesa wherever q keeps one sign over a triangle.
 """
 
 from __future__ import annotations
@@ -38,8 +41,9 @@ def _reflection(view_pos: np.ndarray, view_nrm: np.ndarray) -> np.ndarray:
 
 
 def texture_coords(ctx, positions: np.ndarray, view_nrm: np.ndarray,
-                   texcoords: np.ndarray) -> np.ndarray:
-    """(n, 2) float32 (s/q, t/q) of a primitive's vertices.
+                   texcoords: np.ndarray, cube: bool = False) -> np.ndarray:
+    """(n, 2) float32 (s/q, t/q) of a primitive's vertices; for a cube map (cube) (n, 3)
+    float32 (s, t, r) times the sign of q.
 
     positions : (n, 2..4) object coordinates (z = 0, w = 1 where not given);
     view_nrm : (n, 3) or (1, 3) eye-space normals (normalized as GL_NORMALIZE says);
@@ -76,6 +80,9 @@ def texture_coords(ctx, positions: np.ndarray, view_nrm: np.ndarray,
         matrix = ctx.stacks[int(C.GL_TEXTURE)][-1]
         if not _is_identity(matrix):
             stq = stq @ matrix.T
+        if cube:
+            sign = np.where(stq[:, 3:4] < 0.0, -1.0, 1.0)
+            return np.ascontiguousarray(stq[:, :3] * sign, dtype=np.float32)
         q = stq[:, 3:4]
         st = stq[:, :2] if np.all(q == 1.0) else stq[:, :2] / q
     return np.ascontiguousarray(st, dtype=np.float32)

@@ -14,6 +14,7 @@ import numpy as np
 
 from phong._kernels.bin import TileBins
 from phong._kernels.clip import SetupTriangles
+from phong._kernels.interpolate import TRI_UV_SIZE, triangle_uvs
 from phong._kernels.state import RasterState
 from phong._kernels.targets import (
     DepthTarget,
@@ -48,12 +49,22 @@ def visibility_target(width: int, height: int) -> VisibilityTarget:
                             bary=np.zeros((height, width, 3), dtype=np.float32))
 
 
+def _for_draw(maps, setup: SetupTriangles):
+    """`maps` with its per-triangle texture coordinates (`tri_uv`) for this draw's `setup`."""
+    if maps is None:
+        return None
+    tri = np.empty((setup.face.shape[0], TRI_UV_SIZE), dtype=np.float64)
+    triangle_uvs(maps.faces, maps.uvs, setup, tri)
+    return maps._replace(tri_uv=tri)
+
+
 def draw_stage(setup: SetupTriangles, bins: TileBins, state: RasterState, inputs, target,
                progress: Progress | None = None, maps=None, env=None) -> None:
     """Rasterize every tile, shade its visible samples with `inputs` (a shading model's
     fragment inputs), `maps` (the frame's `SurfaceMaps`, or None) and `env` (its
     `EnvironmentLighting`, or None), store them in `target`; in a few batches when
     `progress` is given, which is called with (tiles done, tiles)."""
+    maps = _for_draw(maps, setup)
     n_tiles = tile_count(bins)
     batches = 1 if progress is None else min(n_tiles, 20)
     edges = np.linspace(0, n_tiles, batches + 1).astype(np.int64)

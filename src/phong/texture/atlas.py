@@ -78,12 +78,14 @@ class Sampler:
 
 def _gl_rows(texture: Texture) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The texture's levels flat in GL's row order (v = 0 first), with their widths and
-    heights: built once per texture and kept on it."""
+    heights: built once per texture and kept on it. The kernels only read it (it stays
+    writeable: numba compiles read-only arrays as another type, a second set of kernels);
+    a frame of one texture samples it in place (`pack_textures`), with no copy."""
     cached = texture.__dict__.get("_gl_rows")
     if cached is None:
         levels = texture.levels
-        flat = np.concatenate([lv[::-1].reshape(-1, 4) for lv in levels])
-        flat.flags.writeable = False
+        flat = np.ascontiguousarray(np.concatenate([lv[::-1].reshape(-1, 4) for lv in levels]),
+                                    dtype=np.float32)
         cached = (flat, np.array([lv.shape[1] for lv in levels], np.int32),
                   np.array([lv.shape[0] for lv in levels], np.int32))
         texture.__dict__["_gl_rows"] = cached  # frozen: a cache beside the fields
@@ -120,7 +122,10 @@ def pack_textures(entries: Sequence[Texture | tuple[Texture, Sampler]]) -> Textu
         codes.append((WRAPS[sampler.wrap_s], WRAPS[sampler.wrap_t],
                       FILTERS[sampler.min_filter], FILTERS[sampler.mag_filter]))
     c = np.array(codes, np.int32).reshape(-1, 4)
-    texels = np.concatenate(parts) if parts else np.zeros((0, 4), np.float32)
+    if len(parts) == 1:  # one image (phong.gl's usual draw): its levels as they are kept
+        texels = parts[0]
+    else:
+        texels = np.concatenate(parts) if parts else np.zeros((0, 4), np.float32)
     return TextureData(texels=np.ascontiguousarray(texels, np.float32),
                        level_offset=np.array(offsets, np.int64),
                        level_w=np.array(widths, np.int32), level_h=np.array(heights, np.int32),

@@ -2,8 +2,9 @@
 phong.gl keeps, glPushClientAttrib / glPopClientAttrib the client arrays (GL 2.1 §6.1.14).
 
 State phong.gl does not keep (fog, stencil...) has nothing to save. GL_TEXTURE_BIT saves the
-texture unit (binding, environment, coordinate generation) with the bound texture object's
-parameters, which glPopAttrib puts back on that object if it still exists.
+texture unit (its 2D and cube-map bindings, environment, coordinate generation) with the
+bound texture objects' parameters, which glPopAttrib puts back on those objects if they
+still exist.
 """
 
 from __future__ import annotations
@@ -61,8 +62,10 @@ def glPushAttrib(ctx, mask):
                          f"the attribute stack holds {MAX_ATTRIB_STACK_DEPTH} entries")
     fields = {f for bit, names in GROUPS.items() if int(mask) & bit for f in names}
     caps = {c for bit, group in CAP_GROUPS.items() if int(mask) & bit for c in group}
-    if "texture_unit" in fields:  # the bound object's parameters travel with the unit
-        ctx.texture_unit.bound_params = ctx.textures.get(ctx.texture_unit.binding).params
+    if "texture_unit" in fields:  # the bound objects' parameters travel with the unit
+        unit = ctx.texture_unit
+        unit.bound_params = ctx.textures.bound(unit).params
+        unit.bound_cube_params = ctx.textures.bound(unit, cube=True).params
     stack.append(({f: copy.deepcopy(getattr(ctx, f)) for f in fields},
                   {c: c in ctx.enabled for c in caps}))
     ctx.other["attrib stack"] = stack
@@ -77,11 +80,14 @@ def glPopAttrib(ctx):
     for f, v in fields.items():
         setattr(ctx, f, v)
     unit = fields.get("texture_unit")
-    if unit is not None and unit.bound_params is not None:
-        obj = ctx.textures.objects.get(unit.binding)
-        if obj is not None and obj.params != unit.bound_params:
-            obj.params = unit.bound_params
-            obj.changed()
+    if unit is not None:
+        cube = unit.cube_binding
+        for obj, params in ((ctx.textures.objects.get(unit.binding), unit.bound_params),
+                            (ctx.textures.objects.get(cube) if cube else
+                             ctx.textures.default_cube, unit.bound_cube_params)):
+            if obj is not None and params is not None and obj.params != params:
+                obj.params = params
+                obj.changed()
     for c, on in caps.items():
         (ctx.enabled.add if on else ctx.enabled.discard)(c)
     for i, light in enumerate(ctx.lights):  # a light's enable lives in both places

@@ -19,27 +19,27 @@ DOCS: dict[str, str] = {
     r"glTexCoord[1234](f|d|i|s)v?": "set the current texture coordinates (s, t, r, q); t = r "
                                     "= 0 and q = 1 where not given (GL 2.1 §2.7)",
     "glGenTextures": "make n unused texture names (GL 2.1 §3.8.12)",
-    "glDeleteTextures": "delete texture objects; a bound one leaves texture 0 bound "
-                        "(GL 2.1 §3.8.12)",
+    "glDeleteTextures": "delete texture objects; a bound one leaves texture 0 bound to its "
+                        "target (GL 2.1 §3.8.12)",
     "glIsTexture": "whether a name names a texture object (GL 2.1 §6.1.12)",
-    "glBindTexture": "bind a texture object to GL_TEXTURE_2D, making it on first use "
-                     "(GL 2.1 §3.8.12)",
-    "glTexImage2D": "specify a level of the bound 2D texture from client memory, unpacked as "
-                    "glPixelStore says (GL 2.1 §3.8.1)",
-    "glTexSubImage2D": "replace a rectangle of a level of the bound 2D texture "
-                       "(GL 2.1 §3.8.2)",
+    "glBindTexture": "bind a texture object to GL_TEXTURE_2D or GL_TEXTURE_CUBE_MAP, making "
+                     "it on first use (GL 2.1 §3.8.12)",
+    "glTexImage2D": "specify a level of the bound 2D texture, or of a face of the bound cube "
+                    "map, from client memory, unpacked as glPixelStore says (GL 2.1 §3.8.1)",
+    "glTexSubImage2D": "replace a rectangle of a level of the bound 2D texture or cube-map "
+                       "face (GL 2.1 §3.8.2)",
     r"glTexParameter[if]v?": "set the bound texture's filters, wraps or levels "
                              "(GL 2.1 §3.8.4)",
     r"glGetTexParameter[if]v": "a parameter of the bound texture (GL 2.1 §6.1.3)",
-    r"glTexEnv[if]v?": "set the texture environment: GL_MODULATE, GL_DECAL, GL_REPLACE "
-                       "(GL 2.1 §3.8.13)",
+    r"glTexEnv[if]v?": "set the texture environment: GL_MODULATE, GL_DECAL, GL_REPLACE, "
+                       "GL_BLEND (with GL_TEXTURE_ENV_COLOR), GL_ADD (GL 2.1 §3.8.13)",
     r"glGetTexEnv[if]v": "a parameter of the texture environment (GL 2.1 §6.1.3)",
     r"glTexGen[ifd]v?": "set how a texture coordinate is generated: GL_OBJECT_LINEAR, "
                         "GL_EYE_LINEAR, GL_SPHERE_MAP, ... (GL 2.1 §2.11.4)",
     r"glGetTexGen[ifd]v": "a parameter of texture coordinate generation (GL 2.1 §6.1.3)",
     "glTexCoordPointer": "define the texture coordinate array (GL 2.1 §2.8)",
     "gluBuild2DMipmaps": "scale an image to powers of two and specify every mip level of the "
-                         "bound 2D texture, as libGLU does (GLU 1.3 §3.2)",
+                         "bound 2D texture or cube-map face, as libGLU does (GLU 1.3 §3.2)",
     r"glEdgeFlagv?": "set the edge flag (it only matters to polygons drawn as lines) "
                      "(GL 2.1 §2.6.2)",
     r"glRect(f|d|i|s)v?": "draw the rectangle (x1, y1)-(x2, y2) at z = 0 as a polygon "

@@ -34,7 +34,6 @@ _MAPS = "evaluators are not drawn by phong.gl; the curve or surface is missing"
 UNDRAWN = {int(C.GL_BLEND): "blending", int(C.GL_FOG): "fog",
            int(C.GL_ALPHA_TEST): "the alpha test", int(C.GL_STENCIL_TEST): "the stencil test",
            int(C.GL_TEXTURE_1D): "1D texturing", int(C.GL_TEXTURE_3D): "3D texturing",
-           int(C.GL_TEXTURE_CUBE_MAP): "cube-map texturing",
            int(C.GL_POLYGON_STIPPLE): "polygon stippling",
            int(C.GL_COLOR_LOGIC_OP): "the logic op", int(C.GL_COLOR_SUM): "the colour sum",
            int(C.GL_SAMPLE_ALPHA_TO_COVERAGE): "multisample coverage",

@@ -3,8 +3,10 @@ glTexEnv, glTexGen and their queries (GL 2.1 §3.8, §2.11.4, §6.1.3), with GL'
 
 Images are unpacked as GL reads client memory (glPixelStore's alignment, row length and
 skips; GL 2.1 §3.6.4), converted to the internal format's components (table 3.15) and kept
-as RGBA in [0, 1], quantized to 8 bits as Mesa stores them. 1D, 3D and cube-map textures are
-accepted with their enum checks and a warning; only GL_TEXTURE_2D is drawn.
+as RGBA in [0, 1], quantized to 8 bits as Mesa stores them. GL_TEXTURE_2D and
+GL_TEXTURE_CUBE_MAP are drawn: a cube map's faces are given by glTexImage2D with the six
+face targets (square images, §3.8.1), its parameters set with the GL_TEXTURE_CUBE_MAP
+target. 1D and 3D textures are accepted with their enum checks and a warning.
 """
 
 from __future__ import annotations
@@ -18,6 +20,8 @@ from phong.gl.api.undrawn import _delete, _gen
 from phong.gl.context import GLArgumentError
 from phong.gl.texcoords import eye_plane
 from phong.gl.textures import (
+    CUBE_FACES,
+    CUBE_MAP,
     FILTER_NAMES,
     MAX_TEXTURE_LEVELS,
     MAX_TEXTURE_SIZE,
@@ -27,7 +31,7 @@ from phong.gl.textures import (
 from phong.raster.request import require_memory
 
 TEXTURE_2D = int(C.GL_TEXTURE_2D)
-TARGETS = (int(C.GL_TEXTURE_1D), TEXTURE_2D, int(C.GL_TEXTURE_3D), int(C.GL_TEXTURE_CUBE_MAP))
+TARGETS = (int(C.GL_TEXTURE_1D), TEXTURE_2D, int(C.GL_TEXTURE_3D), CUBE_MAP)
 # pixel formats: the RGBA channel each component goes to (-1: L, copied to R, G, B)
 FORMATS = {int(C.GL_RGB): (0, 1, 2), int(C.GL_RGBA): (0, 1, 2, 3), int(C.GL_BGR): (2, 1, 0),
            int(C.GL_BGRA): (2, 1, 0, 3), int(C.GL_LUMINANCE): (-1,),
@@ -126,19 +130,21 @@ def unpack(ctx, call: str, width: int, height: int, fmt: int, type_: int, pixels
     return rgba.astype(np.float32)
 
 
-def _bound(ctx):
-    return ctx.textures.get(ctx.texture_unit.binding)
+def _bound(ctx, cube: bool = False):
+    """The texture object bound to GL_TEXTURE_2D (or, cube, GL_TEXTURE_CUBE_MAP)."""
+    return ctx.textures.bound(ctx.texture_unit, cube)
 
 
 def _other_target(ctx, call: str, target) -> bool:
-    """True (after GL_INVALID_ENUM or a warning) where `target` is not GL_TEXTURE_2D."""
-    if int(target) == TEXTURE_2D:
+    """True (after GL_INVALID_ENUM or a warning) where `target` is neither GL_TEXTURE_2D
+    nor GL_TEXTURE_CUBE_MAP."""
+    if int(target) in (TEXTURE_2D, CUBE_MAP):
         return False
     if int(target) not in TARGETS:
         _bad_enum(ctx, call, "target", target)
     else:
         warn_once(ctx, call, f"{C.name_of(int(target))} textures are not applied by phong.gl "
-                  "(GL_TEXTURE_2D is); the call changes nothing drawn",
+                  "(GL_TEXTURE_2D and GL_TEXTURE_CUBE_MAP are); the call changes nothing drawn",
                   key=f"{call}({int(target)})", stacklevel=5)
     return True
 
@@ -178,11 +184,14 @@ def glDeleteTextures(ctx, *args):
         return
     if len(ctx.textures.objects) == 1:
         return
+    unit = ctx.texture_unit
     for name in set(_names(args).tolist()):
         if name and name in ctx.textures.objects:
             ctx.textures.delete(name)
-            if ctx.texture_unit.binding == name:
-                ctx.texture_unit.binding = 0
+            if unit.binding == name:
+                unit.binding = 0
+            if unit.cube_binding == name:
+                unit.cube_binding = 0
 
 
 @command(listable=False)
@@ -196,7 +205,8 @@ def glIsTexture(ctx, texture):
 @command
 def glBindTexture(ctx, target, texture):
     """Bind texture object `texture` (made on first bind, as GL 2.1's compatibility rules
-    allow, even for a name glGenTextures did not make) to `target`."""
+    allow, even for a name glGenTextures did not make) to `target`; GL_TEXTURE_2D and
+    GL_TEXTURE_CUBE_MAP have a binding each (texture 0 of each is its default texture)."""
     if int(target) not in TARGETS:
         return _bad_enum(ctx, "glBindTexture", "target", target)
     name = uint32(texture)
@@ -209,12 +219,30 @@ def glBindTexture(ctx, target, texture):
         if name:
             ctx.textures.get(name).target = int(target)
         return
+    if int(target) == CUBE_MAP:
+        if name:
+            ctx.textures.get(name).target = CUBE_MAP
+        ctx.texture_unit.cube_binding = name
+        return
     obj = ctx.textures.get(name)
     obj.target = int(target)
     ctx.texture_unit.binding = name
 
 
 # --------------------------------------------------------------------------- images
+def _image_target(ctx, call: str, target) -> int | None:
+    """-1 for GL_TEXTURE_2D, k for cube face target TEXTURE_CUBE_MAP_POSITIVE_X + k; None
+    after GL_INVALID_ENUM for any other (GL_TEXTURE_CUBE_MAP itself, 1D and 3D included:
+    glTexImage2D and glTexSubImage2D take none of them, GL 2.1 §3.8.1)."""
+    t = int(target)
+    if t == TEXTURE_2D:
+        return -1
+    if t in CUBE_FACES:
+        return CUBE_FACES.index(t)
+    _bad_enum(ctx, call, "target", target)
+    return None
+
+
 def _image_args(ctx, call, level, fmt, type_) -> bool:
     if int(fmt) not in FORMATS:
         _bad_enum(ctx, call, "format", fmt)
@@ -232,10 +260,13 @@ def _image_args(ctx, call, level, fmt, type_) -> bool:
 @command
 def glTexImage2D(ctx, target, level, internalformat, width, height, border, format, type,
                  pixels):
-    """Specify level `level` of the bound 2D texture from client memory (None: texels of
-    undefined value, zeros here). A border of 1 is stripped, as Mesa does."""
+    """Specify level `level` of the bound 2D texture, or of a face of the bound cube map
+    (target GL_TEXTURE_CUBE_MAP_POSITIVE_X ... NEGATIVE_Z: square images), from client
+    memory (None: texels of undefined value, zeros here). A border of 1 is stripped, as
+    Mesa does."""
     call = "glTexImage2D"
-    if _other_target(ctx, call, target):
+    face = _image_target(ctx, call, target)
+    if face is None:
         return
     if not _image_args(ctx, call, level, format, type):
         return
@@ -248,6 +279,9 @@ def glTexImage2D(ctx, target, level, internalformat, width, height, border, form
     if not (2 * b <= w <= MAX_TEXTURE_SIZE + 2 * b and 2 * b <= h <= MAX_TEXTURE_SIZE + 2 * b):
         return ctx.error(C.GL_INVALID_VALUE, call, f"size {w}x{h}; expected 0 .. "
                          f"{MAX_TEXTURE_SIZE} (GL_MAX_TEXTURE_SIZE) on each axis")
+    if face >= 0 and w != h:
+        return ctx.error(C.GL_INVALID_VALUE, call, f"size {w}x{h}; a cube map's faces are "
+                         "square (GL 2.1 §3.8.1)")
     if pixels is None:
         rgba = np.zeros((h, w, 4), np.float32)
         rgba[..., 3] = 1.0
@@ -258,20 +292,24 @@ def glTexImage2D(ctx, target, level, internalformat, width, height, border, form
     if b:
         rgba = rgba[1:-1, 1:-1]
     # draws queued before keep the image they saw: their Texture was built at submission
-    _bound(ctx).set_level(int32(level), np.ascontiguousarray(_texels(rgba, base)), base)
+    _bound(ctx, face >= 0).set_level(int32(level), np.ascontiguousarray(_texels(rgba, base)),
+                                     base, face)
 
 
 @command
 def glTexSubImage2D(ctx, target, level, xoffset, yoffset, width, height, format, type,
                     pixels):
-    """Replace a rectangle of level `level` of the bound 2D texture."""
+    """Replace a rectangle of level `level` of the bound 2D texture (or of a face of the
+    bound cube map)."""
     call = "glTexSubImage2D"
-    if _other_target(ctx, call, target):
+    face = _image_target(ctx, call, target)
+    if face is None:
         return
     if not _image_args(ctx, call, level, format, type):
         return
-    obj = _bound(ctx)
-    lv = obj.levels.get(int32(level))
+    obj = _bound(ctx, face >= 0)
+    levels, formats = obj.images(face)
+    lv = levels.get(int32(level))
     if lv is None:
         return ctx.error(C.GL_INVALID_OPERATION, call, f"level {int32(level)} has no image "
                          "(glTexImage2D first)")
@@ -285,9 +323,9 @@ def glTexSubImage2D(ctx, target, level, xoffset, yoffset, width, height, format,
     if rgba is None:
         return
     new = lv.copy()
-    base = obj.formats[int32(level)]
+    base = formats[int32(level)]
     new[y:y + h, x:x + w] = _texels(rgba, base)
-    obj.set_level(int32(level), new, base)
+    obj.set_level(int32(level), new, base, face)
 
 
 # --------------------------------------------------------------------------- parameters
@@ -311,14 +349,16 @@ def _tex_parameter(ctx, call: str, target, pname, values) -> None:
     if _other_target(ctx, call, target):
         return
     p = int(pname)
-    obj = _bound(ctx)
+    cube = int(target) == CUBE_MAP
+    obj = _bound(ctx, cube)
     params = obj.params
     if p in _ENUM_PARAMS:
         field, allowed = _ENUM_PARAMS[p]
         v = int(values[0])
         if v not in allowed:
             return _bad_enum(ctx, call, f"{C.name_of(p)} value", v)
-        if v in (int(C.GL_CLAMP), int(C.GL_CLAMP_TO_BORDER)):
+        # a cube map's faces clamp to their edges in any wrap mode, as in Mesa: no warning
+        if v in (int(C.GL_CLAMP), int(C.GL_CLAMP_TO_BORDER)) and not cube:
             warn_once(ctx, call, f"{C.name_of(v)} is drawn as GL_CLAMP_TO_EDGE (the border "
                       "colour is not blended in at the edges under GL_LINEAR)",
                       key=f"{call}({v})", stacklevel=6)
@@ -372,7 +412,7 @@ def _get_tex_parameter(ctx, call, target, pname):
     if int(target) not in TARGETS:
         return _bad_enum(ctx, call, "target", target)
     p = int(pname)
-    params = _bound(ctx).params
+    params = _bound(ctx, int(target) == CUBE_MAP).params
     if p in _ENUM_PARAMS:
         return (getattr(params, _ENUM_PARAMS[p][0]),)
     if p in _LEVEL_PARAMS:
@@ -407,7 +447,7 @@ def glGetTexParameterfv(ctx, target, pname, params=None):
 # --------------------------------------------------------------------------- environment
 ENV_MODES = (int(C.GL_MODULATE), int(C.GL_DECAL), int(C.GL_REPLACE), int(C.GL_BLEND),
              int(C.GL_ADD), int(C.GL_COMBINE))
-DRAWN_ENV_MODES = ENV_MODES[:3]
+DRAWN_ENV_MODES = ENV_MODES[:5]  # GL 2.1 table 3.22, each base format; not GL_COMBINE
 
 
 def _tex_env(ctx, call: str, target, pname, values) -> None:
@@ -427,7 +467,8 @@ def _tex_env(ctx, call: str, target, pname, values) -> None:
             return _bad_enum(ctx, call, "GL_TEXTURE_ENV_MODE value", mode)
         if mode not in DRAWN_ENV_MODES:
             warn_once(ctx, call, f"{C.name_of(mode)} is drawn as GL_MODULATE by phong.gl "
-                      "(GL_MODULATE, GL_DECAL and GL_REPLACE are drawn)", key=f"{call}({mode})",
+                      "(GL_MODULATE, GL_DECAL, GL_REPLACE, GL_BLEND and GL_ADD are drawn; "
+                      "GL_COMBINE's sources and operands are not)", key=f"{call}({mode})",
                       stacklevel=6)
         unit.env_mode = mode
     elif p == int(C.GL_TEXTURE_ENV_COLOR) and len(values) >= 4:
@@ -560,7 +601,9 @@ def glGetTexGendv(ctx, coord, pname, params=None):
 def texture_query(ctx, pname: int):
     """glGet's texturing values (GL 2.1 tables 6.15-6.21), or None for another pname."""
     table = {int(C.GL_TEXTURE_BINDING_2D): (ctx.texture_unit.binding,),
+             int(C.GL_TEXTURE_BINDING_CUBE_MAP): (ctx.texture_unit.cube_binding,),
              int(C.GL_MAX_TEXTURE_SIZE): (MAX_TEXTURE_SIZE,),
+             int(C.GL_MAX_CUBE_MAP_TEXTURE_SIZE): (MAX_TEXTURE_SIZE,),
              int(C.GL_MAX_TEXTURE_UNITS): (1,),
              int(C.GL_CURRENT_TEXTURE_COORDS): ctx.current_texcoord,
              int(C.GL_TEXTURE_COORD_ARRAY_SIZE): (ctx.arrays[int(C.GL_TEXTURE_COORD_ARRAY)].size,),
@@ -570,9 +613,7 @@ def texture_query(ctx, pname: int):
              int(C.GL_TEXTURE_COORD_ARRAY): (
                  int(ctx.arrays[int(C.GL_TEXTURE_COORD_ARRAY)].enabled),)}
     table.update({k: (v,) for k, v in ctx.unpack.items()})
-    for target in (int(C.GL_TEXTURE_1D), int(C.GL_TEXTURE_3D), int(C.GL_TEXTURE_CUBE_MAP)):
-        binding = {int(C.GL_TEXTURE_1D): C.GL_TEXTURE_BINDING_1D,
-                   int(C.GL_TEXTURE_3D): C.GL_TEXTURE_BINDING_3D,
-                   int(C.GL_TEXTURE_CUBE_MAP): C.GL_TEXTURE_BINDING_CUBE_MAP}[target]
+    for target, binding in ((int(C.GL_TEXTURE_1D), C.GL_TEXTURE_BINDING_1D),
+                            (int(C.GL_TEXTURE_3D), C.GL_TEXTURE_BINDING_3D)):
         table[int(binding)] = (ctx.other.get(("texture binding", target), 0),)
     return table.get(int(pname))

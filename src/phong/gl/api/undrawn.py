@@ -1,5 +1,5 @@
 """The GL 1.x commands whose effect phong.gl does not draw: fog, stencil, clip planes,
-textures other than 2D ones (1D, 3D, cube maps, copied and compressed images, multitexture),
+textures other than 2D ones and cube maps (1D, 3D, copied and compressed images, multitexture),
 the accumulation buffer, selection and feedback, evaluators, pixel drawing, the
 imaging subset, buffer objects and queries.
 
@@ -26,8 +26,9 @@ from phong.gl.api.signatures import C_SIGNATURES, _is_integer
 from phong.gl.context import GLArgumentError
 from phong.raster.request import SMALL_BYTES, require_memory
 
-_TEX = ("phong.gl applies only GL_TEXTURE_2D images of texture unit 0 given by glTexImage2D, "
-        "glTexSubImage2D or gluBuild2DMipmaps; this call changes nothing drawn")
+_TEX = ("phong.gl applies only GL_TEXTURE_2D and GL_TEXTURE_CUBE_MAP images of texture unit 0 "
+        "given by glTexImage2D, glTexSubImage2D or gluBuild2DMipmaps; this call changes nothing "
+        "drawn")
 _PIXELS = "pixel rectangles are not drawn by phong.gl; the framebuffer is unchanged"
 _IMAGING = "the imaging subset is not implemented by phong.gl; pixel transfers are unchanged"
 _SELECT = ("selection and feedback are not implemented by phong.gl; glRenderMode reports "

@@ -136,8 +136,10 @@ def mipmap_chain(image: np.ndarray) -> list[np.ndarray]:
 
 @command
 def gluBuild2DMipmaps(ctx, target, internalFormat, width, height, format, type, data):
-    """Build and specify every mipmap level of the bound 2D texture from one image; returns
-    0, or GLU_INVALID_VALUE / GLU_INVALID_ENUM (GLU 1.3 §3.2), as libGLU does."""
+    """Build and specify every mipmap level of the bound 2D texture (or, with a face target
+    GL_TEXTURE_CUBE_MAP_POSITIVE_X ... NEGATIVE_Z, of that face of the bound cube map: a
+    square image, as a face's levels must be) from one image; returns 0, or
+    GLU_INVALID_VALUE / GLU_INVALID_ENUM (GLU 1.3 §3.2), as libGLU does."""
     w, h = int32(width), int32(height)
     if w < 1 or h < 1:
         return int(C.GLU_INVALID_VALUE)
