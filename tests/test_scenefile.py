@@ -572,6 +572,7 @@ def test_the_documented_keys_are_the_accepted_keys():
     assert set(d["camera"]) | alternatives == S.CAMERA_KEYS
     assert all(f"# {key} = " in doc for key in alternatives)
     assert set(d["light_model"]) == S.MODEL_KEYS
-    assert set(d["lights"][0]) | {"direction"} == S.LIGHT_KEYS and "direction =" in doc
+    assert (set(d["lights"][0]) | {"direction", "area_radius"} == S.LIGHT_KEYS
+            and "direction =" in doc and "area_radius =" in doc)
     assert set(next(iter(d["materials"].values()))) == S.MATERIAL_KEYS
     assert set(d["objects"][0]) == S.OBJECT_KEYS

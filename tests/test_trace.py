@@ -84,9 +84,9 @@ def test_a_mirror_plane_shows_the_mirror_image_of_the_scene():
     assert np.abs(a.rgb - b.rgb)[seen].max() <= 2.0 / 255.0
 
 
-def _ortho(eye, target, height=4.0):
+def _ortho(eye, target, height=4.0, up=(0.0, 1.0, 0.0)):
     return phong.Camera(eye=eye, target=target, projection="ortho", height=height, near=0.1,
-                        far=50.0)
+                        far=50.0, up=up)
 
 
 def _centroid(img: phong.Image) -> np.ndarray:
@@ -121,6 +121,24 @@ def test_a_glass_slab_shifts_what_is_behind_it_as_snells_law_says(angle):
     assert seen.rgb[..., 0].sum() == pytest.approx(plain.rgb[..., 0].sum(), rel=0.06)
 
 
+def _shade_one(rec, d, mats, opt, mode):
+    """shade_hits on one hit record rec (1, REC_SIZE) of a ray along d (1, 3) with material
+    rows mats and optics rows opt: [color, child origins, directions, weights, media, cones,
+    ok]."""
+    out = [np.empty((1, 3), np.float32), np.empty((2, 3), np.float32),
+           np.empty((2, 3), np.float32), np.empty((2, 3), np.float32), np.empty(2, np.int32),
+           np.empty((2, 2), np.float32), np.empty(2, np.uint8)]
+    zero1 = np.zeros(1, np.float32)
+    k.shade_hits(rec, np.zeros(1, np.int32), np.ones(1, np.float32), zero1, zero1, d,
+                 np.ones((1, 3), np.float32), np.full(1, k.AIR, np.int32),
+                 np.zeros((1, 2), np.float32), np.ones((1, 1), np.float32), mats, opt,
+                 np.zeros((0, 22), np.float32), np.zeros(6, np.float32), np.zeros(1, np.int32),
+                 np.zeros(1, np.int32), None, np.zeros((1, 3), np.float32), False,
+                 mode, np.float32(1.0 / 512), np.full(1, 1e-4, np.float32), False,
+                 np.zeros(3, np.float32), *out)
+    return out
+
+
 def _one_hit(entering: bool, cos_i: float, ior: float, kr=0.0, kt=1.0, mode=k.FRESNEL_NONE):
     """shade_hits on one hit of a surface with normal +z, the ray coming in at cos_i."""
     s = math.sqrt(1.0 - cos_i * cos_i)
@@ -129,15 +147,9 @@ def _one_hit(entering: bool, cos_i: float, ior: float, kr=0.0, kt=1.0, mode=k.FR
     rec[0, k.REC_N + 2] = rec[0, k.REC_NG + 2] = rec[0, k.REC_NS + 2] = 1.0
     rec[0, k.REC_ENTER] = 1.0 if entering else 0.0
     mats = phong.lighting.layout.pack_materials([phong.Material()])
-    opt = np.array([[kr, kr, kr, kt, kt, kt, ior, 0.0]], np.float32)
-    out = [np.empty((1, 3), np.float32), np.empty((2, 3), np.float32),
-           np.empty((2, 3), np.float32), np.empty((2, 3), np.float32), np.empty(2, np.uint8)]
-    k.shade_hits(rec, np.zeros(1, np.int32), d, np.ones((1, 3), np.float32),
-                 np.ones((1, 1), np.float32), mats, opt, np.zeros((0, 22), np.float32),
-                 np.zeros(6, np.float32), np.zeros(1, np.int32), np.zeros(1, np.int32), False,
-                 mode, np.float32(1.0 / 512), np.full(1, 1e-4, np.float32), False,
-                 np.zeros(3, np.float32), *out)
-    _, _, child_dir, child_weight, ok = out
+    opt = np.array([[kr, kr, kr, kt, kt, kt, ior, 0.0, 0.0, 0.0, 0.0]], np.float32)
+    out = _shade_one(rec, d, mats, opt, mode)
+    _, _, child_dir, child_weight, _, _, ok = out
     return child_dir, child_weight, ok
 
 
@@ -314,6 +326,170 @@ def test_transmissive_occluders_let_light_through():
     assert opaque[32, 32, 0] == 0.0
 
 
+@pytest.mark.parametrize("angle", [0.0, 40.0])
+def test_beer_lambert_absorption_inside_a_medium(angle):
+    """A glowing patch seen through a glass slab (thickness d, n = 1.5, kt = 1) whose medium
+    absorbs sigma_a = (ln 2, 0, 2 ln 2) per unit: the light crosses d / cos θ2 of it
+    (sin θ2 = sin θ1 / n), so the patch is seen at exp(-sigma_a·d / cos θ2) of its emission;
+    nothing is absorbed outside the slab."""
+    d, n = 1.0, 1.5
+    sigma = (math.log(2.0), 0.0, 2.0 * math.log(2.0))
+    patch = phong.Object(shapes.plane(3.0), EMIT)
+    slab = phong.Object(shapes.cube(1.0), GLASS.replace(absorption=sigma),
+                        transform=phong.transform_matrix(translate=(0.0, 0.3 + d / 2, 0.0),
+                                                         scale=(8.0, d, 8.0)))
+    t1 = math.radians(angle)
+    cam = _ortho((0.0, 10.0 * math.cos(t1), 10.0 * math.sin(t1)), (0.0, 0.0, 0.0), height=1.0,
+                 up=(0.0, 0.0, -1.0))
+    img = phong.render(phong.Scene(camera=cam, objects=[patch, slab], light_model=BLACK), 32, 32,
+                       method="trace").rgb
+    path = d / math.cos(math.asin(math.sin(t1) / n))
+    expect = np.exp(-np.array(sigma) * path)
+    assert np.abs(img[12:20, 12:20] - expect).max() < 2e-4
+    clear = phong.render(phong.Scene(camera=cam, objects=[patch, slab.replace(material=GLASS)],
+                                     light_model=BLACK), 32, 32, method="trace").rgb
+    assert np.abs(clear[12:20, 12:20] - 1.0).max() < 2e-4
+
+
+def test_shadow_rays_are_absorbed_across_a_medium():
+    """A floor lit straight down through a clear, absorbing cube (sigma_a = ln(2)/2 in every
+    channel, side 1, kt = 1) and seen straight down through it: the shadow ray crosses one
+    unit of the medium (S = 2^-1/2) and the camera ray another, 0.5 of the lit floor in all;
+    2^-1/2 without shadows."""
+    s = 0.5 * math.log(2.0)
+    light = phong.Light(type="directional", direction=(0.0, 1.0, 0.0))
+    floor = phong.Object(shapes.plane(6.0), phong.Material(ambient=(0, 0, 0)))
+    cube = phong.Object(shapes.cube(1.0), GLASS.replace(ior=1.0, absorption=(s, s, s)),
+                        transform=phong.transform_matrix(translate=(0.0, 1.5, 0.0)))
+    cam = _ortho((0.0, 8.0, 0.0), (0.0, 0.0, 0.0), height=4.0, up=(0.0, 0.0, -1.0))
+    scene = phong.Scene(camera=cam, lights=[light], objects=[floor, cube], light_model=BLACK)
+    lit = 0.8
+    img = phong.render(scene, 64, 64, method="trace").rgb
+    off = phong.render(scene, 64, 64, method="trace", shadows=False).rgb
+    assert img[32, 32, 0] == pytest.approx(0.5 * lit, rel=1e-3)
+    assert off[32, 32, 0] == pytest.approx(lit / math.sqrt(2.0), rel=1e-3)
+    assert img[2, 2, 0] == pytest.approx(lit, rel=1e-5)
+
+
+def _checker(n: int = 64, cells: int = 8) -> phong.texture.Texture:
+    i = (np.arange(n) * cells // n)
+    on = (i[:, None] + i[None, :]) % 2 == 0
+    img = np.where(on[..., None], [0.9, 0.2, 0.1], [0.1, 0.3, 0.9]).astype(np.float32)
+    return phong.texture.Texture(img, "checker")
+
+
+def test_textured_surfaces_trace_as_the_rasterizer_textures_them():
+    """Spot (its glTF's texture, trilinear) and a receding checkered floor (minified, the
+    level of detail from the ray cones): traced at one sample per pixel, without shadows,
+    the images agree with Phong shading's on interior pixels (mean < 0.5/255, 99% within
+    3/255: the mip levels of a ray cone and of GL's pixel derivatives differ a little at
+    steep angles)."""
+    spot = phong.load_scene(ROOT / "examples" / "spot_cow.toml")
+    floor = phong.Object(shapes.plane(40.0), phong.Material(texture=_checker(256, 32),
+                                                             specular=(0.3, 0.3, 0.3),
+                                                             shininess=20.0))
+    lights = [phong.Light(type="directional", direction=(0.3, 1.0, 0.5))]
+    far = phong.Scene(camera=phong.Camera(eye=(0.0, 1.5, 6.0), target=(0.0, 0.0, -6.0)),
+                      lights=lights, objects=[floor])
+    for scene in (spot, far):
+        a = phong.render(scene, 240, 180, shading="phong", samples=1, shadows=False)
+        b = phong.render(scene, 240, 180, method="trace", samples=1, shadows=False)
+        inside = _interior(a.depth < 1.0) & _interior(b.depth < 1.0)
+        assert inside.sum() > 8000
+        d = np.abs(a.rgb - b.rgb)[inside]
+        assert d.mean() < 0.5 / 255.0
+        assert np.percentile(d, 99) < 3.0 / 255.0
+
+
+def test_a_texture_shows_in_a_mirror_as_it_does_directly():
+    """A textured ball over a mirror floor: the reflection equals the directly traced image
+    of the mirrored scene (the reflected ray cone goes on from the mirror with the camera's
+    spread, so the same mip levels are read): 99% of the pixels within 1/255."""
+    light = phong.Light(type="point", position=(1.5, 3.0, 2.0))
+    mirror = phong.Material(ambient=(0, 0, 0), diffuse=(0, 0, 0), reflective=(1.0, 1.0, 1.0))
+    ball = phong.Object(shapes.sphere(0.6, 64, 32), MATTE.replace(texture=_checker()),
+                        transform=phong.transform_matrix(translate=(0.0, 0.8, 0.0)))
+    cam = phong.Camera(eye=(0.0, 1.2, 4.0), target=(0.0, 0.0, 0.0))
+    model = phong.LightModel(ambient=(0.0, 0.0, 0.0), local_viewer=True)
+    scene = phong.Scene(camera=cam, lights=[light], light_model=model,
+                        objects=[ball, phong.Object(shapes.plane(20.0), mirror)])
+    flip = np.diag([1.0, -1.0, 1.0, 1.0])
+    twin = phong.Scene(camera=cam, objects=[ball.replace(transform=flip @ ball.transform)],
+                       lights=[light.replace(position=(1.5, -3.0, 2.0))], light_model=model)
+    a = phong.render(scene, 160, 120, method="trace", shadows=False, samples=1)
+    b = phong.render(twin, 160, 120, method="trace", shadows=False, samples=1)
+    below = _interior(b.depth < 1.0) & (np.arange(120)[:, None] > 70)
+    assert below.sum() > 400
+    d = np.abs(a.rgb - b.rgb)[below]  # the checker's edges magnify float32 rounding
+    assert np.percentile(d, 99) < 1.0 / 255.0 and d.max() < 4.0 / 255.0
+
+
+def test_alpha_maps_cut_out_samples_for_every_ray():
+    """A pane whose alpha map cuts out its left half, over a lit floor, lit and seen from
+    straight above: through the cut-out half the floor shows, lit (the shadow rays pass
+    too); under the solid half the floor is hidden and its shadow is full."""
+    alpha = np.zeros((8, 8), np.float32)
+    alpha[:, 4:] = 1.0  # u >= 1/2 solid (x > 0)
+    pane = phong.Object(shapes.plane(2.0), phong.Material(
+        ambient=(0, 0, 0), diffuse=(0.2, 0.9, 0.2), alpha_map=phong.texture.Texture(alpha),
+        texture_filter="nearest"), transform=phong.transform_matrix(translate=(0.0, 1.0, 0.0)))
+    floor = phong.Object(shapes.plane(6.0), phong.Material(ambient=(0, 0, 0)))
+    light = phong.Light(type="directional", direction=(0.0, 1.0, 0.0))
+    cam = _ortho((0.0, 8.0, 0.0), (0.0, 0.0, 0.0), height=4.0, up=(0.0, 0.0, -1.0))
+    scene = phong.Scene(camera=cam, lights=[light], objects=[floor, pane], light_model=BLACK)
+    img = phong.render(scene, 64, 64, method="trace", samples=1).rgb
+    raster = phong.render(scene, 64, 64, shading="phong", samples=1, shadows=False).rgb
+    assert img[32, 24] == pytest.approx([0.8, 0.8, 0.8], abs=1e-5)  # the floor, lit
+    assert img[32, 40] == pytest.approx([0.2, 0.9, 0.2], abs=1e-5)  # the pane
+    assert img[4, 4] == pytest.approx([0.8, 0.8, 0.8], abs=1e-5)
+    assert np.abs(img[16:48, 18:30] - raster[16:48, 18:30]).max() < 1e-5
+    # seen from the side, the floor under the solid half is in the pane's shadow
+    side = scene.replace(camera=phong.Camera(eye=(3.0, 0.4, 0.0), target=(0.0, 0.0, 0.0),
+                                             fov_y=60.0))
+    under = phong.render(side, 96, 64, method="trace", samples=1)
+    lit = phong.render(side, 96, 64, method="trace", samples=1, shadows=False)
+    dark = (lit.rgb[..., 0] - under.rgb[..., 0]) > 0.5
+    assert dark.any() and not (dark & (lit.depth == 1.0)).any()
+
+
+@pytest.mark.parametrize("shape", ["rectangle", "sphere"])
+def test_area_lights_cast_soft_shadows(shape):
+    """A light of half-width 1/2 at height 4 over a floor, an opaque half-plane (x < 0) at
+    height 2: by similar triangles the penumbra spans x in [-1/2, 1/2], the floor is dark
+    beyond it and lit as without shadows before it, and S rises monotonically across it,
+    through 1/2 at x = 0; for the square light S = x + 1/2 exactly as the visible strip
+    grows (16 stratified samples: within 1/16)."""
+    keys = (dict(area_u=(1.0, 0.0, 0.0), area_v=(0.0, 0.0, 1.0)) if shape == "rectangle"
+            else dict(area_radius=0.5))
+    light = phong.Light(type="point", position=(0.0, 4.0, 0.0), area=shape, area_samples=64,
+                        **keys)
+    floor = phong.Object(shapes.plane(8.0), phong.Material(ambient=(0, 0, 0)))
+    wall = phong.Object(shapes.plane(20.0), EMIT, transform=phong.transform_matrix(
+        translate=(-10.0, 2.0, 0.0)))
+    w = 160  # x in [-2, 2] across the image (the view's height is 8 of its 160 pixels)
+    cam = _ortho((0.0, 1.0, 0.0), (0.0, 0.0, 0.0), height=4.0 * 8 / w, up=(0.0, 0.0, -1.0))
+    scene = phong.Scene(camera=cam, lights=[light], objects=[floor, wall], light_model=BLACK)
+    img = phong.render(scene, w, 8, method="trace", samples=1)
+    off = phong.render(scene, w, 8, method="trace", samples=1, shadows=False)
+    s = img.rgb[4, :, 0] / off.rgb[4, :, 0]
+    x = (np.arange(w) + 0.5) / w * 4.0 - 2.0
+    assert np.all(s[x < -0.55] == 0.0) and np.all(s[x > 0.55] == pytest.approx(1.0, abs=1e-6))
+    pen = (x > -0.45) & (x < 0.45)
+    assert np.all(np.diff(s[pen]) >= -1.0 / 64) and 0.0 < s[pen].min() and s[pen].max() < 1.0
+    assert np.interp(0.0, x, s) == pytest.approx(0.5, abs=0.06)
+    if shape == "rectangle":
+        assert np.abs(s[pen] - (x[pen] + 0.5)).max() <= 1.0 / 16
+    # a point light (the same light without its area) gives the hard shadow
+    hard = phong.render(scene.replace(lights=[phong.Light(type="point", position=(0.0, 4.0, 0.0))]),
+                        w, 8, method="trace", samples=1).rgb[4, :, 0] / off.rgb[4, :, 0]
+    assert set(np.unique(hard)) <= {0.0, 1.0}
+    # the rasterizer lights it as the point light at its position
+    raster = phong.render(scene, w, 8, shading="phong", samples=1, shadows=False)
+    assert np.abs(raster.rgb - off.rgb).max() < 2.0 / 255.0
+    again = phong.render(scene, w, 8, method="trace", samples=1)
+    assert np.array_equal(again.rgb, img.rgb)  # the same points on every render
+
+
 def test_scene_files_and_the_cli_reach_the_tracer(tmp_path):
     scene_file = tmp_path / "s.toml"
     scene_file.write_text("""
@@ -423,16 +599,9 @@ def test_mtl_illumination_models_map_onto_the_terms(tmp_path):
         rec = np.zeros((1, k.REC_SIZE), np.float32)
         rec[0, k.REC_N + 2] = rec[0, k.REC_NG + 2] = rec[0, k.REC_NS + 2] = 1.0
         rec[0, k.REC_ENTER] = 1.0
-        out = [np.empty((1, 3), np.float32), np.empty((2, 3), np.float32),
-               np.empty((2, 3), np.float32), np.empty((2, 3), np.float32),
-               np.empty(2, np.uint8)]
-        k.shade_hits(rec, np.zeros(1, np.int32), np.array([[s, 0.0, -cos_i]], np.float32),
-                     np.ones((1, 3), np.float32), np.ones((1, 1), np.float32),
-                     phong.lighting.layout.pack_materials([m["m5"]]), opt[5:6],
-                     np.zeros((0, 22), np.float32), np.zeros(6, np.float32),
-                     np.zeros(1, np.int32), np.zeros(1, np.int32), False, k.FRESNEL_NONE,
-                     np.float32(1.0 / 512), np.full(1, 1e-4, np.float32), False,
-                     np.zeros(3, np.float32), *out)
+        out = _shade_one(rec, np.array([[s, 0.0, -cos_i]], np.float32),
+                         phong.lighting.layout.pack_materials([m["m5"]]), opt[5:6],
+                         k.FRESNEL_NONE)
         weights.append(out[3][0, 0])
     assert weights[0] == pytest.approx(0.04 * 0.6, abs=1e-4)
     assert weights[1] > 0.5 * 0.6

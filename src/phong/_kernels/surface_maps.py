@@ -243,7 +243,14 @@ def _texture_env(maps, texels, ly, lx, setup, t, side, c):
     m = maps.obj_mat[maps.face_obj[setup.face[t]], side]
     if maps.mat_maps[m, MAP_DIFFUSE] < 0:
         return c
-    tr, tg, tb, ta = texels[ly, lx, 0], texels[ly, lx, 1], texels[ly, lx, 2], texels[ly, lx, 3]
+    return texture_env(maps, m, texels[ly, lx, 0], texels[ly, lx, 1], texels[ly, lx, 2],
+                       texels[ly, lx, 3], c)
+
+
+@kernel(inline=True)
+def texture_env(maps, m, tr, tg, tb, ta, c):
+    """c (primary RGBA, secondary RGB) after material row m's texture environment with the
+    texel (tr, tg, tb, ta); the rasterizer's and the tracer's."""
     env = maps.mat_env[m] & ~ENV_CUBE_MAP
     if env == ENV_MODULATE:
         return c[0] * tr, c[1] * tg, c[2] * tb, c[3] * ta, c[4], c[5], c[6]
@@ -290,13 +297,22 @@ def _mapped(maps, setup, t, w1, w2, m, s):
         if tex < 0:
             continue
         r, g, b, _ = _sample(maps, setup, t, w1, w2, tex)
-        if kind == MAP_SPECULAR:
-            spr, spg, spb = spr * r, spg * g, spb * b
-        elif kind == MAP_SHININESS:
-            shin = shin * r  # a scalar map: its first channel (grey images: all equal)
-        else:
-            er, eg, eb = er * r, eg * g, eb * b
+        spr, spg, spb, shin, er, eg, eb = scaled_by(kind, r, g, b, spr, spg, spb, shin,
+                                                    er, eg, eb)
     return Surface(s.ambient, s.diffuse, (spr, spg, spb), (er, eg, eb), shin)
+
+
+@kernel(inline=True)
+def scaled_by(kind, r, g, b, spr, spg, spb, shin, er, eg, eb):
+    """The specular colour, shininess and emission after a texel (r, g, b) of a map of
+    `kind` (MAP_SPECULAR, MAP_SHININESS: its first channel, MAP_EMISSION) scaled them."""
+    if kind == MAP_SPECULAR:
+        spr, spg, spb = spr * r, spg * g, spb * b
+    elif kind == MAP_SHININESS:
+        shin = shin * r  # a scalar map: its first channel (grey images: all equal)
+    else:
+        er, eg, eb = er * r, eg * g, eb * b
+    return spr, spg, spb, shin, er, eg, eb
 
 
 @by_type
@@ -321,9 +337,20 @@ def _mapped_normal(maps, setup, t, w1, w2, m, n):
 
 @kernel(counted=False)  # not inlined, as `_sample`
 def _perturbed(maps, setup, t, w1, w2, m, nx, ny, nz):
-    f = setup.face[t]
-    i0, i1, i2 = maps.faces[f, 0], maps.faces[f, 1], maps.faces[f, 2]
     o0, o1, o2 = interpolation_weights(setup, t, w1, w2)
+    tex = maps.mat_maps[m, MAP_NORMAL]
+    if tex < 0:
+        tex = maps.mat_maps[m, MAP_BUMP]
+    u, v, lod = _uv_lod(_atlas(maps), maps.tri_uv, maps.lod_bias, setup, t, w1, w2, tex)
+    return perturbed_normal(maps, setup.face[t], o0, o1, o2, m, u, v, lod, nx, ny, nz)
+
+
+@kernel(inline=True)
+def perturbed_normal(maps, f, o0, o1, o2, m, u, v, lod, nx, ny, nz):
+    """The unit normal (nx, ny, nz) of face f at interpolation weights (o0, o1, o2),
+    perturbed by material row m's normal map, or else its bump map, sampled at (u, v) and
+    level of detail lod (that map's); the rasterizer's and the tracer's."""
+    i0, i1, i2 = maps.faces[f, 0], maps.faces[f, 1], maps.faces[f, 2]
     g = maps.tangents
     tx = o0 * g[i0, 0] + o1 * g[i1, 0] + o2 * g[i2, 0]
     ty = o0 * g[i0, 1] + o1 * g[i1, 1] + o2 * g[i2, 1]
@@ -337,15 +364,14 @@ def _perturbed(maps, setup, t, w1, w2, m, nx, ny, nz):
     w = g[i0, 3]
     bx, by, bz = w * (ny * tz - nz * ty), w * (nz * tx - nx * tz), w * (nx * ty - ny * tx)
     s = maps.mat_bump[m]
+    atlas = _atlas(maps)
     tex = maps.mat_maps[m, MAP_NORMAL]
     if tex >= 0:
-        r, gg, b, _ = _sample(maps, setup, t, w1, w2, tex)
+        r, gg, b, _ = sample_texture(atlas, tex, u, v, lod)
         x, y, z = (2.0 * r - 1.0) * s, (2.0 * gg - 1.0) * s, 2.0 * b - 1.0
         px, py, pz = x * tx + y * bx + z * nx, x * ty + y * by + z * ny, x * tz + y * bz + z * nz
     else:
         tex = maps.mat_maps[m, MAP_BUMP]
-        atlas = _atlas(maps)
-        u, v, lod = _uv_lod(atlas, maps.tri_uv, maps.lod_bias, setup, t, w1, w2, tex)
         tw, th = texture_size(atlas, tex)
         h0 = sample_texture(atlas, tex, u, v, lod)[0]
         hu = sample_texture(atlas, tex, u + 1.0 / tw, v, lod)[0] - h0
@@ -407,5 +433,11 @@ def _maybe_cut(maps, setup, t, w1, w2, tex, two_side):
 def _cut(maps, setup, t, w1, w2, tex, two_side):
     side = 1 if (two_side and setup.back[t] != 0) else 0
     m = maps.obj_mat[maps.face_obj[setup.face[t]], side]
-    c = _sample(maps, setup, t, np.float32(w1), np.float32(w2), tex)
+    return alpha_cuts(maps, m, _sample(maps, setup, t, np.float32(w1), np.float32(w2), tex))
+
+
+@kernel(inline=True)
+def alpha_cuts(maps, m, c):
+    """Whether alpha-map texel c (RGBA) of material row m cuts its sample out: its alpha, or
+    its first channel for a grey map, below 1/2 (GL's alpha test, GL_GEQUAL 0.5)."""
     return c[3] < 0.5 if maps.mat_alpha[m] == 3 else c[0] < 0.5

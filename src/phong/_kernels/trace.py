@@ -12,6 +12,8 @@ R = D - 2(D·N)N) or kt·C_t (the refracted ray of Snell's law n1·sin θ1 = n2�
 under total internal reflection the transmitted weight goes to the reflected ray). With
 Fresnel weighting, a transmissive material's weights become F·C_r and (1 - F)·C_t, F the
 dielectric reflectance at the hit (exact, or Schlick's F0 + (1 - F0)(1 - cos θ)^5).
+A ray inside a medium (a transmitted ray that entered a mesh, until it leaves) is absorbed
+by Beer-Lambert's law: what reaches the next hit, a distance t on, is exp(-sigma_a·t) of it.
 """
 
 from __future__ import annotations
@@ -21,12 +23,14 @@ import math
 import numpy as np
 
 from phong._jit import kernel, prange
+from phong._kernels.area_lights import AREA_SAMPLES, area_point
 from phong._kernels.lighting import (
     eye_direction,
     material_surface,
     shade_point,
     tracked_surface,
 )
+from phong._kernels.trace_maps import hit_surface, hit_textured
 from phong.lighting.layout import (
     LIGHT_ATTENUATION,
     LIGHT_IS_SPOT,
@@ -38,9 +42,11 @@ from phong.lighting.layout import (
 
 F0, F1 = np.float32(0.0), np.float32(1.0)
 
-# optics rows (per material): the global model's colours and the medium
-OPT_REFLECTIVE, OPT_TRANSMISSIVE, OPT_IOR, OPT_FRESNEL = 0, 3, 6, 7
-OPT_SIZE = 8
+# optics rows (per material): the global model's colours and the medium (its Beer-Lambert
+# sigma_a per channel)
+OPT_REFLECTIVE, OPT_TRANSMISSIVE, OPT_IOR, OPT_FRESNEL, OPT_ABSORPTION = 0, 3, 6, 7, 8
+OPT_SIZE = 11
+AIR = -1  # the medium of a ray outside every mesh
 # Fresnel weighting
 FRESNEL_NONE, FRESNEL_SCHLICK, FRESNEL_EXACT = 0, 1, 2
 # hit record columns: p (3), lighting normal (3), facing geometric normal (3), entering,
@@ -51,7 +57,8 @@ FAR = np.float32(1e30)  # the end of a ray that has none (a directional light's 
 
 
 @kernel(parallel=True)
-def camera_rays(view_from_clip, width, height, grid, jitter, first, origins, directions, tmax):
+def camera_rays(view_from_clip, width, height, grid, jitter, first, origins, directions, tmax,
+                cone):
     """Camera rays first .. first + N - 1 of the frame's, grid x grid samples per pixel
     (sample k of pixel r·W + c is ray (r·W + c)·grid² + k), pixel rows top first.
 
@@ -59,6 +66,9 @@ def camera_rays(view_from_clip, width, height, grid, jitter, first, origins, dir
         plane's point to the far plane's (an orthographic camera's rays are parallel)
     jitter : (grid², 2) float64 offsets of the samples inside the pixel, in [0, 1)
     origins, directions (unit) : (N, 3) float32; tmax : (N,) float32, the far plane's t
+    cone : (N, 2) float32, the ray cone's width W_0 at the origin and spread γ (W(t) =
+        W_0 + γ·t): a pixel's height on the near plane and its growth to the far plane's
+        (`trace_maps`' level of detail; γ = 0 for an orthographic camera)
     """
     m = view_from_clip
     per = grid * grid
@@ -81,6 +91,14 @@ def camera_rays(view_from_clip, width, height, grid, jitter, first, origins, dir
         directions[row, 1] = dy / length
         directions[row, 2] = dz / length
         tmax[row] = length
+        dy = 2.0 / height
+        a = _unproject(m, x, y + dy, -1.0)
+        b = _unproject(m, x, y + dy, 1.0)
+        w_near = math.sqrt((a[0] - near[0]) ** 2 + (a[1] - near[1]) ** 2
+                           + (a[2] - near[2]) ** 2)
+        w_far = math.sqrt((b[0] - far[0]) ** 2 + (b[1] - far[1]) ** 2 + (b[2] - far[2]) ** 2)
+        cone[row, 0] = w_near
+        cone[row, 1] = (w_far - w_near) / length
 
 
 @kernel(parallel=True)
@@ -253,21 +271,27 @@ def _shadow_ray(rec, k, lights, i, eps):
 
 
 @kernel(parallel=True)
-def count_shadow_rays(rec, face, lights, casting, eps, counts):
-    """counts[k]: the shadow rays hit k needs (`_shadow_ray`), one per casting light."""
+def count_shadow_rays(rec, face, lights, area, casting, eps, counts):
+    """counts[k]: the shadow rays hit k needs (`_shadow_ray`): per casting light, one, or
+    an area light's n (area[i, AREA_SAMPLES])."""
     for k in prange(face.shape[0]):
         c = 0
         if face[k] >= 0:
             for i in range(lights.shape[0]):
                 if casting[i] and _shadow_ray(rec, k, lights, i, eps)[0]:
-                    c += 1
+                    c += np.int64(area[i, AREA_SAMPLES])
         counts[k] = c
 
 
 @kernel(parallel=True)
-def shadow_rays(rec, face, lights, casting, eps, start, origins, directions, tmax, target):
+def shadow_rays(rec, face, lights, area, casting, eps, seed, start, origins, directions, tmax,
+                target, share):
     """The shadow rays `count_shadow_rays` counted, hit k's from row start[k]: origin, unit
-    direction, tmax, and target = k·L + i, the entry of the (K, L) visibility it decides."""
+    direction, tmax, target = k·L + i, the entry of the (K, L) visibility it decides, and
+    share = 1/n, its part of S_i. An area light's n rays run to the points
+    `area_point(..., s, seed)` of its area (s = 0 .. n-1; the seed from seed[k], the hit's
+    sample, and i: the same points for the same sample on every render), each moved off the
+    surface to its own side; the lighting direction stays the light's position's."""
     n_l = lights.shape[0]
     for k in prange(face.shape[0]):
         if face[k] < 0:
@@ -279,19 +303,53 @@ def shadow_rays(rec, face, lights, casting, eps, start, origins, directions, tma
             ray = _shadow_ray(rec, k, lights, i, eps)
             if not ray[0]:
                 continue
-            origins[row, 0], origins[row, 1], origins[row, 2] = ray[1], ray[2], ray[3]
-            directions[row, 0], directions[row, 1], directions[row, 2] = ray[4], ray[5], ray[6]
-            tmax[row] = ray[7]
-            target[row] = k * n_l + i
-            row += 1
+            n = np.int64(area[i, AREA_SAMPLES])
+            if n <= 1:
+                origins[row, 0], origins[row, 1], origins[row, 2] = ray[1], ray[2], ray[3]
+                directions[row, 0], directions[row, 1], directions[row, 2] = (ray[4], ray[5],
+                                                                            ray[6])
+                tmax[row] = ray[7]
+                target[row] = k * n_l + i
+                share[row] = F1
+                row += 1
+                continue
+            for smp in range(n):
+                _area_ray(rec, k, lights, area, i, eps, smp, seed[k] * n_l + i, origins,
+                          directions, tmax, row)
+                target[row] = k * n_l + i
+                share[row] = F1 / np.float32(n)
+                row += 1
 
 
-@kernel(parallel=True)
-def set_visibility(vis, target, blocked):
-    """vis.flat[target[r]] = 0 where ray r is blocked, else 1."""
+@kernel(inline=True)
+def _area_ray(rec, k, lights, area, i, eps, smp, seed, origins, directions, tmax, row):
+    """Shadow ray `row`: from hit k's p' (`_lifted`), moved eps[k] off the surface to the
+    side of the point, to point smp of light i's area."""
+    px, py, pz = rec[k, REC_PS], rec[k, REC_PS + 1], rec[k, REC_PS + 2]
+    x, y, z = area_point(area, i, lights[i, LIGHT_POSITION], lights[i, LIGHT_POSITION + 1],
+                         lights[i, LIGHT_POSITION + 2], px, py, pz, smp, seed)
+    dx, dy, dz = x - px, y - py, z - pz
+    dist = np.float32(math.sqrt(dx * dx + dy * dy + dz * dz))
+    inv = F1 / dist if dist > 0.0 else F0
+    dx, dy, dz = dx * inv, dy * inv, dz * inv
+    side = rec[k, REC_NG] * dx + rec[k, REC_NG + 1] * dy + rec[k, REC_NG + 2] * dz
+    e = eps[k] if side >= 0.0 else -eps[k]
+    origins[row, 0] = px + e * rec[k, REC_NG]
+    origins[row, 1] = py + e * rec[k, REC_NG + 1]
+    origins[row, 2] = pz + e * rec[k, REC_NG + 2]
+    directions[row, 0], directions[row, 1], directions[row, 2] = dx, dy, dz
+    tmax[row] = max(dist - np.float32(2.0) * eps[k], F0)
+
+
+@kernel
+def set_visibility(vis, target, share, passed):
+    """vis.flat[t] = Σ share[r]·passed[r] over the rays r with target[r] = t (serial: an
+    area light's rays share a target); other entries are left."""
     flat = vis.reshape(-1)
-    for r in prange(target.shape[0]):
-        flat[target[r]] = F0 if blocked[r] else F1
+    for r in range(target.shape[0]):
+        flat[target[r]] = F0
+    for r in range(target.shape[0]):
+        flat[target[r]] += share[r] * passed[r]
 
 
 @kernel(parallel=True)
@@ -308,15 +366,18 @@ def window_depth(rec, face, clip_from_view, depth):
 
 
 @kernel
-def compact_children(child_ok, child_org, child_dir, child_weight, sample):
-    """The children to trace (child_ok set) packed: origins, directions, weights and the
-    sample each adds to (its parent's: row 2k and 2k + 1 are hit k's)."""
+def compact_children(child_ok, child_org, child_dir, child_weight, child_medium, child_cone,
+                     sample):
+    """The children to trace (child_ok set) packed: origins, directions, weights, media,
+    cones and the sample each adds to (its parent's: row 2k and 2k + 1 are hit k's)."""
     n = 0
     for r in range(child_ok.shape[0]):
         n += child_ok[r] != 0
     org = np.empty((n, 3), np.float32)
     dirs = np.empty((n, 3), np.float32)
     weight = np.empty((n, 3), np.float32)
+    media = np.empty(n, np.int32)
+    cones = np.empty((n, 2), np.float32)
     out = np.empty(n, np.int64)
     j = 0
     for r in range(child_ok.shape[0]):
@@ -326,9 +387,12 @@ def compact_children(child_ok, child_org, child_dir, child_weight, sample):
             org[j, c] = child_org[r, c]
             dirs[j, c] = child_dir[r, c]
             weight[j, c] = child_weight[r, c]
+        media[j] = child_medium[r]
+        cones[j, 0] = child_cone[r, 0]
+        cones[j, 1] = child_cone[r, 1]
         out[j] = sample[r // 2]
         j += 1
-    return org, dirs, weight, out
+    return org, dirs, weight, media, cones, out
 
 
 @kernel(inline=True)
@@ -351,9 +415,10 @@ def fresnel(cos_i, eta, mode):
 
 
 @kernel(parallel=True)
-def shade_hits(rec, face, directions, weight, visibility, mats, opt, lights, model, track,
-               face_obj, primary, fresnel_mode, cutoff, eps, clamp, background, color,
-               child_org, child_dir, child_weight, child_ok):
+def shade_hits(rec, face, t, bary_u, bary_v, directions, weight, medium, cone, visibility,
+               mats, opt, lights, model, track, face_obj, maps, tc, primary, fresnel_mode,
+               cutoff, eps, clamp, background, color, child_org, child_dir, child_weight,
+               child_medium, child_cone, child_ok):
     """The light each hit sends back along its ray, and the rays it spawns.
 
     color : (K, 3) float32, weight·I_local (the `shade_point` of the hit: primary and
@@ -364,7 +429,17 @@ def shade_hits(rec, face, directions, weight, visibility, mats, opt, lights, mod
     primary : the rays are the camera's: the viewer vector is the rasterizer's
         (`eye_direction`: GL's infinite viewer unless the light model asks for a local
         one); otherwise it is -D
+    t : (K,) the hits' distances; medium : (K,) int32 the material row whose medium the ray
+        crossed (AIR for none): its weight is times exp(-sigma_a·t) at the hit (an escaped
+        ray is not absorbed: an open mesh has no far side to measure to); child_medium: the
+        reflected child's is its parent's, the transmitted child's the hit's material row
+        where it enters, AIR where it leaves (media are not nested)
     visibility : (K, L) float32 S_i; track : (O,) colour-material bits per object
+    maps, tc : the frame's `SurfaceMaps` (None for none) and the hits' texture coordinates
+        (`trace_maps.hit_texcoords`): the material maps act as in the rasterizer's Phong
+        shading; bary_u, bary_v : the hits' barycentrics of vertices 1 and 2
+    cone, child_cone : (K, 2) and (2K, 2) float32 ray cones (W_0, γ): a child's starts at
+        its parent's width at the hit, with its parent's spread
     """
     for k in prange(face.shape[0]):
         child_ok[2 * k] = 0
@@ -374,6 +449,13 @@ def shade_hits(rec, face, directions, weight, visibility, mats, opt, lights, mod
             for j in range(3):
                 color[k, j] = weight[k, j] * background[j]
             continue
+        inside = medium[k]
+        w0, w1, w2 = weight[k, 0], weight[k, 1], weight[k, 2]
+        if inside != AIR:
+            w0 *= np.float32(math.exp(-opt[inside, OPT_ABSORPTION] * t[k]))
+            w1 *= np.float32(math.exp(-opt[inside, OPT_ABSORPTION + 1] * t[k]))
+            w2 *= np.float32(math.exp(-opt[inside, OPT_ABSORPTION + 2] * t[k]))
+        w = (w0, w1, w2)
         p = (rec[k, REC_P], rec[k, REC_P + 1], rec[k, REC_P + 2])
         n = (rec[k, REC_N], rec[k, REC_N + 1], rec[k, REC_N + 2])
         dx, dy, dz = directions[k, 0], directions[k, 1], directions[k, 2]
@@ -384,18 +466,24 @@ def shade_hits(rec, face, directions, weight, visibility, mats, opt, lights, mod
         if bits != 0:
             surface = tracked_surface(surface, (rec[k, REC_COLOR], rec[k, REC_COLOR + 1],
                                                 rec[k, REC_COLOR + 2]), bits)
+        surface, n = hit_surface(maps, tc, k, f, bary_u[k], bary_v[k], m, surface, n)
         c = shade_point(p, n, v, surface, lights, model, visibility, k)
+        c = hit_textured(maps, tc, k, m, (c[0], c[1], c[2], F1, c[3], c[4], c[5]))
+        lit3 = (np.float32(c[0] + c[4]), np.float32(c[1] + c[5]), np.float32(c[2] + c[6]))
         for j in range(3):
-            lit = c[j] + c[3 + j]
+            lit = lit3[j]
             if clamp:
                 lit = min(max(lit, F0), F1)
-            color[k, j] = weight[k, j] * lit
+            color[k, j] = w[j] * lit
         # the global terms
         # R and T about the interpolated normal on the ray's side (the geometric one where
         # the interpolation turns it away from the ray); origins moved off along the
         # geometric normal, to the side the child leaves to
         ngx, ngy, ngz = rec[k, REC_NG], rec[k, REC_NG + 1], rec[k, REC_NG + 2]
         nsx, nsy, nsz = rec[k, REC_NS], rec[k, REC_NS + 1], rec[k, REC_NS + 2]
+        # the lighting normal (a normal or bump map's), facing the ray as REC_NS does
+        flip = F1 if (n[0] * nsx + n[1] * nsy + n[2] * nsz) >= 0.0 else -F1
+        nsx, nsy, nsz = flip * n[0], flip * n[1], flip * n[2]
         cos_i = -(dx * nsx + dy * nsy + dz * nsz)
         if not cos_i > 0.0:
             nsx, nsy, nsz = ngx, ngy, ngz
@@ -425,13 +513,19 @@ def shade_hits(rec, face, directions, weight, visibility, mats, opt, lights, mod
             if tir:  # all of the transmitted light is reflected
                 kr += kt
                 kt = 0.0
-            wr = weight[k, j] * kr
-            wt = weight[k, j] * kt
+            wr = w[j] * kr
+            wt = w[j] * kt
             child_weight[2 * k, j] = wr
             child_weight[2 * k + 1, j] = wt
             ok_r = ok_r or wr >= cutoff
             ok_t = ok_t or wt >= cutoff
         e = eps[k]
+        child_medium[2 * k] = inside
+        child_medium[2 * k + 1] = m if rec[k, REC_ENTER] != 0.0 else AIR
+        width = cone[k, 0] + cone[k, 1] * t[k]
+        for row in (2 * k, 2 * k + 1):
+            child_cone[row, 0] = width
+            child_cone[row, 1] = cone[k, 1]
         if ok_r:  # R = D + 2 cos θ1 N (N facing the ray)
             s = 2.0 * cos_i
             _child(child_org, child_dir, 2 * k, p, dx + s * nsx, dy + s * nsy, dz + s * nsz,

@@ -41,7 +41,7 @@ from phong.scene.tracing import FRESNEL_MODES, PRIMARY_MODES, TraceSettings
 RENDER_KEYS = {"width", "height", "shading", "specular", "background", "method", "samples", "cull",
                "srgb"}
 MATERIAL_KEYS = {"ambient", "diffuse", "specular", "emission", "shininess", "reflective",
-                 "transmissive", "ior", *MAP_KEYS, "bump_scale", *TEXTURE_CHOICES}
+                 "transmissive", "ior", "absorption", *MAP_KEYS, "bump_scale", *TEXTURE_CHOICES}
 OBJECT_KEYS = {"mesh", "segments", "material", "back_material", "translate", "rotate", "scale",
                "crease_angle", "name", "color_material", "radius", "size", "height",
                "major_radius", "minor_radius", "subdivision", "caps"}
@@ -136,6 +136,7 @@ def _material(r: TableReader, base: Path, name: str) -> Material:
         reflective=r.vector("reflective", _MATERIAL.reflective, lo=0.0),
         transmissive=r.vector("transmissive", _MATERIAL.transmissive, lo=0.0),
         ior=r.number("ior", _MATERIAL.ior, lo=0.0, lo_open=True),
+        absorption=r.vector("absorption", _MATERIAL.absorption, lo=0.0),
         bump_scale=r.number("bump_scale", _MATERIAL.bump_scale),
         name=name,
         **maps,

@@ -14,7 +14,8 @@ from phong.scene.shadowing import ShadowSettings
 
 MODEL_KEYS = {"ambient", "local_viewer", "two_side", "separate_specular"}
 LIGHT_KEYS = {"type", "position", "direction", "ambient", "diffuse", "specular", "attenuation",
-              "spot_direction", "spot_cutoff", "spot_exponent", "shadows", "space"}
+              "spot_direction", "spot_cutoff", "spot_exponent", "shadows", "space",
+              "area", "area_u", "area_v", "area_radius", "area_samples"}
 SHADOW_KEYS = {"enabled", "resolution", "pcf", "bias", "slope_bias", "normal_bias"}
 _MODEL = LightModel()
 _SHADOWS = ShadowSettings()
@@ -22,11 +23,13 @@ _SHADOWS = ShadowSettings()
 def read_light(r: TableReader) -> Light:
     """One [[lights]] table: the keys it gives, read by their kind, then `Light`'s own rules
     (its type, when not given, follows from its keys: spot keys make a spot light, a
-    position a point light, else directional; keys of another type are refused)."""
+    position a point light, else directional; keys of another type are refused; an area's
+    keys are checked there too, so that a file and Python give one message)."""
     kw: dict = {}
     if r.has("type"):
         kw["type"] = r.string("type", None, LIGHT_TYPES)
-    for key in ("position", "direction", "ambient", "diffuse", "specular", "spot_direction"):
+    for key in ("position", "direction", "ambient", "diffuse", "specular", "spot_direction",
+                "area_u", "area_v"):
         if r.has(key):
             kw[key] = r.vector(key)
     if r.has("attenuation"):
@@ -39,6 +42,12 @@ def read_light(r: TableReader) -> Light:
         kw["shadows"] = r.boolean("shadows")
     if r.has("space"):
         kw["space"] = r.string("space", None, LIGHT_SPACES)
+    if r.has("area"):
+        kw["area"] = r.string("area")  # its shapes, and "" for none, checked by `Light`
+    if r.has("area_radius"):
+        kw["area_radius"] = r.number("area_radius")
+    if r.has("area_samples"):
+        kw["area_samples"] = r.integer("area_samples")
     try:
         return Light(**kw)
     except InputError as e:

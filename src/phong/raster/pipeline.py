@@ -100,7 +100,7 @@ METHODS = ("raster", "trace")
 
 def _traced(scene: Scene, width: int, height: int, s: int, specular: str, bg: np.ndarray,
             background_given: bool, cull: bool, clamp: bool, progress, passes,
-            shadows: bool | None) -> Image:
+            shadows: bool | None, srgb: bool) -> Image:
     """`render` by ray tracing: the colour traced, the passes rasterized (the camera rays'
     visibility is the rasterizer's)."""
     from phong.trace.whitted import trace, warn_untraced
@@ -113,7 +113,7 @@ def _traced(scene: Scene, width: int, height: int, s: int, specular: str, bg: np
     view_from_world = scene.camera.view_from_world()
     geo = vertex_stage(scene, view_from_world, scene.camera.clip_from_view(width / height))
     rgb, depth, coverage, _ = trace(scene, width, height, s, specular, bg, sky, clamp, shadows,
-                                    progress, geo=geo)
+                                    progress, geo=geo, srgb=srgb)
     n = scene.triangle_count()
     if n and not coverage.any():
         warnings.warn(f"no camera ray hits any of the scene's {n} triangles: they lie outside "
@@ -191,7 +191,7 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
                  width, height, passes)
     if method == "trace":
         return _traced(scene, width, height, s, specular, bg, background_given, cull, clamp,
-                       progress, passes, shadows)
+                       progress, passes, shadows, st.srgb if srgb is None else srgb)
     _warn_unsupported(scene)
     _warn_empty(scene)
     first = _jit.first_use()

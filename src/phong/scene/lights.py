@@ -11,6 +11,7 @@ scene files alike; only `phong.gl` gives GL_LIGHT1..7 GL's black.
 from __future__ import annotations
 
 import dataclasses
+import numbers
 from dataclasses import dataclass
 from typing import Any
 
@@ -22,6 +23,10 @@ from phong.scene._frozen import Replaceable
 
 LIGHT_TYPES = ("directional", "point", "spot")
 LIGHT_SPACES = ("world", "view")
+AREA_SHAPES = ("rectangle", "sphere")  # and "", a point
+AREA_SAMPLES_MAX = 4096
+# the keys of each area shape (area_samples belongs to both)
+_AREA_KEYS = {"rectangle": ("area_u", "area_v"), "sphere": ("area_radius",)}
 
 
 class _Unset(tuple):
@@ -50,6 +55,18 @@ class Light(Replaceable):
     space : "world" (the default) or "view": the frame of position, direction and
         spot_direction; a view-space light is attached to the camera (eye at the origin,
         looking down -Z), e.g. a headlight: Light(type="point", position=(0, 0, 0), space="view")
+    area : "" (the default, a point), "rectangle" or "sphere": a point or spot light's
+        emitting area, centred on `position`, for the ray tracer's soft shadows: S_i is the
+        fraction of `area_samples` shadow rays to points on the area that are unblocked
+        (the lighting direction L and the attenuation distance stay those of `position`).
+        The rasterizer and `phong.gl` light an area light as a point light at `position`,
+        and its shadow maps are hard; refused on a directional light
+    area_u, area_v : a rectangle's two edge vectors (both required, non-zero, not
+        parallel), in `space` as position is: corners position ± area_u/2 ± area_v/2
+    area_radius : a sphere's radius, > 0 (required for a sphere)
+    area_samples : shadow rays per hit for an area light, a whole number in 1..4096
+        (default 16), stratified over the area; keys of the other shape, or any area key
+        without an area, are refused
     """
 
     type: str = ""
@@ -64,6 +81,11 @@ class Light(Replaceable):
     spot_exponent: float = _UnsetNumber(0.0)
     shadows: bool | None = None
     space: str = "world"
+    area: str = ""
+    area_u: tuple[float, float, float] = _Unset((0.0, 0.0, 0.0))
+    area_v: tuple[float, float, float] = _Unset((0.0, 0.0, 0.0))
+    area_radius: float = _UnsetNumber(0.0)
+    area_samples: int = 16
 
     def __post_init__(self) -> None:
         if self.type != "" and self.type not in LIGHT_TYPES:
@@ -100,6 +122,67 @@ class Light(Replaceable):
         if self.type == "spot" and not any(self.spot_direction):
             raise InputError("spot_direction [0, 0, 0]; expected a non-zero vector",
                              where="key spot_direction")
+        self._check_area()
+
+    def _check_area(self) -> None:
+        """The area keys: each value by its kind, then the keys the shape has (a default
+        value of another shape's key is no conflict, as for the type's keys)."""
+        if not isinstance(self.area, str) or self.area not in ("", *AREA_SHAPES):
+            raise InputError(f"light area {self.area!r}; expected one of "
+                             f"{', '.join(AREA_SHAPES)} (or \"\", a point light)",
+                             where="key area")
+        for key in ("area_u", "area_v"):
+            if _given(getattr(self, key)):
+                object.__setattr__(self, key, vector3(key, getattr(self, key)))
+        if _given(self.area_radius):
+            object.__setattr__(self, "area_radius", number("area_radius", self.area_radius))
+        n = self.area_samples
+        if isinstance(n, (bool, np.bool_)) or not isinstance(n, numbers.Integral):
+            raise InputError(f"area_samples = {n!r} is {type(n).__name__}; expected a whole "
+                             f"number in 1..{AREA_SAMPLES_MAX}", where="key area_samples")
+        if not 1 <= n <= AREA_SAMPLES_MAX:
+            raise InputError(f"area_samples = {n} is out of range; expected a whole number in "
+                             f"1..{AREA_SAMPLES_MAX}", where="key area_samples")
+        object.__setattr__(self, "area_samples", int(n))
+        if self.area == "":
+            keys = [k for k in ("area_u", "area_v", "area_radius", "area_samples")
+                    if self._conflicts(k)]
+            if keys:
+                raise InputError(f"{keys[0]} belongs to area lights, but this light has no "
+                                 "area; expected area = \"rectangle\" or \"sphere\", or no "
+                                 f"{keys[0]}", where=f"key {keys[0]}")
+            return
+        if self.type == "directional":
+            raise InputError("a directional light has no area (it is infinitely far); "
+                             "expected a point or spot light (position = [x, y, z]) or no area",
+                             where="key area")
+        other = next(s for s in AREA_SHAPES if s != self.area)
+        for key in _AREA_KEYS[other]:
+            if self._conflicts(key):
+                raise InputError(f"{key} belongs to a {other} area, but this light's area is "
+                                 f"a {self.area}; expected area = \"{other}\" or no {key}",
+                                 where=f"key {key}")
+        if self.area == "sphere":
+            if not _given(self.area_radius):
+                raise InputError("area_radius missing; a sphere area needs its radius, "
+                                 "expected area_radius > 0", where="key area_radius")
+            if not self.area_radius > 0.0:
+                raise InputError(f"area_radius = {self.area_radius}; expected a radius > 0",
+                                 where="key area_radius")
+            return
+        for key in ("area_u", "area_v"):
+            if not _given(getattr(self, key)):
+                raise InputError(f"{key} missing; a rectangle area needs its two edge vectors, "
+                                 f"expected {key} = [x, y, z]", where=f"key {key}")
+            if not any(getattr(self, key)):
+                raise InputError(f"{key} [0, 0, 0]; expected a non-zero edge vector",
+                                 where=f"key {key}")
+        u, v = np.asarray(self.area_u), np.asarray(self.area_v)
+        # relative to the edges' lengths (float32 rounding apart): a sliver is parallel
+        if np.linalg.norm(np.cross(u, v)) <= 1e-6 * np.linalg.norm(u) * np.linalg.norm(v):
+            raise InputError(f"area_u {list(self.area_u)} and area_v {list(self.area_v)} are "
+                             "parallel; expected two edges that span a rectangle",
+                             where="key area_v")
 
     def _infer_type(self) -> None:
         """The type from the keys given, when left out; refuse keys of another type given
@@ -137,6 +220,12 @@ class Light(Replaceable):
             for key, kinds in _KEYS_OF_TYPES.items():
                 if kind not in kinds and key not in changes:
                     changes[key] = _DEFAULTS[key]
+        area = changes.get("area", self.area)
+        if area != self.area:  # likewise a new area shape drops the old one's keys
+            keep = _AREA_KEYS.get(area, ()) + (("area_samples",) if area else ())
+            for key in ("area_u", "area_v", "area_radius", "area_samples"):
+                if key not in keep and key not in changes:
+                    changes[key] = _DEFAULTS[key]
         return super().replace(**changes)
 
     def position4(self) -> np.ndarray:
@@ -149,7 +238,9 @@ class Light(Replaceable):
 _DEFAULTS = {f.name: f.default for f in dataclasses.fields(Light)}
 # which type each type-specific key belongs to ("spot" uses position as a point light does)
 _KEYS_OF_TYPES = {"position": {"point", "spot"}, "direction": {"directional"},
-                  "spot_direction": {"spot"}, "spot_cutoff": {"spot"}, "spot_exponent": {"spot"}}
+                  "spot_direction": {"spot"}, "spot_cutoff": {"spot"}, "spot_exponent": {"spot"},
+                  **{k: {"point", "spot"} for k in ("area", "area_u", "area_v", "area_radius",
+                                                    "area_samples")}}
 
 
 @dataclass(frozen=True)

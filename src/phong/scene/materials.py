@@ -33,6 +33,9 @@ class Material(Replaceable):
     shininess : s_rm, the specular exponent n (any value >= 0)
     reflective, transmissive : kr·C_r and kt·C_t of the global model (ray tracing)
     ior : index of refraction for transmission
+    absorption : Beer-Lambert's sigma_a per channel, per scene unit (>= 0): light that
+        travels a distance d inside the medium this material bounds keeps exp(-sigma_a·d)
+        (ray tracing; sigma_a = -ln(f) keeps the fraction f over one unit)
     Each map is a file path (str or os.PathLike, kept as a str), a `phong.texture.Texture`
     (how glTF's embedded images and NumPy arrays arrive), or None.
     texture : the diffuse colour map (MTL map_Kd, glTF baseColorTexture), or None; its
@@ -57,6 +60,7 @@ class Material(Replaceable):
     reflective: RGB = (0.0, 0.0, 0.0)
     transmissive: RGB = (0.0, 0.0, 0.0)
     ior: float = 1.0
+    absorption: RGB = (0.0, 0.0, 0.0)
     texture: str | Texture | None = None
     specular_map: str | Texture | None = None
     shininess_map: str | Texture | None = None
@@ -74,7 +78,7 @@ class Material(Replaceable):
     def __post_init__(self) -> None:
         for key in ("ambient", "diffuse", "specular", "emission"):
             object.__setattr__(self, key, vector3(key, getattr(self, key)))
-        for key in ("reflective", "transmissive"):
+        for key in ("reflective", "transmissive", "absorption"):
             object.__setattr__(self, key, vector3(key, getattr(self, key), lo=0.0))
         object.__setattr__(self, "shininess", number("shininess", self.shininess, lo=0.0))
         object.__setattr__(self, "ior", number("ior", self.ior, lo=0.0, lo_open=True))

@@ -18,25 +18,31 @@ import warnings
 import numpy as np
 
 from phong._kernels import trace as k
+from phong._kernels import trace_maps as tm
 from phong.errors import PhongWarning
 from phong.lighting.layout import pack_lights, pack_materials, pack_model
+from phong.raster.texturing import surface_maps
 from phong.raster.vertex import FrameGeometry, vertex_stage
 from phong.scene.scene import Scene
 from phong.scene.tracing import FRESNEL_MODES, TraceSettings
+from phong.trace.area import pack_area
 from phong.trace.embree import EmbreeIntersector
 from phong.trace.rays import Hits, Intersector
 
 MAX_SHADOW_LAYERS = 16  # transmissive occluders a shadow ray passes before it is stopped
+MAX_CUT_LAYERS = 16  # cut-out (alpha-mapped) samples a ray passes before it is stopped
 CHUNK_RAYS = 1 << 19  # camera rays followed through their bounces together
 
 
 def pack_optics(materials: list) -> np.ndarray:
     """(M, OPT_SIZE) float32 rows: reflective rgb (kr·C_r), transmissive rgb (kt·C_t), ior,
-    and 1 where the material asks for Fresnel weighting itself (an MTL's illum 5 or 7)."""
+    1 where the material asks for Fresnel weighting itself (an MTL's illum 5 or 7), and its
+    medium's absorption sigma_a rgb."""
     from phong.io.mtl import FRESNEL
     from phong.scene.materials import DEFAULT_MATERIAL
 
-    rows = [(*m.reflective, *m.transmissive, m.ior, float(m.extra.get("illum") in FRESNEL))
+    rows = [(*m.reflective, *m.transmissive, m.ior, float(m.extra.get("illum") in FRESNEL),
+             *m.absorption)
             for m in (materials or [DEFAULT_MATERIAL])]
     return np.ascontiguousarray(np.array(rows, dtype=np.float32).reshape(-1, k.OPT_SIZE))
 
@@ -89,10 +95,14 @@ class _Frame:
     """What every bounce reads: the geometry, the packed rows and the intersector."""
 
     def __init__(self, scene: Scene, geo: FrameGeometry, specular: str, settings: TraceSettings,
-                 shadows: bool | None, intersector: Intersector | None):
+                 shadows: bool | None, intersector: Intersector | None, srgb: bool):
         self.geo = geo
         view = scene.camera.view_from_world()
+        # the material maps, as Phong shading applies them (the level of detail: ray cones)
+        self.maps = surface_maps(scene, geo, "phong", 1, view, srgb=srgb)
+        self.cutting = self.maps is not None and self.maps.mat_alpha.shape[0] > 0
         self.lights = pack_lights(scene.lights, view)
+        self.area = pack_area(scene.lights, view)
         self.model = pack_model(scene.light_model, specular)
         self.mats = pack_materials(geo.materials)
         self.opt = pack_optics(geo.materials)
@@ -107,6 +117,65 @@ class _Frame:
         kt = self.opt[geo.obj_mat[geo.face_obj, 0], k.OPT_TRANSMISSIVE:k.OPT_TRANSMISSIVE + 3]
         self.face_kt = kt.mean(axis=1, dtype=np.float32)
         self.clear_faces = bool((self.face_kt > 0).any())
+        # and the mean sigma_a of its medium, with the winding's normal (which side is in)
+        self.face_sigma = self.opt[geo.obj_mat[geo.face_obj, 0],
+                                   k.OPT_ABSORPTION:k.OPT_ABSORPTION + 3].mean(axis=1)
+        self.absorbing = bool((self.face_sigma > 0).any())
+        self.face_normal = np.zeros((0, 3), np.float32)
+        if self.absorbing or self.cutting:  # the winding's normals, for which side a ray meets
+            p = pos[geo.faces]
+            g = np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0])
+            g[geo.obj_mirror[geo.face_obj]] *= -1.0
+            self.face_normal = g
+        self.no_tc = np.zeros((1, tm.TC_SIZE), np.float32)
+
+    def texcoords(self, dirs, hits, cone) -> np.ndarray:
+        """The hits' texture coordinates and level of detail (`hit_texcoords`), when the
+        frame has maps."""
+        if self.maps is None:
+            return self.no_tc
+        tc = np.empty((hits.face.shape[0], tm.TC_SIZE), np.float32)
+        tm.hit_texcoords(dirs, hits.t, hits.face, hits.u, hits.v, cone, self.maps.uvs,
+                         self.geo.vertices.view_pos, self.geo.faces, tc)
+        return tc
+
+    def cut(self, dirs, hits, cone) -> np.ndarray:
+        """(N,) bool: the hits an alpha map cuts out (the material of the side the ray meets:
+        the back material where a two-sided model lights a back face)."""
+        face = np.maximum(hits.face, 0)
+        rows = self.geo.obj_mat[self.geo.face_obj[face], 0]
+        if self.two_side:
+            back = np.einsum("ij,ij->i", self.face_normal[face], dirs) > 0
+            rows = np.where(back, self.geo.obj_mat[self.geo.face_obj[face], 1], rows)
+        out = np.empty(face.shape[0], np.uint8)
+        tm.cut_hits(self.maps, hits.face, np.ascontiguousarray(rows, np.int32),
+                    self.texcoords(dirs, hits, cone), out)
+        return out.view(bool)
+
+    def solid_hits(self, org, dirs, tmax, cone, hits: Hits | None = None) -> Hits:
+        """The nearest hit of each ray that no alpha map cuts out: rays through a cut-out
+        sample go on from beyond it, up to MAX_CUT_LAYERS times (then they escape)."""
+        if hits is None:
+            hits = self.isect.hit(org, dirs, tmax)
+        if not self.cutting:
+            return hits
+        live = np.flatnonzero(self.cut(dirs, hits, cone))
+        t, face, u, v = (a.copy() for a in hits)
+        for _ in range(MAX_CUT_LAYERS):
+            if live.size == 0:
+                break
+            step = t[live] * np.float32(1.0 + 1e-5) + np.float32(1e-5) * self.scale
+            far = step >= tmax[live]
+            face[live[far]], t[live[far]] = -1, np.inf
+            live, step = live[~far], step[~far]
+            more = self.isect.hit(org[live] + dirs[live] * step[:, None], dirs[live],
+                                  tmax[live] - step)
+            t[live] = more.t + step
+            face[live], u[live], v[live] = more.face, more.u, more.v
+            live = live[self.cut(dirs[live], Hits(t[live], face[live], u[live], v[live]),
+                                 cone[live])]
+        face[live], t[live] = -1, np.inf  # still cut out after that many layers
+        return Hits(t, face, u, v)
 
     def records(self, org, dirs, hits):
         """The hit records and the spawned rays' offsets (`hit_records`)."""
@@ -119,14 +188,15 @@ class _Frame:
                       g.colors, self.two_side, self.scale, rec, eps)
         return rec, eps
 
-    def visibility(self, rec, face, eps) -> tuple[np.ndarray, int]:
-        """(K, L) float32 S_i at each hit, and the number of shadow rays traced."""
+    def visibility(self, rec, face, eps, seed) -> tuple[np.ndarray, int]:
+        """(K, L) float32 S_i at each hit, and the number of shadow rays traced; seed (K,)
+        int64: each hit's sample, which picks its area lights' points."""
         n, n_l = face.shape[0], self.lights.shape[0]
         vis = np.ones((n, max(n_l, 1)), dtype=np.float32)
         if n_l == 0 or not self.casting.any() or n == 0:
             return vis, 0
         counts = np.empty(n, np.int64)
-        k.count_shadow_rays(rec, face, self.lights, self.casting, eps, counts)
+        k.count_shadow_rays(rec, face, self.lights, self.area, self.casting, eps, counts)
         start = np.zeros(n + 1, np.int64)
         np.cumsum(counts, out=start[1:])
         m = int(start[-1])
@@ -134,84 +204,115 @@ class _Frame:
         dirs = np.empty((m, 3), np.float32)
         tmax = np.empty(m, np.float32)
         rows = np.empty(m, np.int64)
-        k.shadow_rays(rec, face, self.lights, self.casting, eps, start, org, dirs, tmax, rows)
+        share = np.empty(m, np.float32)
+        k.shadow_rays(rec, face, self.lights, self.area, self.casting, eps, seed, start, org,
+                      dirs, tmax, rows, share)
         blocked = self.isect.occluded(org, dirs, tmax)
+        passed = (~blocked).astype(np.float32)
         traced = m
-        k.set_visibility(vis, rows, blocked)
-        if not self.clear_faces or not blocked.any():
-            return vis, traced
-        # a blocked ray may be blocked by transmissive occluders only, which let kt·C_t (its
-        # mean over the channels) through: followed layer by layer, up to MAX_SHADOW_LAYERS
-        rows = rows[blocked]
-        org, dirs, tmax = org[blocked], dirs[blocked], tmax[blocked]
-        share = np.ones(rows.size, np.float32)
-        live = np.arange(rows.size)
+        if (self.clear_faces or self.cutting) and blocked.any():
+            # a blocked ray may be blocked by transmissive or cut-out occluders only
+            through, more = self._through_layers(org[blocked], dirs[blocked], tmax[blocked],
+                                                 eps[rows[blocked] // n_l])
+            passed[blocked] = through
+            traced += more
+        k.set_visibility(vis, rows, share, passed)
+        return vis, traced
+
+    def _through_layers(self, org, dirs, tmax, eps) -> tuple[np.ndarray, int]:
+        """What blocked shadow rays let through, followed layer by layer up to
+        MAX_SHADOW_LAYERS: each transmissive occluder's kt·C_t (its mean over the
+        channels), and inside an absorbing medium exp(-sigma_a·d) (sigma_a's mean) over the
+        distance d from where the ray entered it (its origin when it started inside) to where
+        it leaves; and the rays traced."""
+        share = np.ones(org.shape[0], np.float32)
+        live = np.arange(org.shape[0])
+        travelled = np.zeros(org.shape[0], np.float32)
+        entered = np.zeros(org.shape[0], np.float32)
+        traced = 0
         for _ in range(MAX_SHADOW_LAYERS):
             if live.size == 0:
                 break
             hits = self.isect.hit(org[live], dirs[live], tmax[live])
             traced += live.size
             hit = hits.face >= 0
-            kt = np.where(hit, self.face_kt[np.maximum(hits.face, 0)], 1.0)
+            f = np.maximum(hits.face, 0)
+            kt = np.where(hit, self.face_kt[f], 1.0)
+            if self.cutting:  # an alpha map's cut-out sample lets everything through
+                through = self.cut(dirs[live], hits, np.zeros((live.size, 2), np.float32))
+                kt[through] = 1.0
+                hit &= ~through
+            if self.absorbing:
+                at = travelled[live] + np.where(hit, hits.t, 0.0)
+                leaving = hit & (np.einsum("ij,ij->i", self.face_normal[f], dirs[live]) > 0)
+                kt = kt * np.where(leaving, np.exp(-self.face_sigma[f] * (at - entered[live])),
+                                   1.0)
+                entered[live] = np.where(hit & ~leaving, at, entered[live])
             share[live] *= kt
-            go = hit & (kt > 0)
+            go = (hits.face >= 0) & (kt > 0)
             live, t = live[go], hits.t[go]
-            step = t + 2.0 * eps[rows[live] // n_l]
+            step = t + 2.0 * eps[live]
             org[live] += dirs[live] * step[:, None]
             tmax[live] -= step
+            travelled[live] += step
             keep = tmax[live] > 0
             live = live[keep]
         share[live] = 0.0  # still blocked after that many layers
-        vis.reshape(-1)[rows] = share
-        return vis, traced
+        return share, traced
 
 
-def _bounces(frame: _Frame, settings: TraceSettings, org, dirs, tmax, sample, acc, depth,
+def _bounces(frame: _Frame, settings: TraceSettings, org, dirs, tmax, cone, sample, acc, depth,
              stats, env, sky, world_from_view, bg, clip_from_view, clamp,
              first_hits: Hits | None = None) -> None:
-    """Follow camera rays (org, dirs, tmax; the frame's samples `sample`) and the rays they
-    spawn, adding each one's light to acc[sample]; depth: the camera rays' window depth;
+    """Follow camera rays (org, dirs, tmax, ray cones; the frame's samples `sample`) and the
+    rays they spawn, adding each one's light to acc[sample]; depth: the camera rays' window depth;
     first_hits: what the camera rays hit, when the rasterizer gave it (hybrid)."""
     zero = np.zeros(3, np.float32)
     weight = np.ones((sample.size, 3), np.float32)
+    medium = np.full(sample.size, k.AIR, np.int32)  # the camera is outside every mesh
     geo = frame.geo
     for bounce in range(settings.max_depth + 1):
         if sample.size == 0:
             break
-        hits = (first_hits if bounce == 0 and first_hits is not None
-                else frame.isect.hit(org, dirs, tmax))
+        hits = frame.solid_hits(org, dirs, tmax, cone,
+                                first_hits if bounce == 0 else None)
+        tc = frame.texcoords(dirs, hits, cone)
         looked_up = env is not None and (sky or bounce > 0)
         rec, eps = frame.records(org, dirs, hits)
         if bounce == 0:
             k.window_depth(rec, hits.face, clip_from_view, depth)
-        vis, traced = frame.visibility(rec, hits.face, eps)
+        vis, traced = frame.visibility(rec, hits.face, eps, sample * (settings.max_depth + 1)
+                                       + bounce)
         stats["shadow"] += traced
         m = sample.size
         color = np.empty((m, 3), np.float32)
         child_org = np.empty((2 * m, 3), np.float32)
         child_dir = np.empty((2 * m, 3), np.float32)
         child_weight = np.empty((2 * m, 3), np.float32)
+        child_medium = np.empty(2 * m, np.int32)
+        child_cone = np.empty((2 * m, 2), np.float32)
         child_ok = np.empty(2 * m, np.uint8)
-        k.shade_hits(rec, hits.face, dirs, weight, vis, frame.mats, frame.opt, frame.lights,
-                     frame.model, geo.obj_track, geo.face_obj, bounce == 0, frame.fresnel,
-                     frame.cutoff, eps, clamp, zero if looked_up else bg, color, child_org,
-                     child_dir, child_weight, child_ok)
+        k.shade_hits(rec, hits.face, hits.t, hits.u, hits.v, dirs, weight, medium, cone, vis,
+                     frame.mats, frame.opt, frame.lights, frame.model, geo.obj_track,
+                     geo.face_obj, frame.maps, tc, bounce == 0, frame.fresnel, frame.cutoff, eps,
+                     clamp, zero if looked_up else bg, color, child_org, child_dir, child_weight,
+                     child_medium, child_cone, child_ok)
         if looked_up:  # escaped rays see the environment
             miss = np.flatnonzero(hits.face < 0)
             color[miss] = weight[miss] * env.sample(dirs[miss] @ world_from_view.T)
         k.accumulate(acc, sample, color)
         if bounce == settings.max_depth:
             break
-        org, dirs, weight, sample = k.compact_children(child_ok, child_org, child_dir,
-                                                       child_weight, sample)
+        org, dirs, weight, medium, cone, sample = k.compact_children(
+            child_ok, child_org, child_dir, child_weight, child_medium, child_cone, sample)
         tmax = np.full(sample.size, k.FAR, np.float32)
         stats["secondary"] += sample.size
 
 
 def trace(scene: Scene, width: int, height: int, grid: int, specular: str, background,
           sky: bool, clamp: bool, shadows: bool | None, progress=None,
-          intersector: Intersector | None = None, geo: FrameGeometry | None = None
-          ) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
+          intersector: Intersector | None = None, geo: FrameGeometry | None = None,
+          srgb: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
     """Trace `scene`: rgb (H, W, 3) float32 linear, depth (H, W) float32 window depth of
     the nearest camera-ray hit (1 where none), coverage (H, W) float32 (the share of the
     pixel's camera rays that hit), and the rays traced by kind.
@@ -219,13 +320,14 @@ def trace(scene: Scene, width: int, height: int, grid: int, specular: str, backg
     grid : samples per axis; background : (3,) float32 where rays escape (camera rays:
     the environment instead when `sky`; other rays: the environment when there is one);
     geo : the frame's `vertex_stage` output, when the caller has it
+    srgb : colour maps are decoded from sRGB (`phong.render`'s srgb)
     """
     settings = scene.trace
     view_from_world = scene.camera.view_from_world()
     clip_from_view = scene.camera.clip_from_view(width / height)
     if geo is None:
         geo = vertex_stage(scene, view_from_world, clip_from_view)
-    frame = _Frame(scene, geo, specular, settings, shadows, intersector)
+    frame = _Frame(scene, geo, specular, settings, shadows, intersector, srgb)
     env = scene.environment
     world_from_view = (np.eye(3) if env is None or env.kind == "sphere_map"
                        else np.linalg.inv(view_from_world)[:3, :3])
@@ -248,7 +350,8 @@ def trace(scene: Scene, width: int, height: int, grid: int, specular: str, backg
         org = np.empty((count, 3), np.float32)
         dirs = np.empty((count, 3), np.float32)
         tmax = np.empty(count, np.float32)
-        k.camera_rays(view_from_clip, width, height, grid, offsets, first, org, dirs, tmax)
+        cone = np.empty((count, 2), np.float32)
+        k.camera_rays(view_from_clip, width, height, grid, offsets, first, org, dirs, tmax, cone)
         sample = np.arange(first, first + count, dtype=np.int64)
         first_hits = None
         if hybrid:
@@ -256,7 +359,7 @@ def trace(scene: Scene, width: int, height: int, grid: int, specular: str, backg
             first_hits = Hits(np.empty(count, np.float32), face0[part], u0[part], v0[part])
             k.ray_distances(org, dirs, first_hits.face, first_hits.u, first_hits.v,
                             geo.vertices.view_pos, geo.faces, first_hits.t)
-        _bounces(frame, settings, org, dirs, tmax, sample, acc, depth[first:first + count],
+        _bounces(frame, settings, org, dirs, tmax, cone, sample, acc, depth[first:first + count],
                  stats, env, sky, world_from_view, bg, clip_from_view, clamp, first_hits)
         if progress is not None:
             progress(first // CHUNK_RAYS + 1, len(chunks))
@@ -272,13 +375,6 @@ def trace(scene: Scene, width: int, height: int, grid: int, specular: str, backg
 def warn_untraced(scene: Scene, cull: bool) -> None:
     """Say what method = 'trace' does not draw in this version."""
     materials = [m for o in scene.objects for m in (o.material, o.back_material) if m]
-    maps = [m.name for m in materials if any(getattr(m, key) is not None for key in (
-        "texture", "specular_map", "shininess_map", "alpha_map", "emission_map", "normal_map",
-        "bump_map"))]
-    if maps:
-        warnings.warn(f"texture maps of {', '.join(sorted(set(maps)))} are not applied by "
-                      "method = 'trace' in this version (the rasterizer applies them)",
-                      PhongWarning, stacklevel=3)
     over = sorted({m.name for m in materials
                    if any(r + t > 1.0 for r, t in zip(m.reflective, m.transmissive, strict=True))})
     if over:
