@@ -490,6 +490,22 @@ def test_area_lights_cast_soft_shadows(shape):
     assert np.array_equal(again.rgb, img.rgb)  # the same points on every render
 
 
+def test_shadow_rays_are_made_in_bounded_batches(monkeypatch):
+    """Many shadow rays per hit (an area light's) are made and traced a batch of hits at a
+    time: the image is the same whatever the batch size."""
+    import phong.trace.whitted as whitted
+
+    light = phong.Light(type="point", position=(0.0, 3.0, 1.0), area="sphere", area_radius=0.4,
+                        area_samples=9)
+    ball = phong.Object(shapes.sphere(0.5, 32, 16), MATTE,
+                        transform=phong.transform_matrix(translate=(0.0, 0.6, 0.0)))
+    scene = phong.Scene(camera=phong.Camera(eye=(0.0, 2.0, 4.0), target=(0.0, 0.3, 0.0)),
+                        lights=[light], objects=[ball, phong.Object(shapes.plane(6.0))])
+    whole = phong.render(scene, 48, 36, method="trace", samples=1).rgb
+    monkeypatch.setattr(whitted, "MAX_SHADOW_BATCH", 50)
+    assert np.array_equal(phong.render(scene, 48, 36, method="trace", samples=1).rgb, whole)
+
+
 def test_scene_files_and_the_cli_reach_the_tracer(tmp_path):
     scene_file = tmp_path / "s.toml"
     scene_file.write_text("""

@@ -31,6 +31,7 @@ from phong.trace.rays import Hits, Intersector
 
 MAX_SHADOW_LAYERS = 16  # transmissive occluders a shadow ray passes before it is stopped
 MAX_CUT_LAYERS = 16  # cut-out (alpha-mapped) samples a ray passes before it is stopped
+MAX_SHADOW_BATCH = 1 << 22  # shadow rays made at once (area lights' many per hit)
 CHUNK_RAYS = 1 << 19  # camera rays followed through their bounces together
 
 
@@ -197,9 +198,28 @@ class _Frame:
             return vis, 0
         counts = np.empty(n, np.int64)
         k.count_shadow_rays(rec, face, self.lights, self.area, self.casting, eps, counts)
+        ends = np.cumsum(counts)
+        traced = 0
+        first = 0
+        while first < n:  # hits in groups of at most MAX_SHADOW_BATCH rays (area lights)
+            base = ends[first - 1] if first else 0
+            last = max(int(np.searchsorted(ends, base + MAX_SHADOW_BATCH, side="right")),
+                       first + 1)
+            part = slice(first, last)
+            traced += self._shadow_batch(rec[part], face[part], eps[part], seed[part],
+                                         counts[part], vis[part])
+            first = last
+        return vis, traced
+
+    def _shadow_batch(self, rec, face, eps, seed, counts, vis) -> int:
+        """S_i of a group of hits into vis (their rows), from their shadow rays; the rays
+        traced."""
+        n, n_l = face.shape[0], self.lights.shape[0]
         start = np.zeros(n + 1, np.int64)
         np.cumsum(counts, out=start[1:])
         m = int(start[-1])
+        if m == 0:
+            return 0
         org = np.empty((m, 3), np.float32)
         dirs = np.empty((m, 3), np.float32)
         tmax = np.empty(m, np.float32)
@@ -217,7 +237,7 @@ class _Frame:
             passed[blocked] = through
             traced += more
         k.set_visibility(vis, rows, share, passed)
-        return vis, traced
+        return traced
 
     def _through_layers(self, org, dirs, tmax, eps) -> tuple[np.ndarray, int]:
         """What blocked shadow rays let through, followed layer by layer up to
