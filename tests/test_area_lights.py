@@ -301,6 +301,17 @@ def test_the_centre_inside_a_sphere_for_one_sample_and_for_a_point():
     np.testing.assert_array_equal(_points(area, 2, (4, 5, 6), (0, 0, 0), 1, 3), [(4, 5, 6)])
 
 
+@pytest.mark.nojit
+def test_a_radius_below_float32s_range_is_the_centre():
+    """area_radius = 1e-300 is valid but packs to 0 in float32: its points are the centre
+    (finite), not the NaN of a zero-sized cone."""
+    tiny = Light(position=(0.0, 3.0, 0.0), area="sphere", area_radius=1e-300, area_samples=8)
+    area = _area(tiny)
+    assert area[0, AREA_RADIUS] == 0.0
+    np.testing.assert_array_equal(_points(area, 0, (0.0, 3.0, 0.0), (1.0, 0.0, 0.0), 8, 5),
+                                  np.tile((0.0, 3.0, 0.0), (8, 1)))
+
+
 # ---------------------------------------------------------------- packing
 
 @pytest.mark.nojit

@@ -84,7 +84,7 @@ def _sphere_point(cx, cy, cz, r, px, py, pz, a, b):
     """The point of the sphere (centre c, radius r) seen from p in the direction (a, b) of
     the cone of the sphere's visible cap, uniform in solid angle: cos θ = 1 - a·(1 - cos
     θ_max), cos θ_max = sqrt(1 - r²/d²), φ = 2π·b about p→c; the sphere's centre when p
-    is inside it or on it.
+    is inside it or on it, or the radius is 0 (a radius below float32's range, packed).
 
     pbrt-v4 `Sphere::Sample(ctx, u)`: the point is c + r·n with n at the angle α from c→p,
     cos α = sin²θ / sin θ_max + cos θ·sqrt(1 - sin²θ / sin²θ_max) (the ray's nearest
@@ -94,7 +94,7 @@ def _sphere_point(cx, cy, cz, r, px, py, pz, a, b):
     wx, wy, wz = cx - px, cy - py, cz - pz
     d2 = wx * wx + wy * wy + wz * wz
     r2 = r * r
-    if d2 <= r2:
+    if d2 <= r2 or not r2 > 0.0:
         return cx, cy, cz
     d = math.sqrt(d2)
     wx, wy, wz = wx / d, wy / d, wz / d

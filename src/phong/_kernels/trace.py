@@ -304,18 +304,15 @@ def shadow_rays(rec, face, lights, area, casting, eps, seed, start, origins, dir
             if not ray[0]:
                 continue
             n = np.int64(area[i, AREA_SAMPLES])
-            if n <= 1:
-                origins[row, 0], origins[row, 1], origins[row, 2] = ray[1], ray[2], ray[3]
-                directions[row, 0], directions[row, 1], directions[row, 2] = (ray[4], ray[5],
-                                                                            ray[6])
-                tmax[row] = ray[7]
-                target[row] = k * n_l + i
-                share[row] = F1
-                row += 1
-                continue
             for smp in range(n):
-                _area_ray(rec, k, lights, area, i, eps, smp, seed[k] * n_l + i, origins,
-                          directions, tmax, row)
+                if n == 1:  # to the light's position
+                    origins[row, 0], origins[row, 1], origins[row, 2] = ray[1], ray[2], ray[3]
+                    directions[row, 0], directions[row, 1], directions[row, 2] = (
+                        ray[4], ray[5], ray[6])
+                    tmax[row] = ray[7]
+                else:
+                    _area_ray(rec, k, lights, area, i, eps, smp, seed[k] * n_l + i, origins,
+                              directions, tmax, row)
                 target[row] = k * n_l + i
                 share[row] = F1 / np.float32(n)
                 row += 1

@@ -140,27 +140,30 @@ class _Frame:
                          self.geo.vertices.view_pos, self.geo.faces, tc)
         return tc
 
-    def cut(self, dirs, hits, cone) -> np.ndarray:
-        """(N,) bool: the hits an alpha map cuts out (the material of the side the ray meets:
-        the back material where a two-sided model lights a back face)."""
+    def cut(self, dirs, hits, tc) -> np.ndarray:
+        """(N,) bool: the hits an alpha map cuts out, from their texture coordinates tc
+        (`texcoords`; the material of the side the ray meets: the back material where a
+        two-sided model lights a back face)."""
         face = np.maximum(hits.face, 0)
         rows = self.geo.obj_mat[self.geo.face_obj[face], 0]
         if self.two_side:
             back = np.einsum("ij,ij->i", self.face_normal[face], dirs) > 0
             rows = np.where(back, self.geo.obj_mat[self.geo.face_obj[face], 1], rows)
         out = np.empty(face.shape[0], np.uint8)
-        tm.cut_hits(self.maps, hits.face, np.ascontiguousarray(rows, np.int32),
-                    self.texcoords(dirs, hits, cone), out)
+        tm.cut_hits(self.maps, hits.face, np.ascontiguousarray(rows, np.int32), tc, out)
         return out.view(bool)
 
-    def solid_hits(self, org, dirs, tmax, cone, hits: Hits | None = None) -> Hits:
-        """The nearest hit of each ray that no alpha map cuts out: rays through a cut-out
-        sample go on from beyond it, up to MAX_CUT_LAYERS times (then they escape)."""
+    def solid_hits(self, org, dirs, tmax, cone, hits: Hits | None = None
+                   ) -> tuple[Hits, np.ndarray]:
+        """The nearest hit of each ray that no alpha map cuts out, and its texture
+        coordinates (`texcoords`): rays through a cut-out sample go on from beyond it, up to
+        MAX_CUT_LAYERS times (then they escape)."""
         if hits is None:
             hits = self.isect.hit(org, dirs, tmax)
+        tc = self.texcoords(dirs, hits, cone)
         if not self.cutting:
-            return hits
-        live = np.flatnonzero(self.cut(dirs, hits, cone))
+            return hits, tc
+        live = np.flatnonzero(self.cut(dirs, hits, tc))
         t, face, u, v = (a.copy() for a in hits)
         for _ in range(MAX_CUT_LAYERS):
             if live.size == 0:
@@ -173,10 +176,11 @@ class _Frame:
                                   tmax[live] - step)
             t[live] = more.t + step
             face[live], u[live], v[live] = more.face, more.u, more.v
-            live = live[self.cut(dirs[live], Hits(t[live], face[live], u[live], v[live]),
-                                 cone[live])]
+            again = Hits(t[live], face[live], u[live], v[live])
+            tc[live] = self.texcoords(dirs[live], again, cone[live])
+            live = live[self.cut(dirs[live], again, tc[live])]
         face[live], t[live] = -1, np.inf  # still cut out after that many layers
-        return Hits(t, face, u, v)
+        return Hits(t, face, u, v), tc
 
     def records(self, org, dirs, hits):
         """The hit records and the spawned rays' offsets (`hit_records`)."""
@@ -259,7 +263,8 @@ class _Frame:
             f = np.maximum(hits.face, 0)
             kt = np.where(hit, self.face_kt[f], 1.0)
             if self.cutting:  # an alpha map's cut-out sample lets everything through
-                through = self.cut(dirs[live], hits, np.zeros((live.size, 2), np.float32))
+                through = self.cut(dirs[live], hits, self.texcoords(
+                    dirs[live], hits, np.zeros((live.size, 2), np.float32)))
                 kt[through] = 1.0
                 hit &= ~through
             if self.absorbing:
@@ -294,9 +299,7 @@ def _bounces(frame: _Frame, settings: TraceSettings, org, dirs, tmax, cone, samp
     for bounce in range(settings.max_depth + 1):
         if sample.size == 0:
             break
-        hits = frame.solid_hits(org, dirs, tmax, cone,
-                                first_hits if bounce == 0 else None)
-        tc = frame.texcoords(dirs, hits, cone)
+        hits, tc = frame.solid_hits(org, dirs, tmax, cone, first_hits if bounce == 0 else None)
         looked_up = env is not None and (sky or bounce > 0)
         rec, eps = frame.records(org, dirs, hits)
         if bounce == 0:
