@@ -560,6 +560,7 @@ def draw(case):
         q = GLU.gluNewQuadric()
         GLU.gluQuadricNormals(q, ENUM[case.get("normals", "smooth")])
         GLU.gluQuadricOrientation(q, ENUM[case.get("orientation", "outside")])
+        GLU.gluQuadricTexture(q, GL.GL_TRUE if case.get("texture") else GL.GL_FALSE)
         GLU_FN[kind](q, *args)
         GLU.gluDeleteQuadric(q)
     elif kind == "glut_solid_sierpinski_sponge":                # offset: a double[3]
@@ -593,6 +594,21 @@ def feedback(case, texgen):
     return a[:, 2:].reshape(-1, 3, 12)[..., 8:11].copy()    # the (s, t, r) texture coordinates
 
 
+def texcoords(case):
+    """The (s, t) GLU gives each triangle vertex (no texgen), from feedback."""
+    for c in (GL.GL_TEXTURE_GEN_S, GL.GL_TEXTURE_GEN_T, GL.GL_TEXTURE_GEN_R):
+        GL.glDisable(c)
+    GL.glEnable(GL.GL_TEXTURE_2D)
+    GL.glTexCoord4f(0.25, 0.75, 0, 1)
+    R.glFeedbackBuffer(NBUF, GL.GL_4D_COLOR_TEXTURE, fb)
+    R.glRenderMode(GL.GL_FEEDBACK)
+    draw(case)
+    k = R.glRenderMode(GL.GL_RENDER)
+    assert k >= 0, "feedback buffer overflow"
+    a = np.ctypeslib.as_array(fb)[:k].reshape(-1, 38)
+    return a[:, 2:].reshape(-1, 3, 12)[..., 8:10].copy()
+
+
 def flat_render(case):
     GL.glDisable(GL.GL_TEXTURE_2D)
     GL.glShadeModel(GL.GL_FLAT)
@@ -612,6 +628,8 @@ for n, case in enumerate(cases):
         continue
     out[f"pos{n}"] = feedback(case, GL.GL_OBJECT_LINEAR)
     out[f"nrm{n}"] = feedback(case, 0x8511)                  # GL_NORMAL_MAP
+    if case.get("texture"):
+        out[f"tex{n}"] = texcoords(case)
     if case["kind"] == "begin":
         out[f"lit{n}"] = flat_render(case)
 np.savez(sys.argv[2], **out)
@@ -648,6 +666,19 @@ CASES = {
     "glu_partial_disk": dict(kind="glu_partial_disk", args=[0.5, 2.0, 9, 3, 30.0, 135.0]),
     "glu_partial_disk-negative": dict(kind="glu_partial_disk",
                                       args=[0.0, 2.0, 9, 2, 30.0, -135.0], normals="none"),
+    # gluQuadricTexture: quad.c's texture coordinates
+    "glu_sphere-texture": dict(kind="glu_sphere", args=[1.3, 16, 9], texture=True),
+    "glu_sphere-texture-inside": dict(kind="glu_sphere", args=[1.3, 16, 9], texture=True,
+                                      orientation="inside"),
+    "glu_cylinder-texture": dict(kind="glu_cylinder", args=[1.0, 0.4, 2.5, 11, 3],
+                                 texture=True),
+    "glu_cylinder-texture-inside": dict(kind="glu_cylinder", args=[0.3, 1.7, 3.0, 7, 4],
+                                        texture=True, orientation="inside"),
+    "glu_disk-texture": dict(kind="glu_disk", args=[0.0, 2.0, 13, 3], texture=True),
+    "glu_disk-texture-annulus-inside": dict(kind="glu_disk", args=[0.5, 2.0, 13, 3],
+                                            texture=True, orientation="inside"),
+    "glu_partial_disk-texture": dict(kind="glu_partial_disk",
+                                     args=[0.0, 2.0, 9, 3, 30.0, -135.0], texture=True),
     "glut_solid_sphere": dict(kind="glut_solid_sphere", args=[1.3, 16, 9]),
     "glut_solid_sphere-two-stacks": dict(kind="glut_solid_sphere", args=[0.8, 5, 2]),
     "glut_solid_cube": dict(kind="glut_solid_cube", args=[1.0]),
@@ -700,7 +731,8 @@ def mesa(tmp_path_factory):
 
 
 def _ours(case):
-    kw = {k: case[k] for k in ("normals", "orientation", "current_normal") if k in case}
+    kw = {k: case[k] for k in ("normals", "orientation", "current_normal", "texture")
+          if k in case}
     return SHAPES[case["kind"]](*case["args"], **kw)
 
 
@@ -720,6 +752,17 @@ def test_matches_mesa_and_freeglut(mesa, name):
     if case.get("exact", True):
         # the float32 arithmetic is mirrored: the same bits as the C libraries
         assert dpos == 0.0 and dnrm == 0.0, (dpos, dnrm)
+
+
+@pytest.mark.parametrize("name", [k for k in ORDER if CASES[k].get("texture")])
+def test_quadric_texture_coordinates_match_libglu(mesa, name):
+    """gluQuadricTexture's (s, t) per triangle vertex, as libGLU gives them (feedback)."""
+    case, n = CASES[name], ORDER.index(name)
+    ref = mesa[f"tex{n}"]
+    st = [p.texcoords[S.triangulate(p.mode, len(p))] for p in _ours(case)]
+    ours = np.concatenate(st) if st else np.zeros((0, 3, 2))
+    assert ours.shape == ref.shape, "different triangle count"
+    assert np.abs(ours - ref).max() <= 1e-6
 
 
 @pytest.mark.parametrize("name", list(MODES))

@@ -323,7 +323,7 @@ def test_the_lookup_is_its_twins_percentage_closer_filter(pcf):
     """`shadow_factor` on a map of random depths (an orthographic map whose texel
     coordinates are view x, y and its depth view -z, no normal offset) against the formula
     the module states, at points inside, on the edges of and outside the map."""
-    from phong._kernels.shadows import PROJ_SIZE, PROJ_TEXEL, ShadowMaps, shadow_factor
+    from phong._kernels.shadows import PROJ_SIZE, PROJ_TEXEL, PROJ_ZA, ShadowMaps, shadow_factor
 
     rng = np.random.default_rng(pcf)
     n = 24
@@ -334,6 +334,7 @@ def test_the_lookup_is_its_twins_percentage_closer_filter(pcf):
     eye[0, 2, 2] = -1.0
     proj = np.zeros((1, PROJ_SIZE), dtype=np.float32)
     proj[0, PROJ_TEXEL] = 0.01
+    proj[0, PROJ_ZA] = 1.0  # window depth = linear depth: the map holds d
     maps = ShadowMaps(depth=depth[None], eye=eye, proj=proj, first=np.zeros(1, np.int32),
                       per_light=np.ones(1, np.int32), center=np.zeros((1, 3), np.float32),
                       params=np.array([pcf, 1.0, 1.5, 0.0], dtype=np.float32))
@@ -387,8 +388,7 @@ def test_the_maps_set_up_and_depth_raster_draw_what_clip_and_raster_draw(seed):
         slow = clip_stage(clip, faces, state)
         drawn = []
         for setup in (fast, slow):
-            target = DepthTarget(np.empty((r, r), np.float32), np.ones(4, np.uint8), 0.1, 6.0,
-                                 True)
+            target = DepthTarget(np.empty((r, r), np.float32), np.ones(4, np.uint8))
             draw_stage(setup, bin_stage(setup, r, r), state, None, target)
             drawn.append(target.depth)
         assert np.isfinite(drawn[1]).sum() > 500  # something was drawn

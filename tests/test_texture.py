@@ -65,6 +65,29 @@ def test_sampling_matches_the_spec_twin(random_texture, min_filter, wrap):
 
 
 @pytest.mark.nojit
+@pytest.mark.parametrize("min_filter", ["linear_mipmap_linear", "nearest_mipmap_nearest"])
+def test_8_bit_levels_are_kept_as_bytes_and_sample_as_their_floats(min_filter):
+    """An 8-bit image's level 0 is stored as bytes (a quarter of the memory); its box-filtered
+    levels, not whole 255ths, as floats; GL's byte uploads (every level 8-bit) all as bytes.
+    Either way the samples are the float twin's."""
+    rng = np.random.default_rng(11)
+    image = Texture(rng.integers(0, 256, (37, 20, 4), dtype=np.uint8), "bytes 20x37")
+    data = pack_textures([image])
+    assert data.level_u8[0] == 1 and not data.level_u8[1:].any()
+    assert data.texels8.shape == (20 * 37, 4) and data.texels8.dtype == np.uint8
+    levels = [np.rint(lv * 255) / 255 for lv in mip_levels(image.texels)]
+    gl_like = Texture.from_levels([lv.astype(np.float32) for lv in levels], "gl levels")
+    assert pack_textures([gl_like]).level_u8.all() and pack_textures([gl_like]).texels.size == 0
+    n = 400
+    uv = rng.uniform(-1.5, 2.5, (n, 2))
+    lod = rng.uniform(-1.0, 6.0, n)
+    for t in (image, gl_like):
+        sampler = Sampler(min_filter, "linear", "repeat", "mirrored_repeat")
+        np.testing.assert_allclose(sample(t, sampler, uv, lod), twin(t, sampler, uv, lod),
+                                   atol=1e-6)
+
+
+@pytest.mark.nojit
 @pytest.mark.parametrize("min_filter", ["nearest_mipmap_nearest", "nearest_mipmap_linear"])
 def test_magnification_extends_to_half_with_linear_mag_and_nearest_mipmaps(min_filter):
     """GL 2.1 §3.8.9: c = 1/2, so lambda = 0.4 magnifies (bilinear on level 0)."""

@@ -193,6 +193,36 @@ def tex_lit_sphere_separate_specular(g):
     g.gluSphere(q, 1.4, 32, 16)
 
 
+@program(W, 120)
+def tex_glu_can_cylinder_and_disks(g):
+    """A lit can: gluCylinder with gluQuadricTexture, a gluDisk lid and a gluPartialDisk
+    label on the far side, all textured with GLU's coordinates (GL_MODULATE)."""
+    setup_view(g)
+    g.glEnable(g.GL_LIGHTING)
+    g.glEnable(g.GL_LIGHT0)
+    g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, (1.0, 1.5, 2.0, 0.0))
+    material(g, diffuse=(0.9, 0.9, 0.9, 1))
+    bind_texture(g, pattern(16, seed=9).tobytes(), 16, 16, min_filter=g.GL_LINEAR,
+                 mag_filter=g.GL_LINEAR)
+    g.glEnable(g.GL_TEXTURE_2D)
+    q = g.gluNewQuadric()
+    g.gluQuadricTexture(q, g.GL_TRUE)
+    g.glPushMatrix()
+    g.glTranslatef(-1.4, -0.9, 0.0)
+    g.glRotatef(-75.0, 1.0, 0.0, 0.0)
+    g.glRotatef(25.0, 0.0, 0.0, 1.0)
+    g.gluCylinder(q, 0.8, 0.6, 1.8, 24, 3)
+    g.glTranslatef(0.0, 0.0, 1.8)
+    g.gluDisk(q, 0.0, 0.6, 24, 2)
+    g.glPopMatrix()
+    g.glPushMatrix()
+    g.glTranslatef(1.5, 0.0, 0.0)
+    g.gluQuadricOrientation(q, g.GLU_INSIDE)
+    g.glRotatef(180.0, 0.0, 1.0, 0.0)
+    g.gluPartialDisk(q, 0.3, 1.1, 20, 3, 40.0, 250.0)
+    g.glPopMatrix()
+
+
 @program(240, 100)
 def tex_env_modulate_decal_replace(g):
     """An RGBA texture with varying alpha on three smooth-coloured quads: GL_MODULATE,

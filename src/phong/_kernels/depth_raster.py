@@ -21,12 +21,14 @@ SPAN_MIN = 8  # a triangle this many samples wide in the tile is drawn by spans
 def rasterize_depth_tile(setup, bins, tile, x0, y0, x1, y1, depth, clamp_depth):
     """Rasterize tile `tile`, the samples [x0, x1) x [y0, y1), of `bins` into `depth`.
 
-    setup : `SetupTriangles`; bins : `TileBins`; depth : (TILE, TILE) float32 window depth,
-    the target's on entry, the nearest fragment's (GL_LESS) on return, indexed
-    [y - y0, x - x0]; clamp_depth : clamp each fragment's depth to [0, 1], as a polygon
-    offset asks (GL 2.1 §3.5.5).
+    setup : `SetupTriangles`; bins : `TileBins`; depth : (y1 - y0, x1 - x0) float32 window
+    depth (the map's own texels), the target's on entry, the nearest fragment's (GL_LESS)
+    on return, indexed [y - y0, x - x0]; clamp_depth : clamp each fragment's depth to
+    [0, 1], as a polygon offset asks (GL 2.1 §3.5.5). Returns whether any sample of the
+    tile is covered.
     """
     xy, z, bbox, items = setup.xy, setup.z, setup.bbox, bins.items
+    covered = False
     for it in range(bins.start[tile], bins.start[tile + 1]):
         t = items[it]
         bx0 = max(bbox[t, 0], x0)
@@ -51,6 +53,7 @@ def rasterize_depth_tile(setup, bins, tile, x0, y0, x1, y1, depth, clamp_depth):
                 xa, xb = _inside(e1_row, e1_dx, bx0, xa, xb)
                 xa, xb = _inside(e2_row, e2_dx, bx0, xa, xb)
                 if xa <= xb:
+                    covered = True
                     e1 = e1_row + (xa - bx0) * e1_dx
                     e2 = e2_row + (xa - bx0) * e2_dx
                     for lx in range(np.uint64(xa - x0), np.uint64(xb - x0 + 1)):
@@ -58,20 +61,25 @@ def rasterize_depth_tile(setup, bins, tile, x0, y0, x1, y1, depth, clamp_depth):
                         depth[ly, lx] = min(depth[ly, lx], zz)  # GL_LESS, depth written
                         e1 += e1_dx
                         e2 += e2_dx
-            else:  # narrow: each sample tested, without a branch (1.0 leaves the texel)
+            else:  # narrow: each sample tested, without a branch (+inf leaves the texel)
                 e0 = e0_row
                 e1 = e1_row
                 e2 = e2_row
+                inside = np.int64(-1)  # >= 0 once a sample is inside all three edges
                 for lx in range(np.uint64(bx0 - x0), np.uint64(bx1 - x0 + 1)):
                     zz = _depth_at(z0, dz1, dz2, e1 + b1, e2 + b2, inv_area, clamp_depth)
-                    zz = zz if (e0 | e1 | e2) >= 0 else np.float32(1.0)
+                    zz = zz if (e0 | e1 | e2) >= 0 else np.float32(np.inf)
+                    inside = max(inside, e0 | e1 | e2)
                     depth[ly, lx] = min(depth[ly, lx], zz)
                     e0 += e0_dx
                     e1 += e1_dx
                     e2 += e2_dx
+                if inside >= 0:
+                    covered = True
             e0_row += e0_dy
             e1_row += e1_dy
             e2_row += e2_dy
+    return covered
 
 
 @kernel(inline=True)

@@ -33,7 +33,7 @@ class EnvironmentLighting(NamedTuple):
     face_obj : (F,) int32; obj_mat : (O, 2) int32 front and back material rows
     mat_reflect : (M, 3) float32 the `reflective` colour kr·C_r of each material row
     frame : (4, 3) float32: rows 0-2 world_from_view's rotation, row 3 (perspective, 0, 0)
-    kind ... mag_filter : the `EnvironmentData`, field by field
+    kind ... level_u8 : the `EnvironmentData`, field by field
     """
 
     faces: np.ndarray
@@ -54,6 +54,8 @@ class EnvironmentLighting(NamedTuple):
     wrap_t: np.ndarray
     min_filter: np.ndarray
     mag_filter: np.ndarray
+    texels8: np.ndarray
+    level_u8: np.ndarray
 
 
 @kernel(counted=False)
@@ -84,7 +86,7 @@ def _environment(env, setup, t, w1, w2, side, m):
     rx, ry, rz = k * nx - vx, k * ny - vy, k * nz - vz
     data = EnvironmentData(env.kind, env.texels, env.level_offset, env.level_w, env.level_h,
                            env.first_level, env.num_levels, env.wrap_s, env.wrap_t,
-                           env.min_filter, env.mag_filter)
+                           env.min_filter, env.mag_filter, env.texels8, env.level_u8)
     if env.kind[0] != ENV_SPHERE:  # to world space
         w = env.frame
         rx, ry, rz = (w[0, 0] * rx + w[0, 1] * ry + w[0, 2] * rz,

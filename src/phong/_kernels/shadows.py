@@ -15,7 +15,12 @@ at the point, adds a constant bias and a normal offset:
 
     p' = p + normal_bias·t·sin(θ)·n                 normal offset (θ: angle of n to L)
     d  = depth of p' along the map's axis,  (u, v) its texel coordinates
-    S  = mean over the PCF box of [d - bias·t <= map(u + i, v + j)]
+    S  = mean over the PCF box of [z(d - bias·t) <= map(u + i, v + j)]
+
+The maps hold window depth z, as the raster draws it (no conversion per texel); the
+reference depth is taken to window depth instead, once per lookup: z(d) = (d - n)/(f - n)
+for an orthographic map, f/(f - n) - fn/((f - n)·d) for a perspective one (GL's depth of
+its projection, monotonic in d: the same comparisons as in linear depth).
 
 percentage-closer filtering over a (2r + 1)-texel box with bilinear weights at its edges
 (pcf = 2r + 1 texels; pcf = 0 is one nearest texel: hard edges).
@@ -41,8 +46,8 @@ from phong._jit import kernel
 F0, F1 = np.float32(0.0), np.float32(1.0)
 
 # proj columns
-PROJ_PERSPECTIVE, PROJ_TEXEL = 0, 1
-PROJ_SIZE = 2
+PROJ_PERSPECTIVE, PROJ_TEXEL, PROJ_ZA, PROJ_ZB = 0, 1, 2, 3
+PROJ_SIZE = 4
 # params entries
 PARAM_PCF, PARAM_BIAS, PARAM_SLOPE_BIAS, PARAM_NORMAL_BIAS = 0, 1, 2, 3
 
@@ -50,14 +55,16 @@ PARAM_PCF, PARAM_BIAS, PARAM_SLOPE_BIAS, PARAM_NORMAL_BIAS = 0, 1, 2, 3
 class ShadowMaps(NamedTuple):
     """The frame's shadow maps, in view space (`phong.raster.shadows`).
 
-    depth : (T, R, R) float32 per map texel the nearest surface's linear depth along the
-        map's axis (light eye space -z), +inf where nothing was drawn; rows bottom first
+    depth : (T, R, R) float32 per map texel the nearest surface's window depth z in
+        [0, 1], +inf where nothing was drawn; rows bottom first
     eye : (T, 3, 4) float32, the map's texel coordinates and depth from view space (affine
         rows): (x, y, d) = eye·(p, 1), d the linear depth of p along the map's axis, and
         texel coordinates (u, v) = (x, y) / d for a perspective map, (x, y) for an
         orthographic one (texel (i, j) spans [i, i + 1) x [j, j + 1))
     proj : (T, PROJ_SIZE) float32: perspective (1) or orthographic (0); the world size of
-        one texel (at depth 1 for perspective maps)
+        one texel (at depth 1 for perspective maps); za, zb, window depth from linear depth
+        d: z = za·d + zb (orthographic: za = 1/(f - n), zb = -n/(f - n)), z = za - zb/d
+        (perspective: za = f/(f - n), zb = fn/(f - n))
     first : (L,) int32, the first map of each light, -1 for an unshadowed light
     per_light : (L,) int32 maps per light: 1, or 6 for a cube (faces +x, -x, +y, -y, +z,
         -z of view space)
@@ -217,15 +224,25 @@ def shadow_factor(maps, i, p, n, ndl):
             d = d0 + off * _eye_row(maps, f, 2, nx, ny, nz)
             u = x0 + off * _eye_row(maps, f, 0, nx, ny, nz)
             v = y0 + off * _eye_row(maps, f, 1, nx, ny, nz)
+            ref = d - texel * maps.params[PARAM_BIAS]  # the reference's linear depth
+            za = maps.proj[f, PROJ_ZA]
+            zb = maps.proj[f, PROJ_ZB]
             inside = True
             if persp:
+                # 1/d (for u, v) and 1/ref (for z) from one division: r = 1/(d·ref); a ref
+                # at or behind the light (a bias past the point) is lit, as in linear depth
                 inside = d > 0.0
-                inv = F1 / d if inside else F0
+                dr = d * ref
+                r = F1 / dr if inside and dr > 0.0 else F0
+                inv = ref * r
                 u *= inv
                 v *= inv
+                z = za - zb * (d * r) if r > 0.0 else -np.float32(np.inf)
+            else:
+                z = za * ref + zb
             res = np.float32(maps.depth.shape[1])
             # far outside the map (a point beside a perspective map's plane): lit, no index
             if inside and abs(u) < 4.0 * res and abs(v) < 4.0 * res:
-                s = _pcf(maps, f, u, v, d - texel * maps.params[PARAM_BIAS])
+                s = _pcf(maps, f, u, v, z)
     return s
 

@@ -74,20 +74,15 @@ class VisibilityTarget(NamedTuple):
 class DepthTarget(NamedTuple):
     """A shadow map, bottom row first (window coordinates) (`phong.raster.shadows`).
 
-    depth : (H, W) float32, the nearest fragment's linear depth along the map's axis, +inf
-        where nothing is drawn (window depth z in [0, 1] is stored as near + z·(far - near)
-        for an orthographic map, 2fn / (f + n - (2z - 1)(f - n)) for a perspective one)
+    depth : (H, W) float32, the nearest fragment's window depth z in [0, 1], +inf where
+        nothing is drawn; the raster draws into it in place
     drawn : (tiles,) uint8, per tile 1 where `depth` may hold drawn texels, 0 where it is
         all +inf; read and updated, so that a map kept from frame to frame writes a tile
         that stays empty only once
-    near, far : float, the map's depth range; perspective : bool
     """
 
     depth: np.ndarray
     drawn: np.ndarray
-    near: float
-    far: float
-    perspective: bool
 
 
 @kernel(inline=True)
@@ -255,63 +250,43 @@ def _draw_visibility(target, tile_lo, tile_hi, setup, bins, state, inputs, maps,
 
 # --------------------------------------------------------------------------- DepthTarget
 @kernel(inline=True)
-def _store_depth(depth, x0, y0, x1, y1, zbuf, near, far, perspective):
-    """The tile's window depths as linear depth (`DepthTarget`); 1.0, the cleared depth (or
-    a fragment on the far plane), as +inf."""
-    for sy in range(y0, y1):
-        if perspective:  # one loop per kind, so that each vectorises
-            for sx in range(x0, x1):
-                z = zbuf[sy - y0, sx - x0]
-                depth[sy, sx] = np.inf if z >= 1.0 else (
-                    2.0 * far * near / (far + near - (2.0 * z - 1.0) * (far - near)))
-        else:
-            for sx in range(x0, x1):
-                z = zbuf[sy - y0, sx - x0]
-                depth[sy, sx] = np.inf if z >= 1.0 else near + z * (far - near)
-
-
-@kernel(inline=True)
-def _nearest(zbuf):
-    """The tile's nearest depth: 1.0 where no fragment was drawn (its texels stay +inf)."""
-    m = np.float32(1.0)
-    for ly in range(TILE):
-        for lx in range(TILE):
-            m = min(m, zbuf[ly, lx])
-    return m
+def _fill(view, value):
+    for ly in range(view.shape[0]):
+        for lx in range(view.shape[1]):
+            view[ly, lx] = value
 
 
 @kernel(parallel=True)
 def _draw_depth(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env):
+    """Each tile drawn in place, in the map's own texels: emptied to +inf where it held
+    depth, then rasterized (GL_LESS), with no tile buffer, copy or conversion after."""
     # bound by name: numba 0.68 drops this loop's writes to arrays unpacked from the tuple
     # (`a, b = target`), measured
     depth = target.depth
     drawn = target.drawn
-    near = np.float32(target.near)
-    far = np.float32(target.far)
-    perspective = target.perspective
+    inf = np.float32(np.inf)
     # as `rasterize_tile`: a polygon offset can take depth out of [0, 1], which is clamped
     clamp = state.offset_factor != 0.0 or state.offset_units != 0.0
     for tile in prange(tile_lo, tile_hi):
         x0, y0, x1, y1 = tile_rect(bins, tile)
+        view = depth[y0:y1, x0:x1]
+        if drawn[tile] != 0:  # what the last frame drew goes
+            _fill(view, inf)
         covered = False
         if bins.start[tile] < bins.start[tile + 1]:
-            zbuf = np.ones((TILE, TILE), dtype=np.float32)
             if maps is None:  # no alpha maps (compiled apart): depth only
-                rasterize_depth_tile(setup, bins, tile, x0, y0, x1, y1, zbuf, clamp)
+                covered = rasterize_depth_tile(setup, bins, tile, x0, y0, x1, y1, view, clamp)
             else:
-                tri = np.empty((TILE, TILE), dtype=np.int32)  # written, never read here
+                zbuf = np.full((TILE, TILE), inf, dtype=np.float32)
+                tri = np.full((TILE, TILE), -1, dtype=np.int32)
                 bw = np.empty((TILE, TILE, 2), dtype=np.float32)
                 rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf,
                                TileVisibility(tri, bw), maps)
-            covered = _nearest(zbuf) < 1.0
-            if covered:
-                _store_depth(depth, x0, y0, x1, y1, zbuf, near, far, perspective)
-                drawn[tile] = 1
-        if not covered and drawn[tile] != 0:  # empty now, drawn last time: cleared once
-            for sy in range(y0, y1):
-                for sx in range(x0, x1):
-                    depth[sy, sx] = np.inf
-            drawn[tile] = 0
+                for ly in range(y1 - y0):
+                    for lx in range(x1 - x0):
+                        view[ly, lx] = zbuf[ly, lx]
+                        covered = covered or tri[ly, lx] >= 0
+        drawn[tile] = 1 if covered else 0
 
 
 # one tile loop per target, compiled apart for one- and two-sided faces, so that the per-sample

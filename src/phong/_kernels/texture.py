@@ -47,14 +47,18 @@ class TextureData(NamedTuple):
     image stored row after row from v = 0 (GL's row order: the image file's bottom row
     first): texel (i, j) is ``texels[level_offset[l] + j * level_w[l] + i]``.
 
-    texels : (N, 4) float32, RGBA of every level of every image
-    level_offset : (L,) int64, the row of `texels` where level l starts
+    texels : (N, 4) float32, RGBA of the levels stored as floats
+    level_offset : (L,) int64, the row of `texels` (or of `texels8`) where level l starts
     level_w, level_h : (L,) int32, the level's width and height (GL: floor(size / 2^l), >= 1)
     first_level : (T,) int32, the row in the level arrays of entry tex's level 0
     num_levels : (T,) int32, its number of levels (1 + floor(log2(max(w, h))))
     wrap_s, wrap_t : (T,) int32, WRAP_* codes
     min_filter : (T,) int32, FILTER_* code (any of the six)
     mag_filter : (T,) int32, FILTER_NEAREST or FILTER_LINEAR
+    texels8 : (M, 4) uint8, RGBA·255 of the levels stored as bytes: those whose every value
+        is a whole number of 255ths (8-bit images, as GL's unsigned-byte uploads are), a
+        quarter of the memory, so a quarter of the cache lines a sample waits for
+    level_u8 : (L,) uint8, 1 where level l is in `texels8`, 0 where in `texels`
     """
 
     texels: np.ndarray
@@ -67,6 +71,8 @@ class TextureData(NamedTuple):
     wrap_t: np.ndarray
     min_filter: np.ndarray
     mag_filter: np.ndarray
+    texels8: np.ndarray
+    level_u8: np.ndarray
 
 
 class EnvironmentData(NamedTuple):
@@ -74,7 +80,7 @@ class EnvironmentData(NamedTuple):
     parallel loops take no tuple inside a tuple), with the map's kind first.
 
     kind : (1,) int32, ENV_CUBE, ENV_EQUIRECT or ENV_SPHERE
-    texels ... mag_filter : as `TextureData`; a cube's six faces are entries 0-5 in GL's
+    texels ... level_u8 : as `TextureData`; a cube's six faces are entries 0-5 in GL's
         order (+X, -X, +Y, -Y, +Z, -Z), an equirectangular or sphere map is entry 0
     """
 
@@ -89,6 +95,8 @@ class EnvironmentData(NamedTuple):
     wrap_t: np.ndarray
     min_filter: np.ndarray
     mag_filter: np.ndarray
+    texels8: np.ndarray
+    level_u8: np.ndarray
 
 
 @kernel(inline=True)
@@ -156,12 +164,12 @@ def _coordinate(s, wrap):
 @kernel(inline=True)
 def _axis(s, n, wrap, linear):
     """Along one axis of n texels, s from `_coordinate`: the texels i0, i1 to blend and the
-    weight alpha of i1. Nearest: i0 = i1 = floor(u), u = s·n; linear: i0 = floor(u - 1/2),
-    i1 = i0 + 1."""
+    weight alpha of i1 (float32). Nearest: i0 = i1 = floor(u), u = s·n; linear:
+    i0 = floor(u - 1/2), i1 = i0 + 1."""
     x = s * n - 0.5 if linear else s * n
     f = np.floor(x)  # a float: alpha = x - f needs no conversion back from int64
     i0 = np.int64(f)
-    alpha = x - f if linear else 0.0
+    alpha = np.float32(x - f) if linear else F0
     i1 = i0 + 1 if linear else i0
     if wrap == WRAP_REPEAT:
         # i mod n (never negative), by a division only where i is off the texture: integer
@@ -178,15 +186,25 @@ def _axis(s, n, wrap, linear):
 
 @kernel(inline=True)
 def _blend(atlas, k00, k10, k01, k11, w00, w10, w01, w11, c):
-    # texels read through the tuple (`_jit`'s rule 2: no array bound to a local name), at
-    # unsigned rows: numba checks a signed index for negative wraparound at every read
+    # float32 weights times float32 texels: no conversion per texel and channel (32 per
+    # trilinear sample, measured). Texels read through the tuple (`_jit`'s rule 2: no array
+    # bound to a local name), at unsigned rows: numba checks a signed index for negative
+    # wraparound at every read
     return (w00 * atlas.texels[k00, c] + w10 * atlas.texels[k10, c]
             + w01 * atlas.texels[k01, c] + w11 * atlas.texels[k11, c])
 
 
 @kernel(inline=True)
+def _blend8(atlas, k00, k10, k01, k11, w00, w10, w01, w11, c):
+    # bytes weighted, then scaled to [0, 1] once (to a rounding of the float texels' blend)
+    return (w00 * np.float32(atlas.texels8[k00, c]) + w10 * np.float32(atlas.texels8[k10, c])
+            + w01 * np.float32(atlas.texels8[k01, c])
+            + w11 * np.float32(atlas.texels8[k11, c])) * np.float32(1.0 / 255.0)
+
+
+@kernel(inline=True)
 def _filter_level(atlas, lvl, s, t, wrap_s, wrap_t, linear):
-    """RGBA (float64) of level lvl at (s, t) (`_coordinate`'s): bilinear, or nearest (one
+    """RGBA (float32) of level lvl at (s, t) (`_coordinate`'s): bilinear, or nearest (one
     texel four times, weight 1: one code path, so that inlining stays small)."""
     w, h = atlas.level_w[lvl], atlas.level_h[lvl]
     i0, i1, a = _axis(s, w, wrap_s, linear)
@@ -194,7 +212,12 @@ def _filter_level(atlas, lvl, s, t, wrap_s, wrap_t, linear):
     base = atlas.level_offset[lvl]
     k00, k10 = np.uint64(base + j0 * w + i0), np.uint64(base + j0 * w + i1)
     k01, k11 = np.uint64(base + j1 * w + i0), np.uint64(base + j1 * w + i1)
-    w00, w10, w01, w11 = (1.0 - a) * (1.0 - b), a * (1.0 - b), (1.0 - a) * b, a * b
+    w00, w10, w01, w11 = (F1 - a) * (F1 - b), a * (F1 - b), (F1 - a) * b, a * b
+    if atlas.level_u8[lvl]:
+        return (_blend8(atlas, k00, k10, k01, k11, w00, w10, w01, w11, 0),
+                _blend8(atlas, k00, k10, k01, k11, w00, w10, w01, w11, 1),
+                _blend8(atlas, k00, k10, k01, k11, w00, w10, w01, w11, 2),
+                _blend8(atlas, k00, k10, k01, k11, w00, w10, w01, w11, 3))
     return (_blend(atlas, k00, k10, k01, k11, w00, w10, w01, w11, 0),
             _blend(atlas, k00, k10, k01, k11, w00, w10, w01, w11, 1),
             _blend(atlas, k00, k10, k01, k11, w00, w10, w01, w11, 2),
@@ -240,8 +263,9 @@ def sample_texture(atlas, tex, u, v, lod):
     r, g, b, a = _filter_level(atlas, first + d1, s, t, wrap_s, wrap_t, linear)
     if fr > 0.0:
         r2, g2, b2, a2 = _filter_level(atlas, first + d2, s, t, wrap_s, wrap_t, linear)
-        r, g = (1.0 - fr) * r + fr * r2, (1.0 - fr) * g + fr * g2
-        b, a = (1.0 - fr) * b + fr * b2, (1.0 - fr) * a + fr * a2
+        f = np.float32(fr)
+        r, g = (F1 - f) * r + f * r2, (F1 - f) * g + f * g2
+        b, a = (F1 - f) * b + f * b2, (F1 - f) * a + f * a2
     return np.float32(r), np.float32(g), np.float32(b), np.float32(a)
 
 

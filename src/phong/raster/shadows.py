@@ -8,8 +8,9 @@ Each map is drawn by the frame's own raster (clip, bin, a `DepthTarget`) from th
 vertices, without culling (a closed mesh's back faces cast its shadow too), with a
 slope-scaled depth offset (glPolygonOffset's factor) against self-shadowing; the constant
 and normal biases are applied where the maps are read (`phong._kernels.shadows`), in units
-of the map's texel at the receiver. The maps are stored as linear depth along their axis,
-converted from window depth as each tile is drawn.
+of the map's texel at the receiver. The maps hold window depth, drawn in place by the
+raster; a lookup takes its reference depth to window depth (one division), where storing
+linear depth cost a conversion per texel and a tile buffer copied into the map.
 
 What a frame's maps cost is kept in proportion to what they show:
 - a perspective map (a cube's face) draws only the triangles not wholly outside its view
@@ -38,7 +39,14 @@ from phong._kernels.shadow_maps import (
     project_vertices,
     setup_faces,
 )
-from phong._kernels.shadows import PROJ_PERSPECTIVE, PROJ_SIZE, PROJ_TEXEL, ShadowMaps
+from phong._kernels.shadows import (
+    PROJ_PERSPECTIVE,
+    PROJ_SIZE,
+    PROJ_TEXEL,
+    PROJ_ZA,
+    PROJ_ZB,
+    ShadowMaps,
+)
 from phong._kernels.targets import DepthTarget
 from phong.errors import ResourceError
 from phong.lighting.layout import (
@@ -151,13 +159,13 @@ class _Maps:
             np.copyto(face, np.where(face >= 0, clipped[face], -1))
         return setup
 
-    def _draw(self, clip: np.ndarray, near: float, far: float, perspective: bool) -> None:
+    def _draw(self, clip: np.ndarray) -> None:
         r, k = self.res, len(self.eye) - 1
         setup = self._setup(clip)
         if setup.face.shape[0] == 0:  # no triangle in view
             self._clear(k)
             return
-        target = DepthTarget(self.depth[k], self.drawn[k], near, far, perspective)
+        target = DepthTarget(self.depth[k], self.drawn[k])
         draw_stage(setup, bin_stage(setup, r, r), self.state, None, target,
                    maps=self.surface_maps)
 
@@ -225,12 +233,17 @@ class _Maps:
         row = np.zeros(PROJ_SIZE)
         row[PROJ_PERSPECTIVE] = 1.0 if perspective else 0.0
         row[PROJ_TEXEL] = texel_size
+        if clip is not None:  # the window depth of linear depth d (`ShadowMaps.proj`)
+            if perspective:
+                row[PROJ_ZA], row[PROJ_ZB] = far / (far - near), far * near / (far - near)
+            else:
+                row[PROJ_ZA], row[PROJ_ZB] = 1.0 / (far - near), -near / (far - near)
         self.eye.append(texels)
         self.proj.append(row)
         if clip is None:
             self._clear(len(self.eye) - 1)
         else:
-            self._draw(clip, near, far, perspective)
+            self._draw(clip)
 
 
 def _near_far(centre: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> tuple[float, float]:

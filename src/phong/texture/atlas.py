@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -76,18 +77,58 @@ class Sampler:
         return cls(minf, magf, wrap, wrap)
 
 
-def _gl_rows(texture: Texture) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The texture's levels flat in GL's row order (v = 0 first), with their widths and
-    heights: built once per texture and kept on it. The kernels only read it (it stays
-    writeable: numba compiles read-only arrays as another type, a second set of kernels);
-    a frame of one texture samples it in place (`pack_textures`), with no copy."""
+def _as_bytes(level: np.ndarray) -> np.ndarray | None:
+    """The level's texels as uint8 (RGBA·255) when every value is a whole number of 255ths
+    (then exactly what an 8-bit image gives: q/255 in float32), else None."""
+    q = np.rint(level * np.float32(255.0))
+    if q.min(initial=0.0) < 0.0 or q.max(initial=0.0) > 255.0:
+        return None
+    if not np.array_equal(q.astype(np.float32) / np.float32(255.0), level):
+        return None
+    return q.astype(np.uint8)
+
+
+class _Rows(NamedTuple):
+    """A texture's levels flat in GL's row order (v = 0 first): those stored as bytes (8-bit
+    data) in `bytes_`, the others as float32 in `floats`, each level at `offset` rows into
+    its array (`TextureData`)."""
+
+    floats: np.ndarray
+    bytes_: np.ndarray
+    width: np.ndarray
+    height: np.ndarray
+    u8: np.ndarray
+    offset: np.ndarray
+
+
+def _gl_rows(texture: Texture) -> _Rows:
+    """The texture's `_Rows`: built once per texture and kept on it. The kernels only read
+    them (they stay writeable: numba compiles read-only arrays as another type, a second set
+    of kernels); a frame of one texture samples them in place (`pack_textures`), no copy."""
     cached = texture.__dict__.get("_gl_rows")
     if cached is None:
-        levels = texture.levels
-        flat = np.ascontiguousarray(np.concatenate([lv[::-1].reshape(-1, 4) for lv in levels]),
-                                    dtype=np.float32)
-        cached = (flat, np.array([lv.shape[1] for lv in levels], np.int32),
-                  np.array([lv.shape[0] for lv in levels], np.int32))
+        floats: list[np.ndarray] = []
+        bytes_: list[np.ndarray] = []
+        u8, offset = [], []
+        n_floats = n_bytes = 0
+        for lv in texture.levels:
+            rows = np.ascontiguousarray(lv[::-1].reshape(-1, 4), dtype=np.float32)
+            b = _as_bytes(rows)
+            if b is None:
+                floats.append(rows)
+                offset.append(n_floats)
+                n_floats += rows.shape[0]
+            else:
+                bytes_.append(b)
+                offset.append(n_bytes)
+                n_bytes += b.shape[0]
+            u8.append(b is not None)
+        cached = _Rows(
+            np.concatenate(floats) if floats else np.zeros((0, 4), np.float32),
+            np.concatenate(bytes_) if bytes_ else np.zeros((0, 4), np.uint8),
+            np.array([lv.shape[1] for lv in texture.levels], np.int32),
+            np.array([lv.shape[0] for lv in texture.levels], np.int32),
+            np.array(u8, np.uint8), np.array(offset, np.int64))
         texture.__dict__["_gl_rows"] = cached  # frozen: a cache beside the fields
     return cached
 
@@ -97,35 +138,40 @@ def pack_textures(entries: Sequence[Texture | tuple[Texture, Sampler]]) -> Textu
     GL's default `Sampler`); entry k of the list is texture index k in the kernels. Entries
     that share a `Texture` share its levels in the arrays."""
     images: dict[int, int] = {}  # id(texture) -> its first level row
-    parts: list[np.ndarray] = []
+    floats: list[np.ndarray] = []
+    bytes_: list[np.ndarray] = []
     widths: list[int] = []
     heights: list[int] = []
     offsets: list[int] = []
+    u8: list[int] = []
     first, count, codes = [], [], []
-    rows = 0
+    n_floats = n_bytes = 0
     for entry in entries:
         texture, sampler = entry if isinstance(entry, tuple) else (entry, Sampler())
         if not isinstance(texture, Texture) or not isinstance(sampler, Sampler):
             raise InputError(f"a {type(entry).__name__} in the textures; expected a Texture "
                              "or a (Texture, Sampler) pair", source="argument")
-        flat, w, h = _gl_rows(texture)
+        rows = _gl_rows(texture)
         if id(texture) not in images:
             images[id(texture)] = len(widths)
-            sizes = w.astype(np.int64) * h
-            offsets.extend(rows + np.concatenate([[0], np.cumsum(sizes)[:-1]]))
-            widths.extend(w)
-            heights.extend(h)
-            parts.append(flat)
-            rows += flat.shape[0]
+            offsets.extend(np.where(rows.u8 != 0, n_bytes, n_floats) + rows.offset)
+            widths.extend(rows.width)
+            heights.extend(rows.height)
+            u8.extend(rows.u8)
+            floats.append(rows.floats)
+            bytes_.append(rows.bytes_)
+            n_floats += rows.floats.shape[0]
+            n_bytes += rows.bytes_.shape[0]
         first.append(images[id(texture)])
-        count.append(len(w))
+        count.append(len(rows.width))
         codes.append((WRAPS[sampler.wrap_s], WRAPS[sampler.wrap_t],
                       FILTERS[sampler.min_filter], FILTERS[sampler.mag_filter]))
     c = np.array(codes, np.int32).reshape(-1, 4)
-    if len(parts) == 1:  # one image (phong.gl's usual draw): its levels as they are kept
-        texels = parts[0]
-    else:
-        texels = np.concatenate(parts) if parts else np.zeros((0, 4), np.float32)
+    # one image (phong.gl's usual draw): its levels as they are kept
+    texels = floats[0] if len(floats) == 1 else (
+        np.concatenate(floats) if floats else np.zeros((0, 4), np.float32))
+    texels8 = bytes_[0] if len(bytes_) == 1 else (
+        np.concatenate(bytes_) if bytes_ else np.zeros((0, 4), np.uint8))
     return TextureData(texels=np.ascontiguousarray(texels, np.float32),
                        level_offset=np.array(offsets, np.int64),
                        level_w=np.array(widths, np.int32), level_h=np.array(heights, np.int32),
@@ -134,4 +180,6 @@ def pack_textures(entries: Sequence[Texture | tuple[Texture, Sampler]]) -> Textu
                        wrap_s=np.ascontiguousarray(c[:, 0]),
                        wrap_t=np.ascontiguousarray(c[:, 1]),
                        min_filter=np.ascontiguousarray(c[:, 2]),
-                       mag_filter=np.ascontiguousarray(c[:, 3]))
+                       mag_filter=np.ascontiguousarray(c[:, 3]),
+                       texels8=np.ascontiguousarray(texels8, np.uint8),
+                       level_u8=np.array(u8, np.uint8))

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 from phong.errors import PhongWarning
 from phong.gl import constants as C
-from phong.gl.api.command import _bad_enum, command, warn_once
+from phong.gl.api.command import _bad_enum, command
 from phong.gl.api.signatures import checked
 from phong.gl.glu import shapes
 from phong.gl.shapes import draw_shape
@@ -71,12 +71,6 @@ def _style(quad: GLUquadric) -> tuple[str, str]:
     return normals, orientation
 
 
-def _no_texcoords(ctx, quad: GLUquadric, call: str) -> None:
-    if quad.texture:
-        warn_once(ctx, call, "gluQuadricTexture's texture coordinates are made for gluSphere "
-                  "only; this shape's vertices take the current ones", stacklevel=5)
-
-
 @command
 def gluSphere(ctx, quad, radius, slices, stacks):
     normals, orientation = _style(quad)
@@ -88,35 +82,31 @@ def gluSphere(ctx, quad, radius, slices, stacks):
 @command
 def gluCylinder(ctx, quad, base, top, height, slices, stacks):
     normals, orientation = _style(quad)
-    _no_texcoords(ctx, quad, "gluCylinder")
     draw_shape(ctx, "gluCylinder", (slices, stacks), shapes.glu_cylinder, float(base),
                float(top), float(height), int(slices), int(stacks), normals, orientation,
-               current_normal=ctx.current_normal)
+               current_normal=ctx.current_normal, texture=quad.texture)
 
 
 @command
 def gluDisk(ctx, quad, inner, outer, slices, loops):
     normals, orientation = _style(quad)
-    _no_texcoords(ctx, quad, "gluDisk")
     draw_shape(ctx, "gluDisk", (slices, loops), shapes.glu_disk, float(inner), float(outer),
                int(slices), int(loops), normals, orientation,
-               current_normal=ctx.current_normal)
+               current_normal=ctx.current_normal, texture=quad.texture)
 
 
 @command
 def gluPartialDisk(ctx, quad, inner, outer, slices, loops, start, sweep):
     normals, orientation = _style(quad)
-    _no_texcoords(ctx, quad, "gluPartialDisk")
     draw_shape(ctx, "gluPartialDisk", (slices, loops), shapes.glu_partial_disk, float(inner),
                float(outer), int(slices), int(loops), float(start), float(sweep), normals,
-               orientation, current_normal=ctx.current_normal)
+               orientation, current_normal=ctx.current_normal, texture=quad.texture)
 
 
 @command
 def gluQuadricTexture(ctx, quad, texture):
-    """Whether the quadric makes texture coordinates: gluSphere's are GLU's; gluCylinder
-    and the disks make none in phong.gl (their vertices take the current ones; a warning
-    says so)."""
+    """Whether the quadric makes texture coordinates, GLU's (quad.c's) for every shape:
+    gluSphere, gluCylinder, gluDisk and gluPartialDisk."""
     quad.texture = bool(texture)
 
 

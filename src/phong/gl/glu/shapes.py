@@ -1,6 +1,6 @@
 """The GLU quadrics as GL primitive streams: ports of gluSphere, gluCylinder, gluDisk and
-gluPartialDisk from Mesa's libGLU 9.0.2 (``src/libutil/quad.c``; GLU_FILL; texture
-coordinates for the sphere only), vertex for vertex. GLU keeps its sine/cosine tables, radii
+gluPartialDisk from Mesa's libGLU 9.0.2 (``src/libutil/quad.c``; GLU_FILL; with the texture
+coordinates of gluQuadricTexture), vertex for vertex. GLU keeps its sine/cosine tables, radii
 and heights in ``GLfloat`` (``sin``/``cos`` themselves in double); the ports mirror those roundings.
 
 GLU draws in immediate mode: ``glBegin(GL_QUAD_STRIP)`` stacks, ``GL_TRIANGLE_FAN`` caps and
@@ -237,8 +237,16 @@ def _textured_bands(rec, kind, outside, slices, stacks, s1a, c1a, s1b, c1b, s2a,
         rec.prims[-1] = DrawCall(last.mode, last.positions, last.normals, st)
 
 
+def _with_texcoords(rec: _Immediate, st: np.ndarray) -> None:
+    """Give the last recorded draw call the (n, 2) texture coordinates st."""
+    st = np.array(st, dtype=np.float64).reshape(-1, 2)
+    st.flags.writeable = False
+    last = rec.prims[-1]
+    rec.prims[-1] = DrawCall(last.mode, last.positions, last.normals, st)
+
+
 def glu_cylinder(base, top, height, slices, stacks, normals="smooth", orientation="outside",
-                 current_normal=(0.0, 0.0, 1.0)) -> list[DrawCall]:
+                 current_normal=(0.0, 0.0, 1.0), texture=False) -> list[DrawCall]:
     """``gluCylinder(quad, base, top, height, slices, stacks)``: ``stacks`` ``GL_QUAD_STRIP``
     bands from z = 0 (radius ``base``) up to z = ``height`` (radius ``top``), each with
     ``slices + 1`` vertex pairs from +y, no caps. Flat normals are the face normals of the
@@ -249,6 +257,9 @@ def glu_cylinder(base, top, height, slices, stacks, normals="smooth", orientatio
     Kept quirk: for ``GLU_INSIDE`` quad.c negates only the x and y of the normals; their z,
     ``(base - top) / length``, keeps its outside sign (so inside normals of a cone are not unit
     opposites of the outside ones in z).
+
+    ``texture`` (gluQuadricTexture): vertex (i, j) at (s, t) = (1 - i/slices, j/stacks) in
+    float, as quad.c.
     """
     kind = _normals_kind(normals)
     outside = _outside(orientation)
@@ -278,6 +289,7 @@ def glu_cylinder(base, top, height, slices, stacks, normals="smooth", orientatio
 
     rec = _Immediate(kind != "none", current_normal)
     fstacks = _F(stacks)
+    s = (_F(1.0) - np.arange(slices + 1, dtype=_F) / _F(slices)).astype(_F)
     for j in range(stacks):
         zlow = _F(j * height / stacks)
         zhigh = _F((j + 1) * height / stacks)
@@ -287,11 +299,19 @@ def glu_cylinder(base, top, height, slices, stacks, normals="smooth", orientatio
         high = _xyz(rhigh * sc, rhigh * cc, zhigh)
         first, second = (low, high) if outside else (high, low)
         rec.emit(GL_QUAD_STRIP, _interleave(first, second), _interleave(nrm, nrm))
+        if texture:
+            t_low, t_high = _F(j) / fstacks, _F(j + 1) / fstacks
+            t_first, t_second = (t_low, t_high) if outside else (t_high, t_low)
+            st = np.empty((2 * (slices + 1), 2), dtype=_F)
+            st[0::2, 0], st[1::2, 0] = s, s
+            st[0::2, 1], st[1::2, 1] = t_first, t_second
+            _with_texcoords(rec, st)
     return rec.prims
 
 
 def glu_partial_disk(inner, outer, slices, loops, start, sweep, normals="smooth",
-                     orientation="outside", current_normal=(0.0, 0.0, 1.0)) -> list[DrawCall]:
+                     orientation="outside", current_normal=(0.0, 0.0, 1.0),
+                     texture=False) -> list[DrawCall]:
     """``gluPartialDisk(quad, inner, outer, slices, loops, start, sweep)`` in the z = 0 plane:
     if ``inner == 0`` a ``GL_TRIANGLE_FAN`` around the centre for the innermost loop, then the
     ``GL_QUAD_STRIP`` of each loop from the outer edge inwards. Angles are in degrees clockwise
@@ -304,6 +324,10 @@ def glu_partial_disk(inner, outer, slices, loops, start, sweep, normals="smooth"
     however many loops there are (``quad.c`` makes one ``glBegin`` per loop). Their vertices
     are computed for all loops at once, with quad.c's float32 roundings. A disk whose
     triangles' vertices would not fit in memory is a ResourceError.
+
+    ``texture`` (gluQuadricTexture): the disk maps onto the texture's inscribed circle, as
+    quad.c: (s, t) = (r/outer/2·sin + 1/2, r/outer/2·cos + 1/2) at radius r, (1/2, 1/2) at
+    the centre, in float.
     """
     kind = _normals_kind(normals)
     outside = _outside(orientation)
@@ -346,11 +370,18 @@ def glu_partial_disk(inner, outer, slices, loops, start, sweep, normals="smooth"
     # (the quotient and product in float, the difference in double, stored in a float)
     frac = np.arange(loops + 1).astype(_F) / floops
     radius = (outer - (delta * frac).astype(np.float64)).astype(_F)
+    # texture coordinates: radius / outer / 2 (float), then tex·sin + 0.5 (float)
+    tex = (radius / _F(outer) / _F(2.0)).astype(_F)
+    half = _F(0.5)
     if inner == 0.0:
         rlow = radius[loops - 1]
         order = np.arange(slices, -1, -1) if outside else np.arange(slices + 1)
         emit(GL_TRIANGLE_FAN, np.concatenate([_xyz(0.0, 0.0, 0.0),
                                               _xyz(rlow * sc[order], rlow * cc[order], 0.0)]))
+        if texture:
+            t = tex[loops - 1]
+            _with_texcoords(rec, np.concatenate([[[half, half]], np.stack(
+                [t * sc[order] + half, t * cc[order] + half], axis=1)]).astype(_F))
     if strips:
         rlow, rhigh = radius[:strips, None], radius[1:strips + 1, None]
         low = _xyz(rlow * sc, rlow * cc, 0.0)                  # (strips, slices + 1, 3)
@@ -359,11 +390,19 @@ def glu_partial_disk(inner, outer, slices, loops, start, sweep, normals="smooth"
         pairs = np.empty((strips, 2 * (slices + 1), 3), dtype=_F)
         pairs[:, 0::2], pairs[:, 1::2] = first, second         # each loop's quad strip
         emit(GL_TRIANGLES, pairs[:, faces].reshape(-1, 3))
+        if texture:
+            tlow, thigh = tex[:strips, None], tex[1:strips + 1, None]
+            st_low = np.stack([tlow * sc + half, tlow * cc + half], axis=-1).astype(_F)
+            st_high = np.stack([thigh * sc + half, thigh * cc + half], axis=-1).astype(_F)
+            st_first, st_second = (st_low, st_high) if outside else (st_high, st_low)
+            st = np.empty((strips, 2 * (slices + 1), 2), dtype=_F)
+            st[:, 0::2], st[:, 1::2] = st_first, st_second
+            _with_texcoords(rec, st[:, faces].reshape(-1, 2))
     return rec.prims
 
 
 def glu_disk(inner, outer, slices, loops, normals="smooth", orientation="outside",
-             current_normal=(0.0, 0.0, 1.0)) -> list[DrawCall]:
+             current_normal=(0.0, 0.0, 1.0), texture=False) -> list[DrawCall]:
     """``gluDisk(quad, inner, outer, slices, loops)``: ``gluPartialDisk`` over 0..360 degrees."""
     return glu_partial_disk(inner, outer, slices, loops, 0.0, 360.0, normals, orientation,
-                            current_normal)
+                            current_normal, texture)
