@@ -88,6 +88,34 @@ def test_8_bit_levels_are_kept_as_bytes_and_sample_as_their_floats(min_filter):
 
 
 @pytest.mark.nojit
+@pytest.mark.parametrize("wrap", ["clamp_to_border", "clamp"])
+@pytest.mark.parametrize("min_filter", ["nearest", "linear", "linear_mipmap_linear"])
+def test_border_modes_blend_the_border_colour_as_the_spec_twin(random_texture, wrap,
+                                                              min_filter):
+    """GL_CLAMP_TO_BORDER and GL 1.x's GL_CLAMP read TEXTURE_BORDER_COLOR outside the
+    image (GL 2.1 §3.8.8), on 8-bit and float levels, against the spec twin."""
+    rng = np.random.default_rng(5)
+    border = (0.2, 0.9, 0.4, 0.6)
+    uv = np.concatenate([rng.uniform(-0.6, 1.6, (300, 2)),
+                         [[0.0, 0.0], [1.0, 1.0], [1.0, 0.5], [-0.01, 1.01]]])
+    lod = rng.uniform(-2.0, 5.0, uv.shape[0])
+    bytes_texture = Texture(rng.integers(0, 256, (9, 14, 4), dtype=np.uint8), "bytes 14x9")
+    for t in (random_texture, bytes_texture):
+        for mag in MAG:
+            sampler = Sampler(min_filter, mag, wrap, "repeat" if mag == "linear" else wrap,
+                              border=border)
+            got = sample(t, sampler, uv, lod)
+            want = np.array([ref.sample(t.levels, min_filter, mag, sampler.wrap_s,
+                                        sampler.wrap_t, u, v, lam, border)
+                             for (u, v), lam in zip(uv, lod, strict=True)])
+            np.testing.assert_allclose(got, want, atol=1e-6)
+    with pytest.raises(InputError, match="border"):
+        Sampler(border=(0.0, 0.0, 2.0, 1.0))
+    with pytest.raises(InputError, match="border"):
+        Sampler(border=(0.0, 0.0))
+
+
+@pytest.mark.nojit
 @pytest.mark.parametrize("min_filter", ["nearest_mipmap_nearest", "nearest_mipmap_linear"])
 def test_magnification_extends_to_half_with_linear_mag_and_nearest_mipmaps(min_filter):
     """GL 2.1 §3.8.9: c = 1/2, so lambda = 0.4 magnifies (bilinear on level 0)."""

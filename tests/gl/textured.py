@@ -224,6 +224,34 @@ def tex_glu_can_cylinder_and_disks(g):
 
 
 @program(240, 100)
+def tex_clamp_and_border_colour(g):
+    """GL 1.x's GL_CLAMP and GL_CLAMP_TO_BORDER with a border colour, coordinates -0.5 .. 1.5:
+    linear filtering blends the border in at the image's edges (GL_CLAMP: half a texel),
+    nearest shows it beyond them (GL_CLAMP_TO_BORDER); a luminance texture's border is its
+    red, alpha 1; and GL_CLAMP_TO_BORDER under a mipmapped filter."""
+    setup_view(g, width=240, height=100, eye=(0.0, 0.0, 5.2), depth=False)
+    img = pattern(4, seed=13)
+    g.glEnable(g.GL_TEXTURE_2D)
+    cases = ((g.GL_CLAMP, g.GL_LINEAR, g.GL_LINEAR), (g.GL_CLAMP_TO_BORDER, g.GL_NEAREST,
+                                                       g.GL_NEAREST),
+             (g.GL_CLAMP_TO_BORDER, g.GL_LINEAR, g.GL_LINEAR_MIPMAP_LINEAR))
+    for k, (wrap, mag, minf) in enumerate(cases):
+        bind_texture(g, img.tobytes(), 4, 4, mag_filter=mag, min_filter=minf, wrap=wrap)
+        if minf == g.GL_LINEAR_MIPMAP_LINEAR:
+            g.gluBuild2DMipmaps(g.GL_TEXTURE_2D, g.GL_RGB, 4, 4, g.GL_RGB, g.GL_UNSIGNED_BYTE,
+                                img.tobytes())
+        g.glTexParameterfv(g.GL_TEXTURE_2D, g.GL_TEXTURE_BORDER_COLOR, (0.2, 0.9, 0.4, 1.0))
+        x = -4.6 + 2.35 * k
+        quad(g, x, -1.0, x + 2.1, 1.0, -0.5, -0.5, 1.5, 1.5)
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+    bind_texture(g, bytes([30, 200, 90, 250, 10, 160, 120, 60, 220]), 3, 3,
+                 fmt=g.GL_LUMINANCE, mag_filter=g.GL_LINEAR, min_filter=g.GL_LINEAR,
+                 wrap=g.GL_CLAMP)
+    g.glTexParameterfv(g.GL_TEXTURE_2D, g.GL_TEXTURE_BORDER_COLOR, (0.9, 0.1, 0.1, 0.3))
+    quad(g, 2.5, -1.0, 4.6, 1.0, -0.5, -0.5, 1.5, 1.5)
+
+
+@program(240, 100)
 def tex_env_modulate_decal_replace(g):
     """An RGBA texture with varying alpha on three smooth-coloured quads: GL_MODULATE,
     GL_DECAL, GL_REPLACE; and a GL_LUMINANCE texture (3 texels a row: GL_UNPACK_ALIGNMENT

@@ -13,9 +13,14 @@ import math
 
 import numpy as np
 
+BORDER = -1  # an index that reads the border colour
+
 
 def wrap_index(i: int, n: int, mode: str) -> int:
-    """GL 4.6 table 8.20: the texel index i of an axis of n texels, wrapped."""
+    """GL 4.6 table 8.20: the texel index i of an axis of n texels, wrapped; BORDER outside
+    the image for the border modes."""
+    if mode in ("clamp_to_border", "clamp"):
+        return i if 0 <= i < n else BORDER
     if mode == "repeat":
         return i % n
     if mode == "clamp_to_edge":
@@ -28,40 +33,58 @@ def wrap_index(i: int, n: int, mode: str) -> int:
     return min(max((n - 1) - mirror((i % (2 * n)) - n), 0), n - 1)
 
 
-def texel(level: np.ndarray, i: int, j: int) -> np.ndarray:
-    """Texel (i, j) of a level, j counted from v = 0 (the image's bottom row)."""
+def texel(level: np.ndarray, i: int, j: int, border=(0.0, 0.0, 0.0, 0.0)) -> np.ndarray:
+    """Texel (i, j) of a level, j counted from v = 0 (the image's bottom row); the border
+    colour where i or j is BORDER."""
+    if i == BORDER or j == BORDER:
+        return np.array(border, dtype=np.float64)
     return level[level.shape[0] - 1 - j, i].astype(np.float64)
 
 
-def nearest(level, u, v, wrap_s, wrap_t):
-    h, w = level.shape[:2]
-    i = wrap_index(math.floor(u * w), w, wrap_s)
-    j = wrap_index(math.floor(v * h), h, wrap_t)
-    return texel(level, i, j)
+def _clamped(u: float, n: int, mode: str, linear: bool) -> float:
+    """u = s·n after GL 2.1 §3.8.8's clamps: CLAMP clamps s to [0, 1] (nearest: the last
+    texel at s = 1), CLAMP_TO_BORDER clamps s to [-1/2n, 1 + 1/2n]."""
+    if mode == "clamp":
+        u = min(max(u, 0.0), float(n))
+        if not linear and u == n:
+            u = n - 0.5
+    elif mode == "clamp_to_border":
+        u = min(max(u, -0.5), n + 0.5)
+    return u
 
 
-def linear(level, u, v, wrap_s, wrap_t):
+def nearest(level, u, v, wrap_s, wrap_t, border=(0.0, 0.0, 0.0, 0.0)):
     h, w = level.shape[:2]
-    x, y = u * w - 0.5, v * h - 0.5
+    i = wrap_index(math.floor(_clamped(u * w, w, wrap_s, False)), w, wrap_s)
+    j = wrap_index(math.floor(_clamped(v * h, h, wrap_t, False)), h, wrap_t)
+    return texel(level, i, j, border)
+
+
+def linear(level, u, v, wrap_s, wrap_t, border=(0.0, 0.0, 0.0, 0.0)):
+    h, w = level.shape[:2]
+    x = _clamped(u * w, w, wrap_s, True) - 0.5
+    y = _clamped(v * h, h, wrap_t, True) - 0.5
     i0, j0 = math.floor(x), math.floor(y)
     a, b = x - i0, y - j0
     i1, j1 = wrap_index(i0 + 1, w, wrap_s), wrap_index(j0 + 1, h, wrap_t)
     i0, j0 = wrap_index(i0, w, wrap_s), wrap_index(j0, h, wrap_t)
-    return ((1 - a) * (1 - b) * texel(level, i0, j0) + a * (1 - b) * texel(level, i1, j0)
-            + (1 - a) * b * texel(level, i0, j1) + a * b * texel(level, i1, j1))
+    return ((1 - a) * (1 - b) * texel(level, i0, j0, border)
+            + a * (1 - b) * texel(level, i1, j0, border)
+            + (1 - a) * b * texel(level, i0, j1, border) + a * b * texel(level, i1, j1, border))
 
 
-def sample(levels, min_filter, mag_filter, wrap_s, wrap_t, u, v, lod):
+def sample(levels, min_filter, mag_filter, wrap_s, wrap_t, u, v, lod,
+           border=(0.0, 0.0, 0.0, 0.0)):
     """RGBA (float64) of a texture with these GL sampler settings (names as
     `phong.texture.Sampler`'s) at (u, v) with lambda = lod."""
     c = 0.5 if mag_filter == "linear" and min_filter in (
         "nearest_mipmap_nearest", "nearest_mipmap_linear") else 0.0
     if lod <= c:
         f = linear if mag_filter == "linear" else nearest
-        return f(levels[0], u, v, wrap_s, wrap_t)
+        return f(levels[0], u, v, wrap_s, wrap_t, border)
     if min_filter in ("nearest", "linear"):
         f = linear if min_filter == "linear" else nearest
-        return f(levels[0], u, v, wrap_s, wrap_t)
+        return f(levels[0], u, v, wrap_s, wrap_t, border)
     f = linear if min_filter.startswith("linear") else nearest
     q = len(levels) - 1
     if min_filter.endswith("mipmap_nearest"):
@@ -71,13 +94,13 @@ def sample(levels, min_filter, mag_filter, wrap_s, wrap_t, u, v, lod):
             d = math.ceil(lod + 0.5) - 1
         else:
             d = q
-        return f(levels[d], u, v, wrap_s, wrap_t)
+        return f(levels[d], u, v, wrap_s, wrap_t, border)
     if lod >= q:
-        return f(levels[q], u, v, wrap_s, wrap_t)
+        return f(levels[q], u, v, wrap_s, wrap_t, border)
     d1 = math.floor(lod)
     frac = lod - d1
-    return ((1 - frac) * f(levels[d1], u, v, wrap_s, wrap_t)
-            + frac * f(levels[d1 + 1], u, v, wrap_s, wrap_t))
+    return ((1 - frac) * f(levels[d1], u, v, wrap_s, wrap_t, border)
+            + frac * f(levels[d1 + 1], u, v, wrap_s, wrap_t, border))
 
 
 def lod(dudx, dvdx, dudy, dvdy, w, h):

@@ -129,7 +129,8 @@ def sample_cube(maps, setup, t, w1, w2, tex):
     detail."""
     atlas = TextureData(maps.texels, maps.level_offset, maps.level_w, maps.level_h,
                         maps.first_level, maps.num_levels, maps.wrap_s, maps.wrap_t,
-                        maps.min_filter, maps.mag_filter, maps.texels8, maps.level_u8)
+                        maps.min_filter, maps.mag_filter, maps.texels8, maps.level_u8,
+                        maps.border)
     rx, ry, rz = _direction(maps, setup, t, w1, w2)
     face, s, tc = cube_face_coords(rx, ry, rz)
     lod = _cube_lod(maps, setup, t, w1, w2, tex, face, rx, ry, rz)

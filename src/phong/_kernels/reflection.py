@@ -33,7 +33,7 @@ class EnvironmentLighting(NamedTuple):
     face_obj : (F,) int32; obj_mat : (O, 2) int32 front and back material rows
     mat_reflect : (M, 3) float32 the `reflective` colour kr·C_r of each material row
     frame : (4, 3) float32: rows 0-2 world_from_view's rotation, row 3 (perspective, 0, 0)
-    kind ... level_u8 : the `EnvironmentData`, field by field
+    kind ... border : the `EnvironmentData`, field by field
     """
 
     faces: np.ndarray
@@ -56,6 +56,7 @@ class EnvironmentLighting(NamedTuple):
     mag_filter: np.ndarray
     texels8: np.ndarray
     level_u8: np.ndarray
+    border: np.ndarray
 
 
 @kernel(counted=False)
@@ -86,7 +87,8 @@ def _environment(env, setup, t, w1, w2, side, m):
     rx, ry, rz = k * nx - vx, k * ny - vy, k * nz - vz
     data = EnvironmentData(env.kind, env.texels, env.level_offset, env.level_w, env.level_h,
                            env.first_level, env.num_levels, env.wrap_s, env.wrap_t,
-                           env.min_filter, env.mag_filter, env.texels8, env.level_u8)
+                           env.min_filter, env.mag_filter, env.texels8, env.level_u8,
+                           env.border)
     if env.kind[0] != ENV_SPHERE:  # to world space
         w = env.frame
         rx, ry, rz = (w[0, 0] * rx + w[0, 1] * ry + w[0, 2] * rz,

@@ -81,7 +81,7 @@ class SurfaceMaps(NamedTuple):
     lod_bias : (1,) float32 log2(samples per pixel along an axis): per-sample steps to pixels
         (phong.render, GL's formula per sample); or (2,) [0, H] for phong.gl: llvmpipe's
         level of detail per 2x2 pixel quad of an H-row framebuffer (`_kernels/quad_lod.py`)
-    texels ... level_u8 : the frame's `TextureData`, field by field
+    texels ... border : the frame's `TextureData`, field by field
     tangents : (V, 4) float32 view-space tangent and handedness per vertex, or (0, 4) when no
         material has a normal or bump map; mat_bump : (M,) float32 bump_scale per row
     mat_alpha : (M,) int32 the channel of the alpha map that cuts out (3: its alpha, 0: its
@@ -111,6 +111,7 @@ class SurfaceMaps(NamedTuple):
     mag_filter: np.ndarray
     texels8: np.ndarray
     level_u8: np.ndarray
+    border: np.ndarray
     tangents: np.ndarray = np.zeros((0, 4), dtype=np.float32)
     mat_bump: np.ndarray = np.zeros(0, dtype=np.float32)
     mat_alpha: np.ndarray = np.zeros(0, dtype=np.int32)
@@ -122,7 +123,8 @@ class SurfaceMaps(NamedTuple):
 def _atlas(maps):
     return TextureData(maps.texels, maps.level_offset, maps.level_w, maps.level_h,
                        maps.first_level, maps.num_levels, maps.wrap_s, maps.wrap_t,
-                       maps.min_filter, maps.mag_filter, maps.texels8, maps.level_u8)
+                       maps.min_filter, maps.mag_filter, maps.texels8, maps.level_u8,
+                       maps.border)
 
 
 @kernel(inline=True)

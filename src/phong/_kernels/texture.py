@@ -10,8 +10,12 @@ OpenGL 2.1 spec, section 3.8.8: with u = s·w_l, nearest takes texel i = floor(u
 takes i0 = floor(u - 1/2), i1 = i0 + 1 blended by alpha = frac(u - 1/2); REPEAT wraps the
 integer indices mod w, CLAMP_TO_EDGE clamps them to [0, w - 1] (the same texels as clamping
 s to [1/2w, 1 - 1/2w]); MIRRORED_REPEAT (section 3.8.7) mirrors s first, as Mesa's
-s_texfilter.c does. Mipmap levels: lambda <= c magnifies (c = 1/2 when the mag filter is
-LINEAR and the min filter NEAREST_MIPMAP_*, else 0, section 3.8.9); MIPMAP_NEAREST takes
+s_texfilter.c does. CLAMP_TO_BORDER clamps u = s·w to [-1/2, w + 1/2] and CLAMP clamps s to
+[0, 1] (nearest: the edge texel at s = 1); an index then outside [0, w - 1] takes the
+entry's border colour (GL 2.1 §3.8.8: a texture without a border image uses
+TEXTURE_BORDER_COLOR), so linear filtering blends it in at the edges. Mipmap levels:
+lambda <= c magnifies (c = 1/2 when the mag filter is LINEAR and the min filter
+NEAREST_MIPMAP_*, else 0, section 3.8.9); MIPMAP_NEAREST takes
 level ceil(lambda + 1/2) - 1, MIPMAP_LINEAR blends floor(lambda) and floor(lambda) + 1 by
 frac(lambda), both clamped to the last level.
 """
@@ -26,7 +30,7 @@ import numpy as np
 from phong._jit import kernel, prange
 
 # wrap modes, per axis
-WRAP_REPEAT, WRAP_CLAMP_TO_EDGE, WRAP_MIRRORED_REPEAT = 0, 1, 2
+WRAP_REPEAT, WRAP_CLAMP_TO_EDGE, WRAP_MIRRORED_REPEAT, WRAP_CLAMP_TO_BORDER, WRAP_CLAMP = range(5)
 # filters: GL's six minification filters in GL's order; a mag filter is NEAREST or LINEAR
 (FILTER_NEAREST, FILTER_LINEAR, FILTER_NEAREST_MIPMAP_NEAREST, FILTER_LINEAR_MIPMAP_NEAREST,
  FILTER_NEAREST_MIPMAP_LINEAR, FILTER_LINEAR_MIPMAP_LINEAR) = range(6)
@@ -59,6 +63,8 @@ class TextureData(NamedTuple):
         is a whole number of 255ths (8-bit images, as GL's unsigned-byte uploads are), a
         quarter of the memory, so a quarter of the cache lines a sample waits for
     level_u8 : (L,) uint8, 1 where level l is in `texels8`, 0 where in `texels`
+    border : (T, 4) float32, entry tex's border colour (RGBA in [0, 1]), which
+        WRAP_CLAMP_TO_BORDER and WRAP_CLAMP read outside the image
     """
 
     texels: np.ndarray
@@ -73,6 +79,7 @@ class TextureData(NamedTuple):
     mag_filter: np.ndarray
     texels8: np.ndarray
     level_u8: np.ndarray
+    border: np.ndarray
 
 
 class EnvironmentData(NamedTuple):
@@ -97,6 +104,7 @@ class EnvironmentData(NamedTuple):
     mag_filter: np.ndarray
     texels8: np.ndarray
     level_u8: np.ndarray
+    border: np.ndarray
 
 
 @kernel(inline=True)
@@ -158,6 +166,8 @@ def _coordinate(s, wrap):
     s = _finite(np.float64(s), wrap)
     if wrap == WRAP_MIRRORED_REPEAT:
         s = _mirror(s)
+    elif wrap == WRAP_CLAMP:
+        s = min(max(s, 0.0), 1.0)
     return s
 
 
@@ -166,7 +176,10 @@ def _axis(s, n, wrap, linear):
     """Along one axis of n texels, s from `_coordinate`: the texels i0, i1 to blend and the
     weight alpha of i1 (float32). Nearest: i0 = i1 = floor(u), u = s·n; linear:
     i0 = floor(u - 1/2), i1 = i0 + 1."""
-    x = s * n - 0.5 if linear else s * n
+    x = s * n
+    if wrap == WRAP_CLAMP_TO_BORDER:
+        x = min(max(x, -0.5), n + 0.5)
+    x = x - 0.5 if linear else x
     f = np.floor(x)  # a float: alpha = x - f needs no conversion back from int64
     i0 = np.int64(f)
     alpha = np.float32(x - f) if linear else F0
@@ -180,6 +193,8 @@ def _axis(s, n, wrap, linear):
         if i1 >= n:
             i1 = i1 - n
         return i0, i1, alpha
+    if wrap == WRAP_CLAMP_TO_BORDER or (wrap == WRAP_CLAMP and linear):
+        return i0, i1, alpha  # -1 or n: the border (`_filter_border`)
     # clamp to edge; a mirrored s = 1 lands on the last texel
     return _clamp_index(i0, n), _clamp_index(i1, n), alpha
 
@@ -203,12 +218,51 @@ def _blend8(atlas, k00, k10, k01, k11, w00, w10, w01, w11, c):
 
 
 @kernel(inline=True)
-def _filter_level(atlas, lvl, s, t, wrap_s, wrap_t, linear):
+def _texel(atlas, lvl, k, c):
+    """Channel c of row k of level lvl, in [0, 1] (float32)."""
+    if atlas.level_u8[lvl]:
+        return np.float32(atlas.texels8[k, c]) * np.float32(1.0 / 255.0)
+    return atlas.texels[k, c]
+
+
+@kernel(inline=True)
+def _border_texel(atlas, tex, lvl, base, w, h, i, j, c):
+    """Channel c of texel (i, j) of level lvl (w x h, from row base), or of the entry's
+    border colour where (i, j) is outside the level."""
+    if 0 <= i < w and 0 <= j < h:
+        return _texel(atlas, lvl, np.uint64(base + j * w + i), c)
+    return atlas.border[tex, c]
+
+
+@kernel(inline=True)
+def _border_blend(atlas, tex, lvl, base, w, h, i0, i1, j0, j1, a, b, c):
+    return ((F1 - a) * (F1 - b) * _border_texel(atlas, tex, lvl, base, w, h, i0, j0, c)
+            + a * (F1 - b) * _border_texel(atlas, tex, lvl, base, w, h, i1, j0, c)
+            + (F1 - a) * b * _border_texel(atlas, tex, lvl, base, w, h, i0, j1, c)
+            + a * b * _border_texel(atlas, tex, lvl, base, w, h, i1, j1, c))
+
+
+@kernel(counted=False)  # the border modes' path, apart: the others' stays small
+def _filter_border(atlas, tex, lvl, i0, i1, j0, j1, a, b):
+    """RGBA (float32) of the four texels (i, j) of level lvl weighted by a, b, each the
+    entry's border colour where i or j is outside the level."""
+    w, h = np.int64(atlas.level_w[lvl]), np.int64(atlas.level_h[lvl])
+    base = atlas.level_offset[lvl]
+    return (_border_blend(atlas, tex, lvl, base, w, h, i0, i1, j0, j1, a, b, 0),
+            _border_blend(atlas, tex, lvl, base, w, h, i0, i1, j0, j1, a, b, 1),
+            _border_blend(atlas, tex, lvl, base, w, h, i0, i1, j0, j1, a, b, 2),
+            _border_blend(atlas, tex, lvl, base, w, h, i0, i1, j0, j1, a, b, 3))
+
+
+@kernel(inline=True)
+def _filter_level(atlas, tex, lvl, s, t, wrap_s, wrap_t, linear):
     """RGBA (float32) of level lvl at (s, t) (`_coordinate`'s): bilinear, or nearest (one
     texel four times, weight 1: one code path, so that inlining stays small)."""
     w, h = atlas.level_w[lvl], atlas.level_h[lvl]
     i0, i1, a = _axis(s, w, wrap_s, linear)
     j0, j1, b = _axis(t, h, wrap_t, linear)
+    if wrap_s >= WRAP_CLAMP_TO_BORDER or wrap_t >= WRAP_CLAMP_TO_BORDER:
+        return _filter_border(atlas, tex, lvl, i0, i1, j0, j1, a, b)
     base = atlas.level_offset[lvl]
     k00, k10 = np.uint64(base + j0 * w + i0), np.uint64(base + j0 * w + i1)
     k01, k11 = np.uint64(base + j1 * w + i0), np.uint64(base + j1 * w + i1)
@@ -260,9 +314,9 @@ def sample_texture(atlas, tex, u, v, lod):
     first = np.int64(atlas.first_level[tex])
     wrap_s, wrap_t = atlas.wrap_s[tex], atlas.wrap_t[tex]
     s, t = _coordinate(u, wrap_s), _coordinate(v, wrap_t)
-    r, g, b, a = _filter_level(atlas, first + d1, s, t, wrap_s, wrap_t, linear)
+    r, g, b, a = _filter_level(atlas, tex, first + d1, s, t, wrap_s, wrap_t, linear)
     if fr > 0.0:
-        r2, g2, b2, a2 = _filter_level(atlas, first + d2, s, t, wrap_s, wrap_t, linear)
+        r2, g2, b2, a2 = _filter_level(atlas, tex, first + d2, s, t, wrap_s, wrap_t, linear)
         f = np.float32(fr)
         r, g = (F1 - f) * r + f * r2, (F1 - f) * g + f * g2
         b, a = (F1 - f) * b + f * b2, (F1 - f) * a + f * a2

@@ -53,10 +53,9 @@ FILTER_NAMES = {int(C.GL_NEAREST): "nearest", int(C.GL_LINEAR): "linear",
                 int(C.GL_LINEAR_MIPMAP_LINEAR): "linear_mipmap_linear"}
 MIPMAPPED = {int(C.GL_NEAREST_MIPMAP_NEAREST), int(C.GL_LINEAR_MIPMAP_NEAREST),
              int(C.GL_NEAREST_MIPMAP_LINEAR), int(C.GL_LINEAR_MIPMAP_LINEAR)}
-# GL_CLAMP and GL_CLAMP_TO_BORDER sample as clamp-to-edge (a warning says so at glTexParameter)
 WRAP_NAMES = {int(C.GL_REPEAT): "repeat", int(C.GL_CLAMP_TO_EDGE): "clamp_to_edge",
-              int(C.GL_MIRRORED_REPEAT): "mirrored_repeat", int(C.GL_CLAMP): "clamp_to_edge",
-              int(C.GL_CLAMP_TO_BORDER): "clamp_to_edge"}
+              int(C.GL_MIRRORED_REPEAT): "mirrored_repeat", int(C.GL_CLAMP): "clamp",
+              int(C.GL_CLAMP_TO_BORDER): "clamp_to_border"}
 # the kernels' texture environment of each glTexEnv mode, by the texture's base format:
 # GL 2.1 table 3.22 on the texels as phong.gl stores them (L (L, L, L, 1), LA (L, L, L, A),
 # I (I, I, I, I), A (1, 1, 1, A), RGB (R, G, B, 1)). An RGB or luminance texture's alpha is 1,
@@ -108,7 +107,17 @@ class TextureParams:
     max_level: int = 1000
     other: tuple = ()  # (pname, values) kept for glGetTexParameter only (border colour...)
 
-    def sampler(self, cube: bool = False) -> Sampler:
+    def border(self, base_format: int) -> tuple:
+        """GL_TEXTURE_BORDER_COLOR clamped to [0, 1] and taken as the base format's
+        components, as the texels are stored (Mesa's get_border_color): RGB (R, G, B, 1),
+        L (R, R, R, 1), LA (R, R, R, A), I (R, R, R, R), A (0, 0, 0, A)."""
+        r, g, b, a = (min(max(x, 0.0), 1.0) for x in
+                      dict(self.other).get(int(C.GL_TEXTURE_BORDER_COLOR), (0.0,) * 4))
+        return {int(C.GL_RGB): (r, g, b, 1.0), int(C.GL_LUMINANCE): (r, r, r, 1.0),
+                int(C.GL_LUMINANCE_ALPHA): (r, r, r, a), int(C.GL_INTENSITY): (r, r, r, r),
+                int(C.GL_ALPHA): (0.0, 0.0, 0.0, a)}.get(int(base_format), (r, g, b, a))
+
+    def sampler(self, cube: bool = False, base_format: int = int(C.GL_RGBA)) -> Sampler:
         """The object's `Sampler`; a cube map's faces clamp to their edges whatever the wrap
         modes, as llvmpipe samples them (checked against Mesa: GL_REPEAT, GL_MIRRORED_REPEAT
         and GL_CLAMP all give GL_CLAMP_TO_EDGE's texels there, with no seamless filtering
@@ -117,7 +126,8 @@ class TextureParams:
             return Sampler(FILTER_NAMES[self.min_filter], FILTER_NAMES[self.mag_filter],
                            "clamp_to_edge", "clamp_to_edge")
         return Sampler(FILTER_NAMES[self.min_filter], FILTER_NAMES[self.mag_filter],
-                       WRAP_NAMES[self.wrap_s], WRAP_NAMES[self.wrap_t])
+                       WRAP_NAMES[self.wrap_s], WRAP_NAMES[self.wrap_t],
+                       self.border(base_format))
 
 
 @dataclass(frozen=True, eq=False)
@@ -289,7 +299,7 @@ def draw_state(ctx) -> tuple | None:
         env = environment(unit.env_mode, fmt)
         if env == UNTEXTURED:
             return None
-        return (texture, obj.params.sampler(cube), (env | ENV_CUBE_MAP) if cube else env,
+        return (texture, obj.params.sampler(cube, fmt), (env | ENV_CUBE_MAP) if cube else env,
                 tuple(unit.env_color) if blends(env) else None)
     return None
 

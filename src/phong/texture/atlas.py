@@ -15,6 +15,8 @@ from phong._kernels.texture import (
     FILTER_NEAREST,
     FILTER_NEAREST_MIPMAP_LINEAR,
     FILTER_NEAREST_MIPMAP_NEAREST,
+    WRAP_CLAMP,
+    WRAP_CLAMP_TO_BORDER,
     WRAP_CLAMP_TO_EDGE,
     WRAP_MIRRORED_REPEAT,
     WRAP_REPEAT,
@@ -31,7 +33,8 @@ FILTERS = {"nearest": FILTER_NEAREST, "linear": FILTER_LINEAR,
            "nearest_mipmap_linear": FILTER_NEAREST_MIPMAP_LINEAR,
            "linear_mipmap_linear": FILTER_LINEAR_MIPMAP_LINEAR}
 WRAPS = {"repeat": WRAP_REPEAT, "clamp_to_edge": WRAP_CLAMP_TO_EDGE,
-         "mirrored_repeat": WRAP_MIRRORED_REPEAT}
+         "mirrored_repeat": WRAP_MIRRORED_REPEAT, "clamp_to_border": WRAP_CLAMP_TO_BORDER,
+         "clamp": WRAP_CLAMP}
 # Material.texture_filter / texture_wrap -> GL's names
 MATERIAL_FILTERS = {"nearest": ("nearest", "nearest"), "bilinear": ("linear", "linear"),
                     "trilinear": ("linear_mipmap_linear", "linear")}
@@ -47,13 +50,16 @@ class Sampler:
         'linear_mipmap_nearest', 'nearest_mipmap_linear' (GL's default),
         'linear_mipmap_linear')
     mag_filter : 'nearest' or 'linear' (GL's default)
-    wrap_s, wrap_t : 'repeat' (GL's default), 'clamp_to_edge' or 'mirrored_repeat'
+    wrap_s, wrap_t : 'repeat' (GL's default), 'clamp_to_edge', 'mirrored_repeat',
+        'clamp_to_border' or GL 1.x's 'clamp' (both read `border` outside the image)
+    border : the border colour (r, g, b, a), each in [0, 1] (GL's TEXTURE_BORDER_COLOR)
     """
 
     min_filter: str = "nearest_mipmap_linear"
     mag_filter: str = "linear"
     wrap_s: str = "repeat"
     wrap_t: str = "repeat"
+    border: tuple = (0.0, 0.0, 0.0, 0.0)
 
     def __post_init__(self) -> None:
         for key, allowed in (("min_filter", FILTERS), ("mag_filter", ("nearest", "linear")),
@@ -61,6 +67,14 @@ class Sampler:
             if getattr(self, key) not in allowed:
                 raise InputError(f"{key} = {getattr(self, key)!r}; expected one of "
                                  f"{', '.join(allowed)}", source="argument", where=key)
+        try:
+            border = tuple(float(x) for x in self.border)
+        except (TypeError, ValueError):
+            border = ()
+        if len(border) != 4 or not all(0.0 <= x <= 1.0 for x in border):
+            raise InputError(f"border = {self.border!r}; expected 4 numbers in [0, 1]",
+                             source="argument", where="border")
+        object.__setattr__(self, "border", border)
 
     @classmethod
     def for_material(cls, texture_filter: str = "trilinear",
@@ -144,7 +158,7 @@ def pack_textures(entries: Sequence[Texture | tuple[Texture, Sampler]]) -> Textu
     heights: list[int] = []
     offsets: list[int] = []
     u8: list[int] = []
-    first, count, codes = [], [], []
+    first, count, codes, borders = [], [], [], []
     n_floats = n_bytes = 0
     for entry in entries:
         texture, sampler = entry if isinstance(entry, tuple) else (entry, Sampler())
@@ -166,6 +180,7 @@ def pack_textures(entries: Sequence[Texture | tuple[Texture, Sampler]]) -> Textu
         count.append(len(rows.width))
         codes.append((WRAPS[sampler.wrap_s], WRAPS[sampler.wrap_t],
                       FILTERS[sampler.min_filter], FILTERS[sampler.mag_filter]))
+        borders.append(sampler.border)
     c = np.array(codes, np.int32).reshape(-1, 4)
     # one image (phong.gl's usual draw): its levels as they are kept
     texels = floats[0] if len(floats) == 1 else (
@@ -182,4 +197,5 @@ def pack_textures(entries: Sequence[Texture | tuple[Texture, Sampler]]) -> Textu
                        min_filter=np.ascontiguousarray(c[:, 2]),
                        mag_filter=np.ascontiguousarray(c[:, 3]),
                        texels8=np.ascontiguousarray(texels8, np.uint8),
-                       level_u8=np.array(u8, np.uint8))
+                       level_u8=np.array(u8, np.uint8),
+                       border=np.array(borders, np.float32).reshape(-1, 4))

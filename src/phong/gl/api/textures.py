@@ -336,7 +336,8 @@ _ENUM_PARAMS = {int(C.GL_TEXTURE_MIN_FILTER): ("min_filter", tuple(FILTER_NAMES)
                 int(C.GL_TEXTURE_WRAP_T): ("wrap_t", tuple(WRAP_NAMES))}
 _LEVEL_PARAMS = {int(C.GL_TEXTURE_BASE_LEVEL): "base_level",
                  int(C.GL_TEXTURE_MAX_LEVEL): "max_level"}
-# kept for glGetTexParameter; not applied (a warning says so where it would change pixels)
+# kept for glGetTexParameter (the border colour is applied by GL_CLAMP and GL_CLAMP_TO_BORDER;
+# the others are not: a warning says so where they would change pixels)
 _KEPT = {int(C.GL_TEXTURE_WRAP_R): (int(C.GL_REPEAT),), int(C.GL_TEXTURE_PRIORITY): (1.0,),
          int(C.GL_TEXTURE_MIN_LOD): (-1000.0,), int(C.GL_TEXTURE_MAX_LOD): (1000.0,),
          int(C.GL_TEXTURE_LOD_BIAS): (0.0,), int(C.GL_GENERATE_MIPMAP): (0,),
@@ -357,11 +358,6 @@ def _tex_parameter(ctx, call: str, target, pname, values) -> None:
         v = int(values[0])
         if v not in allowed:
             return _bad_enum(ctx, call, f"{C.name_of(p)} value", v)
-        # a cube map's faces clamp to their edges in any wrap mode, as in Mesa: no warning
-        if v in (int(C.GL_CLAMP), int(C.GL_CLAMP_TO_BORDER)) and not cube:
-            warn_once(ctx, call, f"{C.name_of(v)} is drawn as GL_CLAMP_TO_EDGE (the border "
-                      "colour is not blended in at the edges under GL_LINEAR)",
-                      key=f"{call}({v})", stacklevel=6)
         params = with_param(params, **{field: v})
     elif p in _LEVEL_PARAMS:
         v = int(values[0])
@@ -374,6 +370,8 @@ def _tex_parameter(ctx, call: str, target, pname, values) -> None:
             return _bad_enum(ctx, call, "pname", pname)  # the border colour needs the v form
         kept = dict(params.other)
         kept[p] = tuple(float(x) for x in values[:n])
+        if p == int(C.GL_TEXTURE_BORDER_COLOR) and call == "glTexParameteriv":
+            kept[p] = tuple(x / 2147483647.0 for x in kept[p])  # integers map to [-1, 1]
         if p in _UNAPPLIED and kept[p][0] != _UNAPPLIED[p]:
             warn_once(ctx, call, f"{C.name_of(p)} is not applied by phong.gl",
                       key=f"{call}({p})", stacklevel=6)
