@@ -315,6 +315,37 @@ def test_nan_float_texels_are_stored_as_zero():
     assert (rgb[0, 0] == 0).all() and (rgb[7, 7] == 128).all()
 
 
+@pytest.mark.parametrize("call", ["glTexParameterfv", "glTexParameteriv"])
+def test_any_border_colour_draws_clamped(call):
+    """GL_TEXTURE_BORDER_COLOR with NaN, infinities and values out of [0, 1] (and integers,
+    which map to [-1, 1]) draws: each channel clamped to [0, 1], NaN as 0; the values are
+    kept as given for glGetTexParameter."""
+    gl.Context(8, 8)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_RGBA, 2, 2, 0, gl.GL_RGBA, gl.GL_UNSIGNED_BYTE,
+                    bytes([128] * 16))
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MAG_FILTER, gl.GL_NEAREST)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_S, gl.GL_CLAMP_TO_BORDER)
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_WRAP_T, gl.GL_CLAMP_TO_BORDER)
+    if call == "glTexParameterfv":
+        border = (math.nan, math.inf, -3.0, 0.5)
+    else:
+        border = (2**31 - 1, 0, -(2**31 - 1), 2**31 - 1)
+    getattr(gl, call)(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, border)
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glBegin(gl.GL_QUADS)  # coordinates 1 .. 2: every pixel shows the border
+    for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+        gl.glTexCoord2f(1.0 + s, 1.0 + t)
+        gl.glVertex2f(2 * s - 1, 2 * t - 1)
+    gl.glEnd()
+    rgb = np.frombuffer(bytes(gl.glReadPixels(0, 0, 8, 8, gl.GL_RGB, gl.GL_UNSIGNED_BYTE)),
+                        np.uint8).reshape(8, 8, 3)
+    assert gl.glGetError() == 0
+    want = (0, 255, 0) if call == "glTexParameterfv" else (255, 0, 0)
+    assert (rgb == want).all(), rgb[0, 0]
+
+
 # --------------------------------------------------------------------------- cube maps
 FACE_COLOURS = [(200, 30, 30), (30, 200, 30), (30, 30, 200), (200, 200, 30), (30, 200, 200),
                 (200, 30, 200)]
