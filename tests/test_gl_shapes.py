@@ -675,6 +675,7 @@ CASES = {
     "glu_cylinder-texture-inside": dict(kind="glu_cylinder", args=[0.3, 1.7, 3.0, 7, 4],
                                         texture=True, orientation="inside"),
     "glu_disk-texture": dict(kind="glu_disk", args=[0.0, 2.0, 13, 3], texture=True),
+    "glu_disk-texture-inexact": dict(kind="glu_disk", args=[0.1, 1.1, 9, 3], texture=True),
     "glu_disk-texture-annulus-inside": dict(kind="glu_disk", args=[0.5, 2.0, 13, 3],
                                             texture=True, orientation="inside"),
     "glu_partial_disk-texture": dict(kind="glu_partial_disk",

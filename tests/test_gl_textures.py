@@ -346,6 +346,30 @@ def test_any_border_colour_draws_clamped(call):
     assert (rgb == want).all(), rgb[0, 0]
 
 
+def test_an_alpha_textures_border_leaves_the_colour():
+    """A GL_ALPHA texture under GL_MODULATE keeps the fragment's colour (C = Cf, GL 2.1 table
+    3.22), in its border as well: GL_CLAMP_TO_BORDER outside the image shows the current
+    colour, not black."""
+    gl.Context(8, 8)
+    gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+    gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_ALPHA, 2, 2, 0, gl.GL_ALPHA, gl.GL_UNSIGNED_BYTE,
+                    bytes([200] * 4))
+    gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
+    for wrap in (gl.GL_TEXTURE_WRAP_S, gl.GL_TEXTURE_WRAP_T):
+        gl.glTexParameteri(gl.GL_TEXTURE_2D, wrap, gl.GL_CLAMP_TO_BORDER)
+    gl.glTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, (0.0, 0.0, 0.0, 0.5))
+    gl.glEnable(gl.GL_TEXTURE_2D)
+    gl.glColor3f(0.8, 0.4, 0.2)
+    gl.glBegin(gl.GL_QUADS)
+    for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+        gl.glTexCoord2f(1.5 + s, 1.5 + t)
+        gl.glVertex2f(2 * s - 1, 2 * t - 1)
+    gl.glEnd()
+    rgb = np.frombuffer(bytes(gl.glReadPixels(0, 0, 8, 8, gl.GL_RGB, gl.GL_UNSIGNED_BYTE)),
+                        np.uint8).reshape(8, 8, 3)
+    assert (rgb == (204, 102, 51)).all(), rgb[0, 0]
+
+
 # --------------------------------------------------------------------------- cube maps
 FACE_COLOURS = [(200, 30, 30), (30, 200, 30), (30, 30, 200), (200, 200, 30), (30, 200, 200),
                 (200, 30, 200)]

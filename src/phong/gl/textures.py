@@ -109,13 +109,15 @@ class TextureParams:
 
     def border(self, base_format: int) -> tuple:
         """GL_TEXTURE_BORDER_COLOR clamped to [0, 1] and taken as the base format's
-        components, as the texels are stored (Mesa's get_border_color): RGB (R, G, B, 1),
-        L (R, R, R, 1), LA (R, R, R, A), I (R, R, R, R), A (0, 0, 0, A)."""
+        components, as the texels are stored (Mesa's get_border_color, with phong.gl's
+        storage): RGB (R, G, B, 1), L (R, R, R, 1), LA (R, R, R, A), I (R, R, R, R), A
+        (1, 1, 1, A): an alpha texture's colour is 1, which modulate leaves as the
+        fragment's, as GL does."""
         r, g, b, a = (min(max(x, 0.0), 1.0) if x == x else 0.0 for x in  # NaN: 0
                       dict(self.other).get(int(C.GL_TEXTURE_BORDER_COLOR), (0.0,) * 4))
         return {int(C.GL_RGB): (r, g, b, 1.0), int(C.GL_LUMINANCE): (r, r, r, 1.0),
                 int(C.GL_LUMINANCE_ALPHA): (r, r, r, a), int(C.GL_INTENSITY): (r, r, r, r),
-                int(C.GL_ALPHA): (0.0, 0.0, 0.0, a)}.get(int(base_format), (r, g, b, a))
+                int(C.GL_ALPHA): (1.0, 1.0, 1.0, a)}.get(int(base_format), (r, g, b, a))
 
     def sampler(self, cube: bool = False, base_format: int = int(C.GL_RGBA)) -> Sampler:
         """The object's `Sampler`; a cube map's faces clamp to their edges whatever the wrap

@@ -370,8 +370,9 @@ def glu_partial_disk(inner, outer, slices, loops, start, sweep, normals="smooth"
     # (the quotient and product in float, the difference in double, stored in a float)
     frac = np.arange(loops + 1).astype(_F) / floops
     radius = (outer - (delta * frac).astype(np.float64)).astype(_F)
-    # texture coordinates: radius / outer / 2 (float), then tex·sin + 0.5 (float)
-    tex = (radius / _F(outer) / _F(2.0)).astype(_F)
+    # texture coordinates: radius / outer / 2 (in double: outer is a GLdouble) stored in a
+    # float, then tex·sin + 0.5
+    tex = (radius.astype(np.float64) / outer / 2.0).astype(_F)
     half = _F(0.5)
     if inner == 0.0:
         rlow = radius[loops - 1]
