@@ -352,6 +352,7 @@ def test_an_alpha_textures_border_leaves_the_colour():
     colour, not black."""
     gl.Context(8, 8)
     gl.glBindTexture(gl.GL_TEXTURE_2D, 1)
+    gl.glPixelStorei(gl.GL_UNPACK_ALIGNMENT, 1)
     gl.glTexImage2D(gl.GL_TEXTURE_2D, 0, gl.GL_ALPHA, 2, 2, 0, gl.GL_ALPHA, gl.GL_UNSIGNED_BYTE,
                     bytes([200] * 4))
     gl.glTexParameteri(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_MIN_FILTER, gl.GL_LINEAR)
