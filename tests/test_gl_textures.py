@@ -315,6 +315,15 @@ def test_nan_float_texels_are_stored_as_zero():
     assert (rgb[0, 0] == 0).all() and (rgb[7, 7] == 128).all()
 
 
+def _offset_quad(offset: float) -> None:
+    """A quad over the whole viewport whose texture coordinates run offset .. offset + 1."""
+    gl.glBegin(gl.GL_QUADS)
+    for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
+        gl.glTexCoord2f(offset + s, offset + t)
+        gl.glVertex2f(2 * s - 1, 2 * t - 1)
+    gl.glEnd()
+
+
 @pytest.mark.parametrize("call", ["glTexParameterfv", "glTexParameteriv"])
 def test_any_border_colour_draws_clamped(call):
     """GL_TEXTURE_BORDER_COLOR with NaN, infinities and values out of [0, 1] (and integers,
@@ -334,13 +343,8 @@ def test_any_border_colour_draws_clamped(call):
         border = (2**31 - 1, 0, -(2**31 - 1), 2**31 - 1)
     getattr(gl, call)(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, border)
     gl.glEnable(gl.GL_TEXTURE_2D)
-    gl.glBegin(gl.GL_QUADS)  # coordinates 1 .. 2: every pixel shows the border
-    for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
-        gl.glTexCoord2f(1.0 + s, 1.0 + t)
-        gl.glVertex2f(2 * s - 1, 2 * t - 1)
-    gl.glEnd()
-    rgb = np.frombuffer(bytes(gl.glReadPixels(0, 0, 8, 8, gl.GL_RGB, gl.GL_UNSIGNED_BYTE)),
-                        np.uint8).reshape(8, 8, 3)
+    _offset_quad(1.0)  # coordinates 1 .. 2: every pixel shows the border
+    rgb = _pixels()
     assert gl.glGetError() == 0
     want = (0, 255, 0) if call == "glTexParameterfv" else (255, 0, 0)
     assert (rgb == want).all(), rgb[0, 0]
@@ -361,13 +365,8 @@ def test_an_alpha_textures_border_leaves_the_colour():
     gl.glTexParameterfv(gl.GL_TEXTURE_2D, gl.GL_TEXTURE_BORDER_COLOR, (0.0, 0.0, 0.0, 0.5))
     gl.glEnable(gl.GL_TEXTURE_2D)
     gl.glColor3f(0.8, 0.4, 0.2)
-    gl.glBegin(gl.GL_QUADS)
-    for s, t in ((0, 0), (1, 0), (1, 1), (0, 1)):
-        gl.glTexCoord2f(1.5 + s, 1.5 + t)
-        gl.glVertex2f(2 * s - 1, 2 * t - 1)
-    gl.glEnd()
-    rgb = np.frombuffer(bytes(gl.glReadPixels(0, 0, 8, 8, gl.GL_RGB, gl.GL_UNSIGNED_BYTE)),
-                        np.uint8).reshape(8, 8, 3)
+    _offset_quad(1.5)
+    rgb = _pixels()
     assert (rgb == (204, 102, 51)).all(), rgb[0, 0]
 
 

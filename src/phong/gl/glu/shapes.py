@@ -232,9 +232,7 @@ def _textured_bands(rec, kind, outside, slices, stacks, s1a, c1a, s1b, c1b, s2a,
         st = np.empty((2 * (slices + 1), 2), dtype=np.float64)
         st[0::2, 0], st[1::2, 0] = s, s
         st[0::2, 1], st[1::2, 1] = t_first, t_second
-        st.flags.writeable = False
-        last = rec.prims[-1]
-        rec.prims[-1] = DrawCall(last.mode, last.positions, last.normals, st)
+        _with_texcoords(rec, st)
 
 
 def _with_texcoords(rec: _Immediate, st: np.ndarray) -> None:
