@@ -56,6 +56,31 @@ def passes_strip(scene: phong.Scene, size: int = 256) -> Image.Image:
     return side_by_side(as8, ["rgb", "linear_depth", "normals", "albedo", "object_id", "mask"])
 
 
+def pictures() -> None:
+    """The lecture's pictures (`phong.pictures`), as `phong compare | profile | terms` make
+    them."""
+    ex = ROOT / "examples"
+    teapot = phong.load_scene(ex / "teapot.toml")
+    phong.compare(teapot, width=240, height=180, samples=4).save(OUT / "compare_teapot.png")
+    cylinder = phong.load_scene(ex / "cylinder.toml")
+    phong.profile(cylinder, row=200, shading=("flat", "gouraud")).save(
+        OUT / "profile_cylinder.png")
+    phong.terms(teapot, 240, 180, shading="phong", samples=4).sheet().save(
+        OUT / "terms_teapot.png")
+    floor = phong.load_scene(ex / "floor.toml")
+    phong.compare(floor, shading=("gouraud", "phong"), interpolation=("perspective", "screen"),
+                  width=300, height=200, samples=4).save(OUT / "floor_interpolation.png")
+    sphere = phong.load_scene(ex / "sphere.toml")
+    flat = phong.render(sphere, 320, 320, shading="gouraud", samples=4)
+    phong.show([phong.overlay(flat, sphere, "wireframe"),
+                phong.overlay(flat, sphere, ("normals", "lights"), length=0.25)],
+               labels=["--overlay wireframe", "--overlay normals,lights"]).save(
+        OUT / "overlay_sphere.png")
+    for name in ("compare_teapot", "profile_cylinder", "terms_teapot", "floor_interpolation",
+                 "overlay_sphere"):
+        print(OUT / f"{name}.png")
+
+
 def main() -> None:
     OUT.mkdir(parents=True, exist_ok=True)
     scene = phong.load_scene(ROOT / "examples" / "sphere.toml")
@@ -64,6 +89,7 @@ def main() -> None:
     save(side_by_side(imgs, models), "sphere_shading.png")
     teapot = phong.load_scene(ROOT / "examples" / "teapot.toml")
     save(passes_strip(teapot), "passes.png")
+    pictures()
     for name in ("teapot", "three_lights", "spot", "bunny", "spot_cow", "mirror"):
         s = phong.load_scene(ROOT / "examples" / f"{name}.toml")
         save(Image.fromarray(phong.render(s).to_uint8()), f"{name}.png")

@@ -38,3 +38,20 @@ def test_from_python_runs_as_written(tmp_path):
     assert "ran 16" in run.stdout
     for name in ("out.png", "sphere.png", "closer.png", "ids.png", "framed.png"):
         assert (tmp_path / name).stat().st_size > 0, name
+
+
+def test_pictures_section_runs_as_written(tmp_path):
+    blocks = re.findall(r"```python\n(.*?)```",
+                        _section("Pictures that teach", (ROOT / "README.md").read_text()), re.S)
+    assert len(blocks) == 1
+    (tmp_path / "pictures.py").write_text(blocks[0])
+    (tmp_path / "examples").symlink_to(ROOT / "examples")
+    run = subprocess.run([sys.executable, "-W", "error::phong.errors.PhongWarning",
+                          "pictures.py"], cwd=tmp_path, capture_output=True, text=True,
+                         timeout=600)
+    assert run.returncode == 0, run.stderr[-3000:]
+    for name in ("profile.csv", "ds.png"):
+        assert (tmp_path / name).stat().st_size > 0, name
+    for image in ("compare_teapot", "profile_cylinder", "terms_teapot", "floor_interpolation",
+                  "overlay_sphere"):
+        assert (ROOT / "docs" / "images" / f"{image}.png").is_file(), image

@@ -12,6 +12,7 @@ import pytest
 import phong
 from phong._kernels import trace as k
 from phong.errors import InputError
+from phong.lighting.layout import model_row
 from phong.scene import shapes
 from phong.trace.embree import EmbreeIntersector
 from phong.trace.whitted import trace
@@ -132,7 +133,8 @@ def _shade_one(rec, d, mats, opt, mode):
     k.shade_hits(rec, np.zeros(1, np.int32), np.ones(1, np.float32), zero1, zero1, d,
                  np.ones((1, 3), np.float32), np.full(1, k.AIR, np.int32),
                  np.zeros((1, 2), np.float32), np.ones((1, 1), np.float32), mats, opt,
-                 np.zeros((0, 22), np.float32), np.zeros(6, np.float32), np.zeros(1, np.int32),
+                 np.zeros((0, 22), np.float32), model_row((0, 0, 0), False, False),
+                 np.zeros(1, np.int32),
                  np.zeros(1, np.int32), None, np.zeros((1, 3), np.float32), False,
                  mode, np.float32(1.0 / 512), np.full(1, 1e-4, np.float32), False,
                  np.zeros(3, np.float32), *out)

@@ -10,6 +10,7 @@ import os
 from phong.errors import InputError, PhongError, ResourceError
 from phong.image import Image
 from phong.io.meshfiles import load_mesh
+from phong.pictures import compare, overlay, probe, profile, show, terms
 from phong.raster.pipeline import render
 from phong.scene.camera import Camera
 from phong.scene.lights import Light, LightModel
@@ -28,7 +29,7 @@ __all__ = [
     "Camera", "Environment", "Image", "InputError", "Light", "LightModel", "Material", "Mesh",
     "Object", "PhongError", "RenderSettings", "ResourceError", "SHADING_MODELS", "Scene",
     "ShadowSettings", "Texture", "TraceSettings", "render", "transform_matrix", "load_mesh",
-    "load_scene", "__version__",
+    "load_scene", "compare", "overlay", "probe", "profile", "show", "terms", "__version__",
 ]
 
 

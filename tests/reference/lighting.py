@@ -30,7 +30,8 @@ def shade(points, normals, viewers, surface, lights, model, visibility):
     n = np.asarray(normals, np.float64)
     v = np.asarray(viewers, np.float64)
     a, d, s = surface["ambient"], surface["diffuse"], surface["specular"]
-    primary = surface["emission"] + a * model[L.MODEL_AMBIENT:L.MODEL_AMBIENT + 3]
+    primary = (model[L.MODEL_EMISSION] * surface["emission"]
+               + a * model[L.MODEL_AMBIENT:L.MODEL_AMBIENT + 3])
     secondary = np.zeros_like(primary)
     for i, row in enumerate(np.asarray(lights, np.float64)):
         pos = row[L.LIGHT_POSITION:L.LIGHT_POSITION + 3]

@@ -35,6 +35,7 @@ from phong.lighting.layout import (
     MAT_SHININESS,
     MAT_SPECULAR,
     MODEL_AMBIENT,
+    MODEL_EMISSION,
     MODEL_LOCAL_VIEWER,
     MODEL_SEPARATE_SPECULAR,
     MODEL_SPECULAR_FORM,
@@ -146,15 +147,15 @@ def shade_point(p, n, v, surface, lights, model, visibility, k):
     -----
     OpenGL 2.1 spec, section 2.14.1, with the lecture's shadow factor S_i::
 
-        c = e_cm + a_cm·a_cs + Σ_i att_i·spot_i·[a_cm·a_cli + S_i·(max(n·VP_i, 0)·d_cm·d_cli
-                                                 + f_i·max(n·h_i, 0)^s_rm·s_cm·s_cli)]
+        c = w_e·e_cm + a_cm·a_cs + Σ_i att_i·spot_i·[a_cm·a_cli + S_i·(max(n·VP_i, 0)·d_cm·d_cli
+                                                     + f_i·max(n·h_i, 0)^s_rm·s_cm·s_cli)]
 
     with h_i = normalize(VP_i + v), or the lecture's Phong term (r·v)^n, r = 2(n·L)n - L,
-    when the model row asks for it. att_i = 1/(k0 + k1·d + k2·d²) applies to positional
-    lights only; the spot factor to any light whose cutoff is not 180, directional ones
-    included, as Mesa's ffvertex_prog.c does. The specular sum is returned apart
-    (secondary) when the light model asks for a separate specular colour, else folded into
-    primary.
+    when the model row asks for it; w_e = 1, the model row's MODEL_EMISSION (0 takes the
+    emission apart). att_i = 1/(k0 + k1·d + k2·d²) applies to positional lights only; the
+    spot factor to any light whose cutoff is not 180, directional ones included, as Mesa's
+    ffvertex_prog.c does. The specular sum is returned apart (secondary) when the light
+    model asks for a separate specular colour, else folded into primary.
     """
     # float32 throughout, as GL implementations light (and twice the sqrt/div throughput)
     px, py, pz = np.float32(p[0]), np.float32(p[1]), np.float32(p[2])
@@ -163,9 +164,10 @@ def shade_point(p, n, v, surface, lights, model, visibility, k):
     ar, ag, ab = surface.ambient
     dr, dg, db = surface.diffuse
     spr, spg, spb = surface.specular
-    r = surface.emission[0] + ar * model[MODEL_AMBIENT]
-    g = surface.emission[1] + ag * model[MODEL_AMBIENT + 1]
-    b = surface.emission[2] + ab * model[MODEL_AMBIENT + 2]
+    w_e = model[MODEL_EMISSION]  # 1, or 0 to take emission apart (`phong.terms`)
+    r = w_e * surface.emission[0] + ar * model[MODEL_AMBIENT]
+    g = w_e * surface.emission[1] + ag * model[MODEL_AMBIENT + 1]
+    b = w_e * surface.emission[2] + ab * model[MODEL_AMBIENT + 2]
     sr = F0
     sg = F0
     sb = F0

@@ -1,8 +1,9 @@
 """The `phong` command: render scene files, describe them.
 
     phong render SCENE -o OUT [--width W --height H --shading S --specular F --samples N
-                               --srgb --bits 8|16 --cull -q]
+                               --srgb --bits 8|16 --cull --overlay NAMES -q]
     phong info SCENE
+    phong compare | profile | terms | probe SCENE ...   (the lecture's pictures: pictures.py)
 
 Bad input prints one line on stderr (file, line or key, what was expected) and exits 2;
 the output file is written only when the render succeeded (atomically).
@@ -57,7 +58,11 @@ def _parser() -> argparse.ArgumentParser:
                     "(Phong / OpenGL fixed-function), headless, on the CPU.",
         epilog="Examples:\n  phong render examples/teapot.toml -o teapot.png\n"
                "  phong render examples/sphere.toml -o s.png --shading phong --samples 4\n"
-               "  phong info examples/bunny.toml",
+               "  phong info examples/bunny.toml\n"
+               "  phong compare examples/sphere.toml -o sheet.png\n"
+               "  phong profile examples/cylinder.toml --row 200 -o profile.png\n"
+               "  phong terms examples/teapot.toml -o terms.png\n"
+               "  phong probe examples/teapot.toml 400 300 --shading gouraud",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     from phong import __version__
@@ -81,6 +86,9 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("--method", choices=["raster", "trace"],
                    help="raster: the rasterizer (the default); trace: Whitted ray tracing "
                         "(shadow rays, reflection, refraction; the scene's [trace] table)")
+    r.add_argument("--interpolation", choices=["perspective", "screen"],
+                   help="perspective: GL's perspective-correct interpolation (the default); "
+                        "screen: linear in window x, y, the lecture's scanline formulas")
     r.add_argument("--srgb", action="store_true",
                    help="sRGB-encode a PNG, and decode 8-bit textures from sRGB (GL applies "
                         "neither; [render] srgb = true in the scene does the same)")
@@ -91,11 +99,21 @@ def _parser() -> argparse.ArgumentParser:
                    help="comma-separated passes to write beside OUT as OUT_STEM.NAME.npy "
                         "(ids and mask: .png, 16-bit grey, id + 1): depth, linear_depth, "
                         "normals, albedo, object_id, material_id, mask, or all")
+    r.add_argument("--overlay", metavar="NAMES", type=_overlay_names, default=(),
+                   help="comma-separated overlays drawn over the image: wireframe, normals "
+                        "(vertex and face normals), lights; depth-tested")
+    r.add_argument("--overlay-on-top", action="store_true",
+                   help="draw the overlays over everything (no depth test)")
+    r.add_argument("--normal-length", type=float, metavar="L",
+                   help="the normals' length in scene units (default: 4%% of the scene's size)")
     r.add_argument("-q", "--quiet", action="store_true", help="no progress display")
     i = sub.add_parser("info", help="describe a scene: triangles, lights, materials, bounds",
                        description="Describe SCENE: its render settings, camera, objects, "
                                    "triangles, bounds, lights and materials.")
     i.add_argument("scene", metavar="SCENE", help="scene file (.toml or .json)")
+    from phong.apps.pictures import add_commands
+
+    add_commands(sub)
     return p
 
 
@@ -130,6 +148,15 @@ def _pass_names(text: str) -> tuple[str, ...]:
         raise argparse.ArgumentTypeError(e.message) from None
 
 
+def _overlay_names(text: str) -> tuple[str, ...]:
+    from phong.pictures.overlays import check_overlays
+
+    try:
+        return check_overlays(text)
+    except InputError as e:
+        raise argparse.ArgumentTypeError(e.message) from None
+
+
 def pass_path(out: Path, name: str) -> Path:
     """Where `phong render -o OUT --passes` writes pass `name`: OUT_STEM.NAME.npy, or .png
     for the ids and the mask."""
@@ -157,6 +184,10 @@ def _check_arguments(args) -> Path:
         if v is not None and v < 1:
             raise InputError(f"{v} is out of range; expected a whole number of pixels >= 1",
                              source=f"argument --{name}")
+    n = args.normal_length
+    if n is not None and not (n > 0 and n < float("inf")):
+        raise InputError(f"{n} is out of range; expected a positive length in scene units",
+                         source="argument --normal-length")
     if out.suffix.lower() == ".npy":
         if args.srgb:
             raise InputError("--srgb applies to PNG output; a .npy file holds linear values, "
@@ -202,7 +233,7 @@ def _render(args) -> int:
         img = phong.render(scene, width=args.width, height=args.height, shading=args.shading,
                            specular=args.specular, samples=args.samples, cull=args.cull,
                            progress=progress, passes=args.passes, srgb=srgb,
-                           method=args.method)
+                           method=args.method, interpolation=args.interpolation)
     except InputError as e:
         if e.source:
             raise
@@ -214,6 +245,11 @@ def _render(args) -> int:
                                   "a smaller size or fewer samples") from None
     finally:
         progress.close()
+    if args.overlay:
+        from phong.pictures.overlays import overlay
+
+        img = overlay(img, scene, args.overlay, on_top=args.overlay_on_top,
+                      length=args.normal_length)
     img.save(out, bits=args.bits, srgb=srgb)
     for name in args.passes:
         img.save_pass(name, pass_path(out, name))
@@ -291,6 +327,10 @@ def main(argv: list[str] | None = None) -> int:
 
 def _run(args) -> int:
     try:
+        if args.command in ("compare", "profile", "terms", "probe"):
+            from phong.apps import pictures
+
+            return pictures.run(args)
         return _render(args) if args.command == "render" else _info(args)
     except PhongError as e:
         print(f"phong: error: {_one_line(str(e))}", file=sys.stderr)

@@ -37,9 +37,10 @@ from phong.scene.scene import (
     transform_matrix,
 )
 from phong.scene.tracing import FRESNEL_MODES, PRIMARY_MODES, TraceSettings
+from phong.shading.interpolation import INTERPOLATIONS
 
 RENDER_KEYS = {"width", "height", "shading", "specular", "background", "method", "samples", "cull",
-               "srgb"}
+               "srgb", "interpolation"}
 MATERIAL_KEYS = {"ambient", "diffuse", "specular", "emission", "shininess", "reflective",
                  "transmissive", "ior", "absorption", *MAP_KEYS, "bump_scale", *TEXTURE_CHOICES}
 OBJECT_KEYS = {"mesh", "segments", "material", "back_material", "translate", "rotate", "scale",
@@ -328,6 +329,7 @@ def load_scene(path) -> Scene:
         cull=rr.boolean("cull", _SETTINGS.cull),
         method=method,
         srgb=rr.boolean("srgb", _SETTINGS.srgb),
+        interpolation=rr.string("interpolation", _SETTINGS.interpolation, INTERPOLATIONS),
     )
     camera = read_camera(TableReader(src, "camera", _section(src, data, "camera", dict,
                                                              "a table [camera]"), CAMERA_KEYS),

@@ -19,6 +19,8 @@ light-model row (MODEL_SIZE float32):
     MODEL_AMBIENT : 3, a_cs;  MODEL_LOCAL_VIEWER : 1.0 for a local viewer
     MODEL_SEPARATE_SPECULAR : 1.0 to return the specular sum apart (GL_SEPARATE_SPECULAR_COLOR)
     MODEL_SPECULAR_FORM : 0.0 Blinn-Phong (n·h)^s, GL's; 1.0 Phong (r·v)^s, the lecture's
+    MODEL_EMISSION : the weight of e_cm, 1.0 (0.0 leaves emission out: `phong.terms`, which
+        takes every other term apart by zeroing its colours in these rows)
 
 Notes
 -----
@@ -61,7 +63,8 @@ MODEL_AMBIENT = 0
 MODEL_LOCAL_VIEWER = 3
 MODEL_SEPARATE_SPECULAR = 4
 MODEL_SPECULAR_FORM = 5
-MODEL_SIZE = 6
+MODEL_EMISSION = 6
+MODEL_SIZE = 7
 
 SPECULAR_FORMS = {"blinn": 0.0, "phong": 1.0}
 
@@ -152,6 +155,7 @@ def model_row(ambient: Vector, local_viewer: bool, separate_specular: bool,
     row[MODEL_LOCAL_VIEWER] = float(local_viewer)
     row[MODEL_SEPARATE_SPECULAR] = float(separate_specular)
     row[MODEL_SPECULAR_FORM] = SPECULAR_FORMS[specular]
+    row[MODEL_EMISSION] = 1.0
     return row
 
 

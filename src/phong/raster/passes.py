@@ -31,6 +31,7 @@ from phong.raster.state import raster_state
 from phong.raster.targets import draw_stage, visibility_target
 from phong.raster.vertex import FrameGeometry
 from phong.scene.scene import Scene
+from phong.shading.interpolation import apply_interpolation
 
 PASSES = ("depth", "linear_depth", "normals", "albedo", "object_id", "material_id", "mask")
 ID_PASSES = ("object_id", "material_id")
@@ -60,7 +61,8 @@ def check_passes(passes) -> tuple[str, ...]:
 
 def compute_passes(names: tuple[str, ...], scene: Scene, geo: FrameGeometry, shading: str,
                    view_from_world: np.ndarray, width: int, height: int, cull: int,
-                   two_side: bool, maps=None) -> dict[str, np.ndarray]:
+                   two_side: bool, maps=None, interpolation: str = "perspective"
+                   ) -> dict[str, np.ndarray]:
     """The point-sampled passes among `names` (not depth or mask, which the colour's
     resolve gives), from a visibility buffer at pixel centres over the frame's geometry
     (`phong._kernels.passes.fill_passes`), with the holes the frame's alpha maps (`maps`)
@@ -70,6 +72,7 @@ def compute_passes(names: tuple[str, ...], scene: Scene, geo: FrameGeometry, sha
         return {}
     state = raster_state(width, height, cull=cull, two_side=two_side)
     setup = clip_stage(geo.vertices.clip, geo.faces, state)
+    apply_interpolation(setup, interpolation)
     target = visibility_target(width, height)
     draw_stage(setup, bin_stage(setup, width, height), state, None, target, maps=maps)
 

@@ -18,6 +18,7 @@ from phong import _jit
 from phong.errors import InputError, PhongWarning
 from phong.image import Image
 from phong.lighting.layout import pack_lights, pack_materials, pack_model
+from phong.lighting.terms import Term
 from phong.raster.bin import bin_stage
 from phong.raster.clip import clip_stage
 from phong.raster.environment import environment_lighting, paint_background
@@ -29,6 +30,7 @@ from phong.raster.targets import Progress, draw_stage, resolve_target
 from phong.raster.texturing import surface_maps
 from phong.raster.vertex import vertex_stage
 from phong.scene.scene import Scene
+from phong.shading.interpolation import apply_interpolation, check_interpolation
 from phong.shading.models import SHADING_MODELS, FrameLighting
 
 
@@ -100,7 +102,7 @@ METHODS = ("raster", "trace")
 
 def _traced(scene: Scene, width: int, height: int, s: int, specular: str, bg: np.ndarray,
             background_given: bool, cull: bool, clamp: bool, progress, passes,
-            shadows: bool | None, srgb: bool) -> Image:
+            shadows: bool | None, srgb: bool, term: Term | None) -> Image:
     """`render` by ray tracing: the colour traced, the passes rasterized (the camera rays'
     visibility is the rasterizer's)."""
     from phong.trace.whitted import trace, warn_untraced
@@ -113,7 +115,7 @@ def _traced(scene: Scene, width: int, height: int, s: int, specular: str, bg: np
     view_from_world = scene.camera.view_from_world()
     geo = vertex_stage(scene, view_from_world, scene.camera.clip_from_view(width / height))
     rgb, depth, coverage, _ = trace(scene, width, height, s, specular, bg, sky, clamp, shadows,
-                                    progress, geo=geo, srgb=srgb)
+                                    progress, geo=geo, srgb=srgb, term=term)
     n = scene.triangle_count()
     if n and not coverage.any():
         warnings.warn(f"no camera ray hits any of the scene's {n} triangles: they lie outside "
@@ -134,7 +136,7 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
            clamp: bool = False,
            progress: Progress | None = None, passes: Sequence[str] = (),
            shadows: bool | None = None, srgb: bool | None = None,
-           method: str | None = None) -> Image:
+           method: str | None = None, interpolation: str | None = None) -> Image:
     """Render `scene` by rasterization or ray tracing; arguments left None come from the
     scene's settings.
 
@@ -158,12 +160,40 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     method : 'raster' (the pipeline below) or 'trace' (Whitted ray tracing,
         `phong.trace.whitted`: shadow rays, reflection and refraction to `Scene.trace`'s
         depth; `shading` does not apply, every hit is lit as Phong shading lights a pixel)
+    interpolation : 'perspective' (GL's perspective-correct weights) or 'screen' (linear in
+        window x, y: the lecture's scanline formulas; `phong.shading.interpolation`); None:
+        the scene's `RenderSettings.interpolation`. The rasterizer only
 
     Returns
     -------
     Image with rgb (H, W, 3) float32 linear and depth (H, W) float32, top row first, and
     the passes asked for (the others None).
     """
+    return _render(scene, width, height, shading, specular, samples, background, cull, clamp,
+                   progress, passes, shadows, srgb, method, interpolation, None)
+
+
+def render_term(scene: Scene, term: Term | None, width: int | None = None,
+                height: int | None = None, shading: str | None = None,
+                specular: str | None = None, samples: int | None = None,
+                background: Sequence[float] | None = None, cull: bool | None = None,
+                shadows: bool | None = None, srgb: bool | None = None,
+                method: str | None = None, interpolation: str | None = None,
+                window: tuple[int, int] | None = None, frame: dict | None = None) -> Image:
+    """`render` of one term of the equation alone (`phong.lighting.terms`; None: all of
+    them), unclamped: the terms of a frame add up to its unclamped render.
+
+    window : (x, y), one pixel (top-left origin) to draw, the rest left as the background
+        (the rasterizer only: `phong.probe`); frame : a dict that receives the frame's
+        geometry ("geo"), packed lighting ("lighting") and shading inputs ("inputs")
+    """
+    return _render(scene, width, height, shading, specular, samples, background, cull, False,
+                   None, (), shadows, srgb, method, interpolation, term, window, frame)
+
+
+def _render(scene, width, height, shading, specular, samples, background, cull, clamp,
+            progress, passes, shadows, srgb, method, interpolation, term: Term | None,
+            window: tuple[int, int] | None = None, frame: dict | None = None) -> Image:
     if not isinstance(scene, Scene):
         raise InputError(f"scene is {type(scene).__name__}; expected a phong.Scene (build one, "
                          "or phong.load_scene(path))", where="argument scene")
@@ -183,29 +213,44 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     s = check_request(width, height, samples, shading, specular)
     bg = check_options(background, cull, clamp, progress)
     passes = check_passes(passes)
+    interpolation = check_interpolation(st.interpolation if interpolation is None
+                                        else interpolation)
     method = st.method if method is None else method
     if method not in METHODS:
         raise InputError(f"method = {method!r}; expected one of {', '.join(METHODS)}",
                          where="argument method")
     check_memory(scene.triangle_count(), sum(o.mesh.positions.shape[0] for o in scene.objects),
                  width, height, passes)
+    if method == "trace" and (window is not None or frame is not None):
+        raise InputError("a probe of a traced frame is not supported yet; expected "
+                         "method = 'raster'", where="argument method")
     if method == "trace":
+        if interpolation != "perspective":
+            warnings.warn(f"interpolation = {interpolation!r} applies to the rasterizer; rays "
+                          "interpolate on the triangle they hit (perspective-correct)",
+                          PhongWarning, stacklevel=3)
         return _traced(scene, width, height, s, specular, bg, background_given, cull, clamp,
-                       progress, passes, shadows, st.srgb if srgb is None else srgb)
+                       progress, passes, shadows, st.srgb if srgb is None else srgb, term)
     _warn_unsupported(scene)
     _warn_empty(scene)
     first = _jit.first_use()
     view_from_world = scene.camera.view_from_world()
     clip_from_view = scene.camera.clip_from_view(width / height)
     two_side = scene.light_model.two_side
+    scissor = None
+    if window is not None:  # the pixel's samples, in window coordinates (y up)
+        scissor = (window[0] * s, (height - 1 - window[1]) * s, s, s)
     state = raster_state(width * s, height * s, cull=CULL["back" if cull else "none"],
-                         two_side=two_side, clamp=clamp)
+                         two_side=two_side, clamp=clamp, scissor=scissor)
 
     geo = vertex_stage(scene, view_from_world, clip_from_view)
     _warn_depth_precision(scene, geo.vertices.clip)
-    lighting = FrameLighting(lights=pack_lights(scene.lights, view_from_world),
-                             model=pack_model(scene.light_model, specular),
-                             mats=pack_materials(geo.materials), two_sided=two_side, clamp=clamp)
+    lights = pack_lights(scene.lights, view_from_world)
+    model = pack_model(scene.light_model, specular)
+    if term is not None:
+        lights, model = term.lights(lights), term.model(model)
+    lighting = FrameLighting(lights=lights, model=model, mats=pack_materials(geo.materials),
+                             two_sided=two_side, clamp=clamp)
     maps = surface_maps(scene, geo, shading, s, view_from_world,
                         srgb=st.srgb if srgb is None else srgb)
     shadowed = casting_lights(scene, shadows)
@@ -217,16 +262,26 @@ def render(scene: Scene, width: int | None = None, height: int | None = None,
     env = environment_lighting(scene.environment, geo, scene.camera, view_from_world)
     sky = scene.environment if (scene.environment is not None and scene.environment.background
                                 and not background_given) else None
+    if term is not None:  # one term: the reflection's, the background's, or neither
+        env = env if term.reflected else None
+        if not term.background:
+            sky, bg = None, np.zeros(3, np.float32)
     setup = clip_stage(geo.vertices.clip, geo.faces, state)
-    _warn_nothing_in_view(scene, setup.face)
+    apply_interpolation(setup, interpolation)
+    if window is None:  # (a probe's one pixel may well show no triangle)
+        _warn_nothing_in_view(scene, setup.face)
     bins = bin_stage(setup, width * s, height * s)
     target = resolve_target(width, height, s, (0.0, 0.0, 0.0) if sky else bg,
                             coverage="mask" in passes or sky is not None)
     draw_stage(setup, bins, state, inputs, target, progress, maps, env)
+    if frame is not None:
+        frame.update(geo=geo, lighting=lighting, inputs=inputs, maps=maps, setup=setup,
+                     state=state, view_from_world=view_from_world, shading=shading,
+                     interpolation=interpolation, samples=s)
     if sky is not None:
         paint_background(target.rgb, target.coverage, sky, scene.camera)
     planes = compute_passes(passes, scene, geo, shading, view_from_world, width, height,
-                            state.cull, two_side, _one_sample(maps))
+                            state.cull, two_side, _one_sample(maps), interpolation)
     if "mask" in passes:
         planes["mask"] = target.coverage
     if first:

@@ -97,7 +97,7 @@ class Object(Replaceable):
                         "a phong.Material or None")
         m = np.asarray(self.transform)
         if m.shape != (4, 4) or m.dtype.kind not in "iuf" or not np.isfinite(m).all() or \
-                np.abs(m).max() > FLOAT32_MAX:
+                float(np.abs(m).max()) > FLOAT32_MAX:
             raise InputError(f"transform {_show(self.transform)}; expected a (4, 4) matrix of "
                              "finite numbers, |x| <= 3.4e38 (world_from_object)",
                              where="argument Object.transform")
@@ -137,6 +137,8 @@ class RenderSettings:
     cull: bool = False
     method: str = "raster"
     srgb: bool = False  # sRGB output: textures decoded from sRGB to linear, PNGs encoded
+    # perspective-correct (GL's), or "screen": linear in window x, y, the lecture's formulas
+    interpolation: str = "perspective"
 
 
 @dataclass(frozen=True)

@@ -21,6 +21,7 @@ from phong._kernels import trace as k
 from phong._kernels import trace_maps as tm
 from phong.errors import PhongWarning
 from phong.lighting.layout import pack_lights, pack_materials, pack_model
+from phong.lighting.terms import Term
 from phong.raster.texturing import surface_maps
 from phong.raster.vertex import FrameGeometry, vertex_stage
 from phong.scene.scene import Scene
@@ -288,19 +289,32 @@ class _Frame:
 
 def _bounces(frame: _Frame, settings: TraceSettings, org, dirs, tmax, cone, sample, acc, depth,
              stats, env, sky, world_from_view, bg, clip_from_view, clamp,
-             first_hits: Hits | None = None) -> None:
+             first_hits: Hits | None = None, term: Term | None = None) -> None:
     """Follow camera rays (org, dirs, tmax, ray cones; the frame's samples `sample`) and the
     rays they spawn, adding each one's light to acc[sample]; depth: the camera rays' window depth;
-    first_hits: what the camera rays hit, when the rasterizer gave it (hybrid)."""
+    first_hits: what the camera rays hit, when the rasterizer gave it (hybrid).
+
+    term: one term at the camera rays' hits (`phong.lighting.terms`): the local terms of the
+    first hit alone (no rays spawned), its reflected or its transmitted rays' whole light
+    (the first hit unlit), or the background the camera rays see; None: all of them."""
     zero = np.zeros(3, np.float32)
     weight = np.ones((sample.size, 3), np.float32)
     medium = np.full(sample.size, k.AIR, np.int32)  # the camera is outside every mesh
     geo = frame.geo
+    lights, model = frame.lights, frame.model
     for bounce in range(settings.max_depth + 1):
         if sample.size == 0:
             break
+        first = term if bounce == 0 else None  # the term applies at the camera rays' hits
+        if first is not None:
+            lights, model = first.lights(frame.lights), first.model(frame.model)
+        elif bounce == 1:
+            lights, model = frame.lights, frame.model
         hits, tc = frame.solid_hits(org, dirs, tmax, cone, first_hits if bounce == 0 else None)
         looked_up = env is not None and (sky or bounce > 0)
+        seen = bg
+        if first is not None and not first.background:  # escaped camera rays: background
+            looked_up, seen = False, zero
         rec, eps = frame.records(org, dirs, hits)
         if bounce == 0:
             k.window_depth(rec, hits.face, clip_from_view, depth)
@@ -316,16 +330,21 @@ def _bounces(frame: _Frame, settings: TraceSettings, org, dirs, tmax, cone, samp
         child_cone = np.empty((2 * m, 2), np.float32)
         child_ok = np.empty(2 * m, np.uint8)
         k.shade_hits(rec, hits.face, hits.t, hits.u, hits.v, dirs, weight, medium, cone, vis,
-                     frame.mats, frame.opt, frame.lights, frame.model, geo.obj_track,
+                     frame.mats, frame.opt, lights, model, geo.obj_track,
                      geo.face_obj, frame.maps, tc, bounce == 0, frame.fresnel, frame.cutoff, eps,
-                     clamp, zero if looked_up else bg, color, child_org, child_dir, child_weight,
-                     child_medium, child_cone, child_ok)
+                     clamp, zero if looked_up else seen, color, child_org, child_dir,
+                     child_weight, child_medium, child_cone, child_ok)
         if looked_up:  # escaped rays see the environment
             miss = np.flatnonzero(hits.face < 0)
             color[miss] = weight[miss] * env.sample(dirs[miss] @ world_from_view.T)
         k.accumulate(acc, sample, color)
         if bounce == settings.max_depth:
             break
+        if first is not None:  # children 2k reflected, 2k + 1 transmitted
+            if not first.reflected:
+                child_ok[0::2] = 0
+            if not first.transmitted:
+                child_ok[1::2] = 0
         org, dirs, weight, medium, cone, sample = k.compact_children(
             child_ok, child_org, child_dir, child_weight, child_medium, child_cone, sample)
         tmax = np.full(sample.size, k.FAR, np.float32)
@@ -335,7 +354,8 @@ def _bounces(frame: _Frame, settings: TraceSettings, org, dirs, tmax, cone, samp
 def trace(scene: Scene, width: int, height: int, grid: int, specular: str, background,
           sky: bool, clamp: bool, shadows: bool | None, progress=None,
           intersector: Intersector | None = None, geo: FrameGeometry | None = None,
-          srgb: bool = False) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
+          srgb: bool = False, term: Term | None = None
+          ) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict]:
     """Trace `scene`: rgb (H, W, 3) float32 linear, depth (H, W) float32 window depth of
     the nearest camera-ray hit (1 where none), coverage (H, W) float32 (the share of the
     pixel's camera rays that hit), and the rays traced by kind.
@@ -344,6 +364,7 @@ def trace(scene: Scene, width: int, height: int, grid: int, specular: str, backg
     the environment instead when `sky`; other rays: the environment when there is one);
     geo : the frame's `vertex_stage` output, when the caller has it
     srgb : colour maps are decoded from sRGB (`phong.render`'s srgb)
+    term : one term of the equation alone (`_bounces`), for `phong.terms`
     """
     settings = scene.trace
     view_from_world = scene.camera.view_from_world()
@@ -383,7 +404,8 @@ def trace(scene: Scene, width: int, height: int, grid: int, specular: str, backg
             k.ray_distances(org, dirs, first_hits.face, first_hits.u, first_hits.v,
                             geo.vertices.view_pos, geo.faces, first_hits.t)
         _bounces(frame, settings, org, dirs, tmax, cone, sample, acc, depth[first:first + count],
-                 stats, env, sky, world_from_view, bg, clip_from_view, clamp, first_hits)
+                 stats, env, sky, world_from_view, bg, clip_from_view, clamp, first_hits,
+                 term)
         if progress is not None:
             progress(first // CHUNK_RAYS + 1, len(chunks))
     rgb = acc.reshape(height, width, per, 3).mean(axis=2)
