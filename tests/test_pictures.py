@@ -117,6 +117,12 @@ def test_bad_terms_arguments_are_one_clear_error():
 
     with pytest.raises(InputError, match="unknown term"):
         Term("glow")
+    with pytest.raises(InputError, match="unknown term 'glow'"):
+        phong.terms(_sphere_scene(), W, H, only="diffuse,glow")
+    with pytest.raises(InputError, match="none of the terms transmitted"):
+        phong.terms(_sphere_scene(), W, H, only="transmitted")
+    t = phong.terms(_sphere_scene(), W, H, only=("diffuse", "specular"))
+    assert list(t) == ["diffuse", "specular"]
     with pytest.raises(InputError, match="has 2 light"):
         check_term(("diffuse", 5), 2)
 
@@ -329,6 +335,8 @@ def test_compare_profile_and_terms_commands_write_their_pictures(tmp_path, capsy
     (["compare", "{sphere}", "-o", "{tmp}/c.png", "--shading", "flat,glossy"],
      "unknown shading 'glossy'"),
     (["terms", "{sphere}", "-o", "{tmp}/t.jpg"], "written as .png"),
+    (["terms", "{sphere}", "-o", "{tmp}/t.png", "--terms", "diffuse,glow"], "unknown term 'glow'"),
+    (["render", "{sphere}", "-o", "{tmp}/r.png", "--overlay", "grid"], "unknown overlay 'grid'"),
     (["compare", "{sphere}", "-o", "{sphere}"], "written as .png"),
     (["profile", "{sphere}", "--line", "1,2,3", "--csv", "{tmp}/p.csv"], "four numbers"),
 ])
@@ -420,6 +428,11 @@ def test_probe_command_prints_text_or_json(capsys):
     assert "shows the background" in capsys.readouterr().out
     assert main(["probe", sphere, "400", "2"]) == 2
     assert "outside the 400x400 image" in capsys.readouterr().err
+    whitted = str(EXAMPLES / "whitted.toml")
+    assert main(["probe", whitted, "42", "33", "--width", "80", "--height", "60",
+                 "--samples", "1"]) == 0
+    out = capsys.readouterr().out
+    assert "camera" in out and "reflected" in out and ", trace," in out
 
 
 # -- overlays ------------------------------------------------------------------------------
@@ -488,3 +501,42 @@ def test_bad_overlay_arguments():
         phong.overlay(img.rgb, scene)
     with pytest.raises(InputError, match="colors"):
         phong.overlay(img, scene, colors={"wireframe": (1, 2)})
+
+
+def _tree_sum(node) -> np.ndarray:
+    return np.asarray(node["adds"]) + sum((_tree_sum(c) for c in node["rays"]), np.zeros(3))
+
+
+@pytest.mark.filterwarnings("ignore::phong.errors.PhongWarning")
+@pytest.mark.parametrize("name", ["whitted.toml", "cornell_box.toml"])
+def test_a_traced_pixels_probe_is_its_tree_of_rays(name):
+    """method = "trace": the value is the traced render's pixel, the terms (local ones of
+    the first hit, reflected, transmitted, background) add up to it, and so does the light
+    every ray of each sample's tree adds (averaged over the samples)."""
+    scene = phong.load_scene(EXAMPLES / name)
+    w, h = 80, 60
+    img = phong.render(scene, w, h, samples=4, method="trace")
+    rng = np.random.default_rng(7)
+    spawned = 0
+    ids = phong.render(scene, w, h, passes=("object_id",)).object_id
+    shiny = [i for i, o in enumerate(scene.objects)
+             if any(o.material.reflective) or any(o.material.transmissive)]
+    on_shiny = np.argwhere(np.isin(ids, shiny))
+    picks = [tuple(on_shiny[k][::-1]) for k in rng.choice(len(on_shiny), 2, replace=False)]
+    picks += [(int(rng.integers(w)), int(rng.integers(h))) for _ in range(2)]
+    for x, y in picks:
+        p = phong.probe(scene, int(x), int(y), w, h, samples=4, method="trace")
+        np.testing.assert_array_equal(np.float32(p.value), img.rgb[y, x])
+        np.testing.assert_allclose(p.info["value"]["sum_of_terms"], p.value, atol=2e-6)
+        trees = p.info["rays"]
+        assert len(trees) == 4 and [t["sample"] for t in trees] == [0, 1, 2, 3]
+        np.testing.assert_allclose(np.mean([_tree_sum(t) for t in trees], axis=0), p.value,
+                                   atol=2e-6)
+        for t in trees:
+            for child in t["rays"]:
+                spawned += 1
+                assert child["kind"] in ("reflected", "transmitted")
+                assert all(c <= pw + 1e-6 for c, pw in zip(child["weight"], t["weight"],
+                                                           strict=True))
+    assert "rays       sample 0 of 4" in p.report()
+    assert spawned > 0

@@ -4,7 +4,7 @@
                                       --interpolation LIST]
     phong profile SCENE (--row Y | --column X | --line X0,Y0,X1,Y1) -o profile.png
                         [--csv profile.csv --shading LIST]
-    phong terms SCENE -o terms.png [--shading S --method M --per-light]
+    phong terms SCENE -o terms.png [--shading S --method M --per-light --terms LIST]
     phong probe SCENE X Y [--shading S --json]
 
 Options shared with `phong render`: --width, --height, --samples, --specular, --srgb, -q.
@@ -90,8 +90,8 @@ def add_commands(sub) -> None:
     q.add_argument("--interpolation", choices=["perspective", "screen"],
                    help="perspective (GL's) or screen (the lecture's)")
     q.add_argument("--srgb", action="store_true", help="the 8-bit value sRGB-encoded")
-    q.add_argument("--method", choices=["raster"],
-                   help="raster (a scene of method trace is probed rasterized with this)")
+    q.add_argument("--method", choices=["raster", "trace"],
+                   help="raster, or trace: the pixel's tree of rays (default: the scene's)")
     q.add_argument("--json", action="store_true", help="print JSON instead of text")
 
     t = sub.add_parser("terms", help="the terms of the illumination equation as images, "
@@ -110,6 +110,10 @@ def add_commands(sub) -> None:
                    help="perspective (GL's) or screen (the lecture's)")
     t.add_argument("--per-light", action="store_true",
                    help="each light's ambient, diffuse and specular apart")
+    t.add_argument("--terms", metavar="LIST",
+                   help="comma-separated, of emission, global_ambient, ambient, diffuse, "
+                        "specular, reflected, transmitted, background (default: all the frame "
+                        "has)")
 
 
 def _line(text: str) -> tuple[float, ...]:
@@ -208,7 +212,8 @@ def run(args) -> int:
     elif args.command == "terms":
         parts = _named(args.scene, lambda: phong.terms(
             scene, shading=args.shading, specular=args.specular, method=args.method,
-            interpolation=args.interpolation, per_light=args.per_light, **size))
+            interpolation=args.interpolation, per_light=args.per_light, only=args.terms,
+            **size))
         parts.sheet(srgb=srgb).save(out)
         written = [out]
     else:

@@ -17,6 +17,11 @@ the mean of its samples, and each term likewise). The geometric quantities (L, H
 Phong shading the equation is evaluated there (per sample: at the samples), under Gouraud
 shading at the triangle's vertices (their lit colours are listed, and interpolated), under
 flat shading at the face's centroid, under constant shading at the object's centre.
+
+Traced (method "trace"), the pixel's own camera rays are followed (`trace_pixel`: the same
+rays, seeds and sums as the traced frame's) and each sample's tree of rays is listed: per
+ray its kind, origin, direction, weight, what it hits and the light it adds; the terms are
+the first hits' local terms, "reflected", "transmitted" and the background.
 """
 
 from __future__ import annotations
@@ -72,8 +77,8 @@ class Probe:
         i = self.info
         f3 = _fmt
         lines = [f"pixel ({i['pixel'][0]}, {i['pixel'][1]}) of {i['size'][0]}x{i['size'][1]}, "
-                 f"{i['shading']} shading, {i['specular']} specular, {i['samples']} sample(s) "
-                 f"per pixel, {i['interpolation']} interpolation"]
+                 f"{i['method']}, {i['shading']} shading, {i['specular']} specular, "
+                 f"{i['samples']} sample(s) per pixel, {i['interpolation']} interpolation"]
         if i.get("object") is None:
             lines.append("shows the background (no surface at the pixel centre)")
         else:
@@ -110,8 +115,20 @@ class Probe:
                     f"{f3(i['interpolated_color'])}")
             if "face_color" in i:
                 lines.append(f"face       lit colour {f3(i['face_color'])}")
+        if i.get("rays"):
+            lines.append(f"rays       sample 0 of {len(i['rays'])} (--json has every "
+                         "sample's tree); each ray: its weight, what it hits, the light it adds")
+            stack = [(i["rays"][0], 1)]
+            while stack:
+                node, depth = stack.pop()
+                hit = node["hit"]
+                where = (f"hits [{hit['object']}] {hit['name']} triangle {hit['triangle']} at "
+                         f"t = {hit['t']:.4g}" if hit else "escapes")
+                lines.append(f"{'  ' * depth}{node['kind']:<11} weight {f3(node['weight'])} "
+                             f"{where}, adds {f3(node['adds'])}")
+                stack += [(c, depth + 1) for c in reversed(node["rays"])]
         t = i["terms"]
-        for name in ("emission", "global_ambient", "reflected", "background"):
+        for name in ("emission", "global_ambient", "reflected", "transmitted", "background"):
             if name in t:
                 lines.append(f"{name.replace('_', ' '):<15}{f3(t[name])}")
         v = i["value"]
@@ -130,8 +147,8 @@ def probe(scene: Scene, x: int, y: int, width: int | None = None, height: int | 
           shadows: bool | None = None, srgb: bool | None = None,
           interpolation: str | None = None, method: str | None = None) -> Probe:
     """Probe pixel (x, y), top-left origin, of `scene` rendered with these arguments (as
-    `phong.render`'s): a `Probe` (the module's docstring says what). The rasterizer's
-    frame only: a scene whose method is "trace" is probed with method="raster"."""
+    `phong.render`'s): a `Probe` (the module's docstring says what). With method "trace"
+    the pixel's rays are traced alone and `info["rays"]` lists each sample's tree of rays."""
     from phong.raster.pipeline import render_term
     from phong.raster.request import check_request
 
@@ -153,33 +170,41 @@ def probe(scene: Scene, x: int, y: int, width: int | None = None, height: int | 
                              "expected a pixel inside it", where=f"argument {name}")
     x, y = int(x), int(y)
     method = st.method if method is None else method
-    if method != "raster":
-        raise InputError(f"method = {method!r}: a probe of a traced pixel (its tree of rays) is "
-                         "not supported yet; expected method 'raster' (pass method='raster', "
-                         "or --method raster, to probe the rasterized frame)",
-                         where="argument method")
-    kw: dict[str, Any] = dict(width=w, height=h, shading=shading, specular=specular,
-                              samples=samples, shadows=shadows, srgb=srgb, method="raster",
-                              interpolation=interpolation, window=(x, y))
-    frame: dict = {}
-    full = render_term(scene, None, frame=frame, **kw)
-    value = full.rgb[y, x].astype(np.float64)
-    # the frame's arrays live in reused scratch memory: read them before the next render
+    if method not in ("raster", "trace"):
+        raise InputError(f"method = {method!r}; expected raster or trace", where="argument method")
+    materials = [m for o in scene.objects for m in (o.material, o.back_material) if m]
+    chosen = [Term("emission"), Term("global_ambient")]
+    chosen += [Term(n, i) for i in range(len(scene.lights)) for n in LIGHT_TERMS]
+    reflects = any(any(m.reflective) for m in materials)
+    if reflects and (method == "trace" or scene.environment is not None):
+        chosen.append(Term("reflected"))
+    if method == "trace" and any(any(m.transmissive) for m in materials):
+        chosen.append(Term("transmitted"))
+    chosen.append(Term("background"))
     info: dict[str, Any] = {"object": None}
+    if method == "trace":
+        value, pixel_term, frame = _traced(scene, x, y, w, h, specular, samples, shadows, srgb,
+                                           interpolation, info)
+    else:
+        kw: dict[str, Any] = dict(width=w, height=h, shading=shading, specular=specular,
+                                  samples=samples, shadows=shadows, srgb=srgb, method="raster",
+                                  interpolation=interpolation, window=(x, y))
+        frame = {}
+        full = render_term(scene, None, frame=frame, **kw)
+        value = full.rgb[y, x].astype(np.float64)
+
+        def pixel_term(t: Term) -> np.ndarray:
+            return render_term(scene, t, **kw).rgb[y, x].astype(np.float64)
+
+    # the frame's arrays live in reused scratch memory: read them before the next render
     _geometry(info, scene, frame, x, y, w, h, specular)
     terms: dict[str, list[float]] = {}
     per_light: list[dict[str, list[float]]] = [{} for _ in scene.lights]
-    chosen = [Term("emission"), Term("global_ambient")]
-    chosen += [Term(n, i) for i in range(len(scene.lights)) for n in LIGHT_TERMS]
-    if scene.environment is not None and any(
-            any(m.reflective) for o in scene.objects for m in (o.material, o.back_material) if m):
-        chosen.append(Term("reflected"))
-    chosen.append(Term("background"))
     total = np.zeros(3)
     with warnings.catch_warnings():  # the full render said it once
         warnings.simplefilter("ignore", PhongWarning)
         for t in chosen:
-            v = render_term(scene, t, **kw).rgb[y, x].astype(np.float64)
+            v = pixel_term(t)
             total += v
             if t.light is not None:
                 per_light[t.light][t.name] = _vec(v)
@@ -192,7 +217,8 @@ def probe(scene: Scene, x: int, y: int, width: int | None = None, height: int | 
 
         encoded = srgb_encode(clamped)
     info.update({
-        "pixel": [x, y], "size": [w, h], "shading": shading, "specular": specular,
+        "pixel": [x, y], "size": [w, h], "method": method,
+        "shading": "phong (per hit)" if method == "trace" else shading, "specular": specular,
         "samples": int(frame["samples"]) ** 2, "interpolation": frame["interpolation"],
         "terms": terms,
         "value": {"unclamped": _vec(value), "clamped": _vec(clamped),
@@ -204,9 +230,79 @@ def probe(scene: Scene, x: int, y: int, width: int | None = None, height: int | 
     return Probe(dict(sorted(info.items(), key=lambda kv: ORDER.index(kv[0]))))
 
 
-ORDER = ("pixel", "size", "shading", "specular", "samples", "interpolation", "object",
-         "geometry", "lights", "vertex_colors", "interpolated_color", "face_color", "terms",
-         "value")
+ORDER = ("pixel", "size", "method", "shading", "specular", "samples", "interpolation",
+         "object", "geometry", "lights", "vertex_colors", "interpolated_color", "face_color",
+         "rays", "terms", "value")
+
+
+def _traced(scene: Scene, x: int, y: int, w: int, h: int, specular: str, samples, shadows,
+            srgb, interpolation, info: dict):
+    """A traced pixel: its value, a function giving one term's value there, and the frame
+    `_geometry` reads; info["rays"] receives each sample's tree of rays."""
+    from types import SimpleNamespace
+
+    from phong.lighting.layout import pack_lights, pack_model
+    from phong.raster.request import SAMPLES
+    from phong.raster.state import CULL, raster_state
+    from phong.trace.whitted import trace_pixel
+
+    st = scene.settings
+    n = st.samples if samples is None else samples
+    grid = SAMPLES[n]
+    env = scene.environment
+    sky = env is not None and env.background
+    bg = np.asarray(st.background, np.float32)
+    use_srgb = bool(st.srgb if srgb is None else srgb)
+    if interpolation not in (None, "perspective"):
+        raise InputError(f"interpolation = {interpolation!r} applies to the rasterizer; a traced "
+                         "pixel is interpolated on the triangle its ray hits",
+                         where="argument interpolation")
+    rgb, log, geo = trace_pixel(scene, w, h, grid, specular, bg, sky, shadows, x, y, use_srgb)
+    view = scene.camera.view_from_world()
+    frame = {"geo": geo, "maps": None, "interpolation": "perspective", "shading": "phong",
+             "samples": grid, "view_from_world": view, "inputs": None,
+             "state": raster_state(w, h, cull=CULL["none"], two_side=scene.light_model.two_side),
+             "lighting": SimpleNamespace(lights=pack_lights(scene.lights, view),
+                                         model=pack_model(scene.light_model, specular))}
+    info["rays"] = _ray_trees(scene, geo, log, grid * grid)
+
+    def pixel_term(t: Term) -> np.ndarray:
+        return trace_pixel(scene, w, h, grid, specular, bg, sky, shadows, x, y, use_srgb,
+                           t)[0].astype(np.float64)
+
+    return rgb.astype(np.float64), pixel_term, frame
+
+
+def _ray_trees(scene: Scene, geo, log: list[dict], per: int) -> list[dict]:
+    """Each sample's tree of rays from the bounces' log: per ray its kind (camera, reflected,
+    transmitted), origin and direction (view space), weight, what it hit (object, triangle,
+    t) or that it escaped, the light it adds (weight times what it found), and its rays."""
+    nodes: list[list[dict]] = []
+    for b, entry in enumerate(log):
+        row = []
+        for i in range(entry["sample"].shape[0]):
+            f = int(entry["face"][i])
+            node: dict[str, Any] = {
+                "kind": "camera", "origin": _vec(entry["origin"][i]),
+                "direction": _vec(entry["direction"][i]), "weight": _vec(entry["weight"][i]),
+                "adds": _vec(entry["color"][i]), "rays": []}
+            if f >= 0:
+                o = int(geo.face_obj[f])
+                node["hit"] = {"object": o, "name": scene.objects[o].name,
+                               "triangle": f - int(np.searchsorted(geo.face_obj, o)),
+                               "t": float(entry["t"][i])}
+            else:
+                node["hit"] = None
+            if b == 0:
+                node["sample"] = int(entry["sample"][i] - log[0]["sample"][0])
+            row.append(node)
+        if b > 0:
+            for j, r in enumerate(log[b - 1]["children"]):
+                parent = nodes[b - 1][int(r) // 2]
+                row[j]["kind"] = "reflected" if r % 2 == 0 else "transmitted"
+                parent["rays"].append(row[j])
+        nodes.append(row)
+    return nodes[0] if nodes else []
 
 
 def _visible(frame: dict, w: int, h: int, x: int, y: int) -> tuple[int, np.ndarray]:

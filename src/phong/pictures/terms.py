@@ -12,7 +12,7 @@ Each term is rendered alone by the one lighting kernel, the others' colours zero
 from __future__ import annotations
 
 import warnings
-from collections.abc import Iterator, Mapping
+from collections.abc import Iterator, Mapping, Sequence
 from typing import Any
 
 import numpy as np
@@ -92,13 +92,16 @@ def _terms_for(scene: Scene, method: str, per_light: bool) -> list[Term]:
 def terms(scene: Scene, width: int | None = None, height: int | None = None,
           shading: str | None = None, specular: str | None = None, samples: int | None = None,
           method: str | None = None, shadows: bool | None = None, srgb: bool | None = None,
-          interpolation: str | None = None, per_light: bool = False) -> Terms:
+          interpolation: str | None = None, per_light: bool = False,
+          only: Sequence[str] | str | None = None) -> Terms:
     """The terms of `scene`'s frame (`phong.render`'s arguments, unclamped), each alone:
     emission e_cm, global ambient a_cm·a_cs, the lights' ambient Σ att·spot·a_cm·a_cli,
     diffuse and specular (per light with `per_light`), "reflected" (kr·C_r times the
     environment, or the traced reflected rays' light) and "transmitted" (traced), and the
     background. Under `method="trace"` the local terms are the camera rays' first hits';
-    their reflected and transmitted rays carry everything further."""
+    their reflected and transmitted rays carry everything further. `only`: the names of
+    `phong.lighting.terms.TERMS` to render (default: every term the frame has; then the
+    sum is the render's only when nothing is left out)."""
     from phong.errors import InputError, PhongWarning
     from phong.raster.pipeline import render, render_term
 
@@ -109,7 +112,18 @@ def terms(scene: Scene, width: int | None = None, height: int | None = None,
                               samples=samples, shadows=shadows, srgb=srgb, method=method,
                               interpolation=interpolation)
     full = render(scene, **kw)  # checks every argument first, and is the sum's reference
-    chosen = _terms_for(scene, method or scene.settings.method, per_light)
+    every = _terms_for(scene, method or scene.settings.method, per_light)
+    chosen = every
+    if only is not None:
+        from phong.lighting.terms import TERMS
+        from phong.pictures.compare import choices
+
+        names = choices(only, TERMS, "term", TERMS)
+        chosen = [t for t in every if t.name in names]
+        if not chosen:
+            have = ", ".join(dict.fromkeys(t.name for t in every))
+            raise InputError(f"none of the terms {', '.join(names)} is in this frame; "
+                             f"expected some of {have}", where="argument only")
     with warnings.catch_warnings():  # the full render said it once
         warnings.simplefilter("ignore", PhongWarning)
         images = {t.label: render_term(scene, t, **kw) for t in chosen}

@@ -289,14 +289,17 @@ class _Frame:
 
 def _bounces(frame: _Frame, settings: TraceSettings, org, dirs, tmax, cone, sample, acc, depth,
              stats, env, sky, world_from_view, bg, clip_from_view, clamp,
-             first_hits: Hits | None = None, term: Term | None = None) -> None:
+             first_hits: Hits | None = None, term: Term | None = None,
+             log: list | None = None, base: int = 0) -> None:
     """Follow camera rays (org, dirs, tmax, ray cones; the frame's samples `sample`) and the
     rays they spawn, adding each one's light to acc[sample]; depth: the camera rays' window depth;
     first_hits: what the camera rays hit, when the rasterizer gave it (hybrid).
 
     term: one term at the camera rays' hits (`phong.lighting.terms`): the local terms of the
     first hit alone (no rays spawned), its reflected or its transmitted rays' whole light
-    (the first hit unlit), or the background the camera rays see; None: all of them."""
+    (the first hit unlit), or the background the camera rays see; None: all of them.
+    log: a list that receives each bounce's rays, hits and colours (`trace_pixel`); base:
+    acc's row 0 is sample `base` (acc holds samples base, base + 1, ...)."""
     zero = np.zeros(3, np.float32)
     weight = np.ones((sample.size, 3), np.float32)
     medium = np.full(sample.size, k.AIR, np.int32)  # the camera is outside every mesh
@@ -337,7 +340,11 @@ def _bounces(frame: _Frame, settings: TraceSettings, org, dirs, tmax, cone, samp
         if looked_up:  # escaped rays see the environment
             miss = np.flatnonzero(hits.face < 0)
             color[miss] = weight[miss] * env.sample(dirs[miss] @ world_from_view.T)
-        k.accumulate(acc, sample, color)
+        k.accumulate(acc, sample - base if base else sample, color)
+        if log is not None:
+            log.append({"sample": sample.copy(), "origin": org.copy(), "direction": dirs.copy(),
+                        "weight": weight.copy(), "face": hits.face.copy(), "t": hits.t.copy(),
+                        "color": color.copy(), "children": np.zeros(0, np.int64)})
         if bounce == settings.max_depth:
             break
         if first is not None:  # children 2k reflected, 2k + 1 transmitted
@@ -345,10 +352,63 @@ def _bounces(frame: _Frame, settings: TraceSettings, org, dirs, tmax, cone, samp
                 child_ok[0::2] = 0
             if not first.transmitted:
                 child_ok[1::2] = 0
+        if log is not None:  # child row r is hit r // 2's reflected (r even) or transmitted ray
+            log[-1]["children"] = np.flatnonzero(child_ok)
         org, dirs, weight, medium, cone, sample = k.compact_children(
             child_ok, child_org, child_dir, child_weight, child_medium, child_cone, sample)
         tmax = np.full(sample.size, k.FAR, np.float32)
         stats["secondary"] += sample.size
+
+
+def _frame(scene: Scene, width: int, height: int, specular: str, shadows: bool | None,
+           intersector: Intersector | None, geo: FrameGeometry | None, srgb: bool):
+    """What a traced frame's bounces read: the `_Frame`, its geometry, the environment, the
+    environment's rotation (world from view) and the projection."""
+    view_from_world = scene.camera.view_from_world()
+    clip_from_view = scene.camera.clip_from_view(width / height)
+    if geo is None:
+        geo = vertex_stage(scene, view_from_world, clip_from_view)
+    frame = _Frame(scene, geo, specular, scene.trace, shadows, intersector, srgb)
+    env = scene.environment
+    world_from_view = (np.eye(3) if env is None or env.kind == "sphere_map"
+                       else np.linalg.inv(view_from_world)[:3, :3])
+    return frame, geo, env, world_from_view, clip_from_view
+
+
+def trace_pixel(scene: Scene, width: int, height: int, grid: int, specular: str, background,
+                sky: bool, shadows: bool | None, x: int, y: int, srgb: bool = False,
+                term: Term | None = None) -> tuple[np.ndarray, list[dict], FrameGeometry]:
+    """Pixel (x, y) (top-left origin) of `trace`'s frame, traced alone, unclamped: its rgb
+    (3,) float32, as `trace` computes it (the same rays, seeds and sums), the bounces' log
+    (`_bounces`), and the frame's geometry."""
+    settings = scene.trace
+    frame, geo, env, world_from_view, clip_from_view = _frame(
+        scene, width, height, specular, shadows, None, None, srgb)
+    per = grid * grid
+    first = (y * width + x) * per
+    org = np.empty((per, 3), np.float32)
+    dirs = np.empty((per, 3), np.float32)
+    tmax = np.empty(per, np.float32)
+    cone = np.empty((per, 2), np.float32)
+    hybrid = settings.primary == "raster"
+    k.camera_rays(np.linalg.inv(clip_from_view), width, height, grid,
+                  jitter(grid, ordered=hybrid), first, org, dirs, tmax, cone)
+    first_hits = None
+    if hybrid:
+        face0, u0, v0 = raster_hits(scene, geo, width, height, grid)
+        part = slice(first, first + per)
+        first_hits = Hits(np.empty(per, np.float32), face0[part], u0[part], v0[part])
+        k.ray_distances(org, dirs, first_hits.face, first_hits.u, first_hits.v,
+                        geo.vertices.view_pos, geo.faces, first_hits.t)
+    acc = np.zeros((per, 3), np.float32)
+    depth = np.ones(per, np.float32)
+    log: list[dict] = []
+    stats = {"camera": per, "shadow": 0, "secondary": 0}
+    _bounces(frame, settings, org, dirs, tmax, cone, np.arange(first, first + per), acc, depth,
+             stats, env, sky, world_from_view, np.asarray(background, np.float32),
+             clip_from_view, False, first_hits, term, log, first)
+    rgb = acc.reshape(1, 1, per, 3).mean(axis=2)[0, 0]
+    return rgb.astype(np.float32), log, geo
 
 
 def trace(scene: Scene, width: int, height: int, grid: int, specular: str, background,
@@ -367,14 +427,8 @@ def trace(scene: Scene, width: int, height: int, grid: int, specular: str, backg
     term : one term of the equation alone (`_bounces`), for `phong.terms`
     """
     settings = scene.trace
-    view_from_world = scene.camera.view_from_world()
-    clip_from_view = scene.camera.clip_from_view(width / height)
-    if geo is None:
-        geo = vertex_stage(scene, view_from_world, clip_from_view)
-    frame = _Frame(scene, geo, specular, settings, shadows, intersector, srgb)
-    env = scene.environment
-    world_from_view = (np.eye(3) if env is None or env.kind == "sphere_map"
-                       else np.linalg.inv(view_from_world)[:3, :3])
+    frame, geo, env, world_from_view, clip_from_view = _frame(
+        scene, width, height, specular, shadows, intersector, geo, srgb)
     bg = np.asarray(background, np.float32)
 
     per = grid * grid
