@@ -774,3 +774,87 @@ def test_triangulate_matches_mesa(mesa, name):
     assert np.array_equal(np.rint(4 * mesa[f"pos{n}"][..., 2]).astype(int), t)   # z = index/4
     # flat shading: each triangle takes the colour of its last (provoking) vertex
     assert mesa[f"lit{n}"].tolist() == sorted(set(t[:, 2].tolist()))
+
+
+def _shapes_frame(gl, separate: bool):
+    """A lit frame of GLU quadrics and GLUT solids, smooth then flat, each shape twice (the
+    second draw comes from the cache); `separate`: each draw call submitted alone, as GL
+    receives them from the C libraries (the reference)."""
+    from phong.gl import shapes
+
+    ctx = gl.Context(96, 96)
+    gl.glEnable(gl.GL_LIGHTING)
+    gl.glEnable(gl.GL_LIGHT0)
+    gl.glEnable(gl.GL_DEPTH_TEST)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glOrtho(-3, 3, -3, 3, -10, 10)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    q = gl.gluNewQuadric()
+    real_draw = shapes._submit_groups
+
+    def one_by_one(c, groups):
+        for g in groups:
+            for mode, first, n in g.calls:
+                part = slice(first, first + n)
+                normals = (g.normals[part] if g.normals is not None
+                           else np.array([c.current_normal]))
+                c.submit(int(mode), g.positions[part], normals, np.array([c.current_color]),
+                         texcoords=None if g.texcoords is None else g.texcoords[part])
+                if g.normals is not None:
+                    c.current_normal = tuple(float(x) for x in g.normals[first + n - 1])
+
+    shapes._submit_groups = one_by_one if separate else real_draw
+    try:
+        for model in (gl.GL_SMOOTH, gl.GL_FLAT):
+            gl.glShadeModel(model)
+            for k in range(2):
+                gl.glPushMatrix()
+                gl.glTranslatef(-1.5 + 3 * k, 1.5 if model == gl.GL_SMOOTH else -1.5, 0.0)
+                gl.glRotatef(30.0, 1.0, 1.0, 0.0)
+                gl.gluSphere(q, 0.6, 12, 8)
+                gl.gluCylinder(q, 0.4, 0.2, 0.8, 10, 3)
+                gl.gluQuadricNormals(q, gl.GLU_NONE)
+                gl.glNormal3f(0.0, 0.6, 0.8)
+                gl.gluPartialDisk(q, 0.2, 0.7, 9, 3, 10.0, 200.0)
+                gl.gluQuadricNormals(q, gl.GLU_SMOOTH)
+                gl.glutSolidTorus(0.15, 0.5, 8, 12)
+                gl.glutSolidCube(0.5)
+                gl.glutSolidTeapot(0.4)
+                gl.glPopMatrix()
+        gl.glFinish()
+        return ctx.image().rgb.copy(), tuple(ctx.current_normal)
+    finally:
+        shapes._submit_groups = real_draw
+
+
+def test_shapes_drawn_together_and_cached_equal_their_calls_one_by_one():
+    """A shape's draw calls go to GL as one submission of the triangles GL makes of each
+    (built once per distinct arguments): the pixels and the current normal left behind are
+    those of submitting every glBegin/glEnd block alone."""
+    from phong import gl
+
+    merged, n1 = _shapes_frame(gl, separate=False)
+    alone, n2 = _shapes_frame(gl, separate=True)
+    assert (merged > 0).any()
+    np.testing.assert_array_equal(merged, alone)
+    assert n1 == n2
+
+
+def test_the_shape_cache_keys_on_every_argument_and_stays_in_budget():
+    from phong.gl import shapes
+
+    cache = shapes._ShapeCache()
+    calls = glu_sphere(1.0, 8, 4, "smooth", "outside")
+    groups = shapes._groups(calls)
+    cache.BUDGET = 8 * sum(g.nbytes for g in groups)
+    key = (glu_sphere, (1.0, 8, 4, "smooth", "outside"), ())
+    cache.put(key, groups)
+    assert cache.get(key) is groups
+    assert cache.get((glu_sphere, (1.0, 8, 5, "smooth", "outside"), ())) is None
+    assert cache.get((glu_sphere, ([1.0], 8), ())) is None  # unhashable: a miss, no error
+    for r in range(200):  # many distinct shapes: the oldest go, the total stays bounded
+        cache.put((glu_sphere, (float(r),), ()), groups)
+    assert cache._bytes <= cache.BUDGET and cache.get(key) is None
+    big = shapes._groups(glu_sphere(1.0, 64, 32, "smooth", "outside"))
+    cache.put(("big",), big)  # over a quarter of the budget: drawn, not kept
+    assert cache.get(("big",)) is None

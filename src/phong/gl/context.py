@@ -186,7 +186,8 @@ class Context:
     def submit(self, mode: int, positions: np.ndarray, normals: np.ndarray,
                colors: np.ndarray, indices: np.ndarray | None = None,
                indexed: bool = False, materials: tuple | None = None,
-               texcoords: np.ndarray | None = None) -> None:
+               texcoords: np.ndarray | None = None,
+               triangles: tuple[np.ndarray, np.ndarray] | None = None) -> None:
         """Light, transform and queue one primitive of `mode`.
 
         positions : (n, 2..4) object coordinates; normals : (n, 3) and colors : (n, 4)
@@ -197,9 +198,13 @@ class Context:
         materials : per-vertex material rows (glMaterial between glBegin and glEnd), see
             geometry._per_vertex_materials
         texcoords : (n, 4) or (1, 4) (s, t, r, q) per vertex; None: the current ones
+        triangles : (faces (F, 3), provoking (F,)) int32, the triangles already made of several
+            primitives' vertices (`phong.gl.shapes`' merged draw calls); mode is not used
         """
         split_13 = indexed or self.shade_model == int(C.GL_FLAT)
-        if indices is not None and mode == int(C.GL_TRIANGLES):
+        if triangles is not None:
+            faces, provoking = triangles
+        elif indices is not None and mode == int(C.GL_TRIANGLES):
             faces = indices[:indices.shape[0] // 3 * 3].reshape(-1, 3).astype(np.int32)
             provoking = faces[:, 2].copy()
         elif indices is None:

@@ -17,7 +17,7 @@ an OSMesa context in ``tests/test_gl_shapes.py``).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -95,10 +95,156 @@ def _xyz(x, y, z) -> np.ndarray:
 def draw_shape(ctx, call: str, counts: tuple, make, *args, **kwargs) -> None:
     """Draw the shape `make(*args, **kwargs)` (a list of DrawCall) after `check_size` of its
     tessellation `counts`; non-finite sizes draw as C computes them, without NumPy's
-    warnings."""
+    warnings. The shape is built once per distinct arguments (`_SHAPES`) and its draw calls
+    submitted together (`draw`)."""
     check_size(call, *counts)
-    with np.errstate(all="ignore"):
-        draw(ctx, make(*args, **kwargs))
+    key = (make, args, tuple(sorted(kwargs.items())))
+    groups = _SHAPES.get(key)
+    if groups is None:
+        with np.errstate(all="ignore"):
+            groups = _groups(make(*args, **kwargs))
+        _SHAPES.put(key, groups)
+    _submit_groups(ctx, groups)
+
+
+class _ShapeCache:
+    """The tessellations drawn recently, by their function and arguments (least recently
+    used first out, within a byte budget): a classic program draws the same sphere every
+    frame, and GLU and GLUT rebuild it on every call."""
+
+    BUDGET = 64 << 20
+
+    def __init__(self) -> None:
+        from collections import OrderedDict
+        from threading import Lock
+
+        self._items: OrderedDict = OrderedDict()
+        self._bytes = 0
+        self._lock = Lock()
+
+    def get(self, key):
+        try:
+            with self._lock:
+                value = self._items.pop(key)
+                self._items[key] = value
+                return value[0]
+        except (KeyError, TypeError):  # a new shape, or arguments that cannot be hashed
+            return None
+
+    def put(self, key, groups) -> None:
+        size = sum(g.nbytes for g in groups)
+        if size > self.BUDGET // 4:
+            return
+        try:
+            with self._lock:
+                if key in self._items:
+                    return
+                self._items[key] = (groups, size)
+                self._bytes += size
+                while self._bytes > self.BUDGET:
+                    _, (_, dropped) = self._items.popitem(last=False)
+                    self._bytes -= dropped
+        except TypeError:
+            return
+
+
+_SHAPES = _ShapeCache()
+
+
+@dataclass(frozen=True, eq=False)
+class _Group:
+    """Consecutive draw calls of a shape submitted as one primitive: their vertices end to
+    end (positions (n, 4), normals (n, 3) or None, texcoords (n, 4) or None, read-only) and
+    each call's (mode, first vertex, count); `single` for a call GL draws as no triangles
+    (submitted alone, as it is)."""
+
+    positions: np.ndarray
+    normals: np.ndarray | None
+    texcoords: np.ndarray | None
+    calls: tuple
+    single: bool
+    triangles: dict = field(default_factory=dict)  # split_13 -> (faces, provoking), made once
+
+    @property
+    def nbytes(self) -> int:
+        return sum(a.nbytes for a in (self.positions, self.normals, self.texcoords)
+                   if a is not None)
+
+
+_POLYGON_MODES = (GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP,
+                  GL_POLYGON)
+
+
+def _groups(calls: list[DrawCall]) -> tuple[_Group, ...]:
+    """The draw calls of a shape as `_Group`s: runs of polygon calls that all carry normals
+    (or all none) and all texture coordinates (or all none) become one group."""
+    out: list[_Group] = []
+    run: list[DrawCall] = []
+
+    def close() -> None:
+        if not run:
+            return
+        p = np.ones((sum(len(c) for c in run), 4))
+        p[:, :3] = np.concatenate([c.positions for c in run])
+        nn = (np.concatenate([c.normals for c in run]) if run[0].normals is not None
+              else None)
+        tc = None
+        if run[0].texcoords is not None:
+            tc = np.zeros((p.shape[0], 4))
+            tc[:, :2] = np.concatenate([c.texcoords for c in run])
+            tc[:, 3] = 1.0
+        firsts = np.cumsum([0] + [len(c) for c in run])
+        for a in (p, nn, tc):
+            if a is not None:
+                a.flags.writeable = False
+        out.append(_Group(p, nn, tc, tuple((c.mode, int(f), len(c))
+                                           for c, f in zip(run, firsts, strict=False)),
+                          single=run[0].mode not in _POLYGON_MODES))
+        run.clear()
+
+    for c in calls:
+        joins = (run and c.mode in _POLYGON_MODES and run[0].mode in _POLYGON_MODES
+                 and (c.normals is None) == (run[0].normals is None)
+                 and (c.texcoords is None) == (run[0].texcoords is None))
+        if not joins:
+            close()
+        run.append(c)
+    close()
+    return tuple(out)
+
+
+def _submit_groups(ctx, groups: tuple[_Group, ...]) -> None:
+    """Submit a shape's groups with the current colour: each group as one primitive whose
+    triangles and provoking vertices are those GL makes of each of its calls (as separate
+    submissions would make them), the normals they carry made current, as the C libraries'
+    glNormal calls make them."""
+    from phong.gl import constants as C
+    from phong.gl.assembly import triangulate as _triangulate
+
+    split_13 = ctx.shade_model == int(C.GL_FLAT)  # `GLContext.submit`'s rule, not indexed
+    color = np.array([ctx.current_color])
+    for g in groups:
+        normals = g.normals if g.normals is not None else np.array([ctx.current_normal])
+        if g.single:
+            mode, _, _ = g.calls[0]
+            ctx.submit(int(mode), g.positions, normals, color, texcoords=g.texcoords)
+        else:
+            tri = g.triangles.get(split_13)
+            if tri is None:
+                parts = [_triangulate(mode, n, split_13) for mode, _, n in g.calls]
+                faces = np.concatenate([f + first for (f, _), (_, first, _) in
+                                        zip(parts, g.calls, strict=True)]).astype(np.int32)
+                pv = np.concatenate([v + first for (_, v), (_, first, _) in
+                                     zip(parts, g.calls, strict=True)]).astype(np.int32)
+                faces.flags.writeable = False
+                pv.flags.writeable = False
+                tri = g.triangles.setdefault(split_13, (faces, pv))
+            ctx.submit(GL_TRIANGLES, g.positions, normals, color, texcoords=g.texcoords,
+                       triangles=tri)
+        if g.normals is not None:
+            ctx.current_normal = tuple(float(x) for x in g.normals[-1])
+        if g.texcoords is not None:
+            ctx.current_texcoord = (*(float(x) for x in g.texcoords[-1, :2]), 0.0, 1.0)
 
 
 # a shape's peak memory per (slices + 1)(stacks + 1) through the pipeline (measured: 750 B
@@ -118,22 +264,7 @@ def check_size(call: str, *counts: int) -> None:
 
 
 def draw(ctx, calls: list[DrawCall]) -> None:
-    """Submit a shape's draw calls with the current colour; the normals they carry become
-    current, as the C libraries' glNormal calls make them."""
-    for call in calls:
-        n = call.positions.shape[0]
-        p = np.ones((n, 4))
-        p[:, :3] = call.positions
-        if call.normals is not None:
-            normals = call.normals
-            ctx.current_normal = tuple(float(x) for x in call.normals[-1])
-        else:
-            normals = np.array([ctx.current_normal])  # one row, shared
-        texcoords = None
-        if call.texcoords is not None:
-            texcoords = np.zeros((n, 4))
-            texcoords[:, :2] = call.texcoords
-            texcoords[:, 3] = 1.0
-            ctx.current_texcoord = (*(float(x) for x in call.texcoords[-1]), 0.0, 1.0)
-        ctx.submit(int(call.mode), p, normals, np.array([ctx.current_color]),
-                   texcoords=texcoords)
+    """Submit draw calls with the current colour, together where GL makes the same triangles
+    of them (`_submit_groups`); the normals they carry become current, as the C libraries'
+    glNormal calls make them."""
+    _submit_groups(ctx, _groups(calls))
