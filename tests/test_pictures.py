@@ -540,3 +540,121 @@ def test_a_traced_pixels_probe_is_its_tree_of_rays(name):
                                                            strict=True))
     assert "rays       sample 0 of 4" in p.report()
     assert spawned > 0
+
+
+# -- the review's cases -----------------------------------------------------------------
+
+@pytest.mark.filterwarnings("ignore::phong.errors.PhongWarning")
+@pytest.mark.parametrize("env", ["decal", "replace"])
+@pytest.mark.parametrize("method", ["raster", "trace"])
+def test_decal_and_replace_textures_are_their_own_term(env, method):
+    """c·(1 - a) + t·a and t hold the texel outside every term's colours: the "texture"
+    term, taken out of the others, so that they still add up (render and probe)."""
+    from dataclasses import replace
+
+    scene = phong.load_scene(EXAMPLES / "floor.toml")
+    o = scene.objects[0]
+    scene = replace(scene, objects=[replace(o, material=replace(o.material, texture_env=env))])
+    t = phong.terms(scene, 64, 48, method=method)
+    assert "texture" in t and np.abs(t["texture"].rgb).max() > 0.1
+    _assert_sum(t)
+    p = phong.probe(scene, 32, 40, 64, 48, method=method)
+    np.testing.assert_allclose(p.info["value"]["sum_of_terms"], p.value, atol=2e-6)
+    assert "texture" in p.info["terms"]
+
+
+@pytest.mark.filterwarnings("ignore::phong.errors.PhongWarning")
+def test_traced_glass_reflects_into_the_reflected_term():
+    """A transmissive material reflects too (Fresnel's share, total internal reflection):
+    "reflected" is a term of a traced glass scene even where nothing is `reflective`."""
+    t = phong.terms(phong.load_scene(EXAMPLES / "glass_bunny.toml"), 48, 36, method="trace")
+    assert "reflected" in t and np.abs(t["reflected"].rgb).max() > 0.01
+    _assert_sum(t)
+
+
+def test_overlays_keep_long_edges_and_edges_through_the_near_plane():
+    big = 3000.0
+    mesh = phong.Mesh(np.array([[-big, 0, -5], [big, 0, -5], [0, big, -5]], np.float32),
+                      np.array([[0, 1, 2]], np.int32))
+    scene = phong.Scene(camera=phong.Camera(eye=(0, 0, 0), target=(0, 0, -1), fov_y=60,
+                                            far=1e5), objects=[phong.Object(mesh)])
+    img = phong.render(scene, 64, 48)
+    changed = np.abs(phong.overlay(img, scene, on_top=True).rgb - img.rgb).max(axis=2) > 1e-6
+    assert changed[24].sum() == 64  # the edge y = 0 crosses the whole image
+    # an edge from far in front to just behind the eye: drawn up to the near plane
+    floor = phong.Mesh(np.array([[0, -1, -20], [0.01, -1, 0.5], [0.02, -1, -20]], np.float32),
+                       np.array([[0, 1, 2]], np.int32))
+    scene = phong.Scene(camera=phong.Camera(eye=(0, 0, 0), target=(0, 0, -1), fov_y=60),
+                        objects=[phong.Object(floor)])
+    img = phong.render(scene, 64, 48)
+    changed = np.abs(phong.overlay(img, scene, on_top=True).rgb - img.rgb).max(axis=2) > 1e-6
+    assert changed[24:].any(axis=1).sum() >= 20  # down to the image's bottom rows
+
+
+def test_a_traced_probe_of_a_mirrored_two_sided_plane_names_the_side_it_lit():
+    cam = phong.Camera(eye=(0, 0, 3), projection="ortho", height=2.0)
+    front = phong.Material(name="front", diffuse=(0.5, 0.6, 0.7))
+    back = phong.Material(name="back", diffuse=(0.9, 0.1, 0.1))
+    obj = phong.Object(shapes.plane(2.0), front, back_material=back,
+                       transform=phong.transform_matrix(rotate=(90, 0, 0), scale=(-1, 1, 1)))
+    scene = phong.Scene(camera=cam, objects=[obj],
+                        lights=[phong.Light(type="directional", direction=(0.3, 0.2, 1.0))],
+                        light_model=phong.LightModel(two_side=True, ambient=(0, 0, 0)))
+    for method in ("raster", "trace"):
+        p = phong.probe(scene, 8, 8, 16, 16, method=method, shading="phong")
+        li = p.info["lights"][0]
+        mat = {"front": front, "back": back}[p.info["object"]["material"]]
+        np.testing.assert_allclose(li["diffuse"], max(li["NdotL"], 0.0) * np.asarray(
+            mat.diffuse), rtol=1e-4, atol=1e-6)
+
+
+def test_the_probe_reports_the_shadow_factor():
+    scene = phong.load_scene(EXAMPLES / "spot_cow.toml")
+    img = phong.render(scene, 64, 48, shading="phong", passes=("object_id",))
+    seen = set()
+    for y, x in np.argwhere(img.object_id >= 0)[::37]:
+        li = phong.probe(scene, int(x), int(y), 64, 48, shading="phong").info["lights"][0]
+        if li["S"] is None:
+            continue
+        seen.add(round(li["S"], 3))
+        assert 0.0 <= li["S"] <= 1.0 + 1e-6
+    assert 0.0 in seen and 1.0 in seen  # some pixels in the cow's shadow, some lit
+
+
+def test_the_probes_8_bit_value_is_the_pngs():
+    e = 0.6098039150238037  # rounds differently in float64 than in float32
+    obj = phong.Object(shapes.sphere(1.0, 16, 8), phong.Material(
+        ambient=(0, 0, 0), diffuse=(0, 0, 0), specular=(0, 0, 0), emission=(e, e, e)))
+    scene = phong.Scene(camera=phong.Camera(eye=(0, 0, 4)), objects=[obj],
+                        light_model=phong.LightModel(ambient=(0, 0, 0)))
+    img = phong.render(scene, 16, 16)
+    p = phong.probe(scene, 8, 8, 16, 16)
+    assert p.info["value"]["uint8"] == [int(v) for v in img.to_uint8()[8, 8]]
+
+
+@pytest.mark.parametrize("call", [
+    lambda s, i: phong.compare(s, width=8, height=8, title=5),
+    lambda s, i: phong.show([i], title=5),
+    lambda s, i: phong.show([i], labels=5),
+    lambda s, i: phong.show([[[1, 2], [3]]]),
+    lambda s, i: phong.overlay(i, s, colors=5),
+    lambda s, i: phong.overlay(i, s, colors={"wireframe": "red"}),
+    lambda s, i: phong.overlay(i, s, colors={"wireframe": (1e300, 0, 0)}),
+    lambda s, i: phong.overlay(i, s, "normals", length=10**400),
+    lambda s, i: phong.overlay(i, s, "normals", length=1e308),
+    lambda s, i: phong.profile(s, line=(0, 0, 10**400, 1), width=8, height=8),
+    lambda s, i: phong.terms(s, 8, 8).sheet(columns=0),
+    lambda s, i: phong.probe(s, 1, 1, 8, 8, shading=["phong"]),
+    lambda s, i: phong.probe(s, 1, 1, 8, 8, method="trace", shadows="no"),
+    lambda s, i: phong.render(s, 8, 8, shading=["phong"]),
+])
+def test_bad_picture_arguments_raise_input_error(call):
+    scene = _sphere_scene()
+    img = phong.render(scene, 8, 8)
+    with pytest.raises(InputError):
+        call(scene, img)
+    from phong.lighting.terms import Term
+
+    with pytest.raises(InputError):
+        Term("diffuse", -1)
+    assert phong.overlay(img, scene, "normals", length=np.float32(0.1)).rgb.shape == (8, 8, 3)

@@ -9,9 +9,13 @@ Every term is linear in colours that only it reads: the emission weight and a_cs
 light-model row, a_cli, d_cli, s_cli of the light rows (`phong.lighting.layout`), the
 reflective colours, the background. A `Term` zeroes all the others in copies of the packed
 rows, so the one lighting kernel renders that term alone; with no clamping (`phong.render`'s
-default) the term images of a frame add up to its render, to float32 rounding. Texturing
-(GL's modulate multiplies the whole lit colour; a map_Kd texel replaces d_cm) and shadows
-(S_i) keep the sum linear; the per-vertex clamp of GL mode would not, and is off here.
+default) the render is affine in the terms' colours. Modulate texturing (a map_Kd texel
+replaces d_cm, GL's modulate multiplies the lit colour) and shadows (S_i) keep it linear;
+the decal and replace texture environments add the texel itself (c·(1 - a) + t·a, t), which
+no term holds: the "texture" term, a render with every term's colours zeroed (0 without
+such textures). `phong.terms` subtracts it from the other terms' renders, so that the term
+images add up to the render, to float32 rounding. The per-vertex clamp of GL mode would
+not be affine, and is off here.
 """
 
 from __future__ import annotations
@@ -32,7 +36,7 @@ from phong.lighting.layout import (
 # the terms, in the order the equation writes them; "reflected" and "transmitted" are the
 # global terms (the rasterizer draws "reflected" from an environment map, the tracer both)
 TERMS = ("emission", "global_ambient", "ambient", "diffuse", "specular", "reflected",
-         "transmitted", "background")
+         "transmitted", "background", "texture")
 LIGHT_TERMS = ("ambient", "diffuse", "specular")  # per light i
 
 
@@ -51,6 +55,10 @@ class Term:
         if self.light is not None and self.name not in LIGHT_TERMS:
             raise InputError(f"term {self.name!r} belongs to no light; expected a light index "
                              f"only with {', '.join(LIGHT_TERMS)}", where="argument terms")
+        if self.light is not None and (isinstance(self.light, bool) or not isinstance(
+                self.light, int | np.integer) or self.light < 0):
+            raise InputError(f"light index {self.light!r}; expected a whole number >= 0",
+                             where="argument terms")
 
     @property
     def label(self) -> str:

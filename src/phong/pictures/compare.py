@@ -71,6 +71,15 @@ def compare(scene: Scene, shading: Sequence[str] | str | None = None,
     if "trace" in methods:
         columns.append("trace")
     rows = list(itertools.product(forms, interps))
+    if title is not None and not isinstance(title, str):
+        raise InputError(f"title = {title!r}; expected a string", where="argument title")
+    from phong.raster.request import require_memory
+
+    w = st.width if width is None else width
+    h = st.height if height is None else height
+    if isinstance(w, int) and isinstance(h, int):  # (render checks them)
+        require_memory(len(rows) * len(columns) * w * h * 16,
+                       f"a sheet of {len(rows) * len(columns)} {w}x{h} renders")
     srgb = st.srgb if srgb is None else srgb
     kw: dict[str, Any] = dict(width=width, height=height, samples=samples, shadows=shadows,
                               srgb=srgb)

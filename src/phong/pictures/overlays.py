@@ -7,7 +7,8 @@ They show why a coarse sphere has Mach bands (its facets) and where creases spli
 (two normals at one position). Every overlay is a set of 3D segments projected with the
 render's camera and drawn antialiased: each segment is sampled every half pixel and each
 sample spreads its share of a one-pixel-wide line over the four nearest pixels
-(bilinearly), so a line's coverage per pixel is about its length in that pixel (a segment
+(bilinearly), so a line's coverage per pixel is about its length in that pixel (segments are
+cut to the near plane and to the image first; a segment
 seen end-on, a normal facing the eye, is a dot of half a pixel). Depth-tested
 (the default), a sample is kept where it is no further than the image's depth at its pixel
 (window depth, with a tolerance of DEPTH_TOLERANCE·(1 - z) for the surface it lies on);
@@ -23,12 +24,15 @@ seen end-on, a normal facing the eye, is a dot of half a pixel). Depth-tested
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+import math
+import numbers
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 
 from phong.errors import InputError
 from phong.image import Image
+from phong.scene._checks import FLOAT32_MAX
 from phong.scene.scene import Scene
 
 OVERLAYS = ("wireframe", "normals", "lights")
@@ -66,45 +70,67 @@ def _edges(faces: np.ndarray) -> np.ndarray:
 
 def _project(seg_a: np.ndarray, seg_b: np.ndarray, clip_from_view: np.ndarray, w: int,
              h: int) -> tuple[np.ndarray, np.ndarray]:
-    """View-space segments (N, 3) x 2 clipped to the front of the eye and projected: window
-    (x, y_down, z) of both ends, (N, 3) each, for the segments that survive."""
+    """View-space segments (N, 3) x 2 clipped to the near plane (z_clip + w_clip >= 0, as
+    GL clips) and projected: window (x, y_down, z) of both ends, (M, 3) each, M <= N."""
     ca = np.c_[seg_a, np.ones(len(seg_a))] @ clip_from_view.T
     cb = np.c_[seg_b, np.ones(len(seg_b))] @ clip_from_view.T
-    wa, wb = ca[:, 3], cb[:, 3]
-    keep = (wa >= NEAR_W) | (wb >= NEAR_W)
-    ca, cb, wa, wb = ca[keep], cb[keep], wa[keep], wb[keep]
-    # move the end behind the eye to w = NEAR_W along the segment
+    da, db = ca[:, 2] + ca[:, 3], cb[:, 2] + cb[:, 3]  # >= 0 in front of the near plane
+    keep = ((da >= 0) | (db >= 0)) & np.isfinite(ca).all(axis=1) & np.isfinite(cb).all(axis=1)
+    ca, cb, da, db = ca[keep], cb[keep], da[keep], db[keep]
     with np.errstate(divide="ignore", invalid="ignore"):
-        t = np.where(wa < NEAR_W, (NEAR_W - wa) / (wb - wa), 0.0)
-        ca = ca + t[:, None] * (cb - ca)
-        t = np.where(wb < NEAR_W, (NEAR_W - wb) / (ca[:, 3] - wb), 0.0)
+        t = np.where(da < 0, da / (da - db), 0.0)  # the end behind it moved onto it
+        ca2 = ca + t[:, None] * (cb - ca)
+        t = np.where(db < 0, db / (db - da), 0.0)
         cb = cb + t[:, None] * (ca - cb)
+    ca = ca2
 
     def window(c: np.ndarray) -> np.ndarray:
-        ndc = c[:, :3] / c[:, 3:4]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ndc = c[:, :3] / c[:, 3:4]
         return np.c_[(ndc[:, 0] + 1.0) * 0.5 * w, (1.0 - ndc[:, 1]) * 0.5 * h,
                      (ndc[:, 2] + 1.0) * 0.5]
 
-    return window(ca), window(cb)
+    a, b = window(ca), window(cb)
+    ok = np.isfinite(a).all(axis=1) & np.isfinite(b).all(axis=1)
+    return _clip_to_image(a[ok], b[ok], w, h)
+
+
+def _clip_to_image(a: np.ndarray, b: np.ndarray, w: int, h: int
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """Window segments cut to the image (with a pixel's margin), Liang-Barsky: depth is
+    linear along a projected segment, so it is cut with x and y."""
+    d = b - a
+    t0 = np.zeros(len(a))
+    t1 = np.ones(len(a))
+    keep = np.ones(len(a), dtype=bool)
+    for k, lo, hi in ((0, -1.0, w + 1.0), (1, -1.0, h + 1.0)):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            for p, q in ((-d[:, k], a[:, k] - lo), (d[:, k], hi - a[:, k])):
+                r = q / p
+                parallel = p == 0
+                keep &= ~(parallel & (q < 0))
+                entering = (p < 0) & ~parallel
+                leaving = (p > 0) & ~parallel
+                t0 = np.where(entering, np.maximum(t0, r), t0)
+                t1 = np.where(leaving, np.minimum(t1, r), t1)
+    keep &= t0 <= t1
+    a2 = a + t0[:, None] * d
+    b2 = a + t1[:, None] * d
+    return a2[keep], b2[keep]
 
 
 def _splat(a: np.ndarray, b: np.ndarray, w: int, h: int, depth: np.ndarray | None
            ) -> np.ndarray:
-    """(H, W) coverage of the window-space segments a -> b (N, 3): samples every half
-    pixel, each adding 1/2 spread bilinearly over its four nearest pixels; samples behind
-    the depth buffer (when given) dropped."""
-    cover = np.zeros(h * w, np.float64)
+    """(H, W) float32 coverage of the window-space segments a -> b (N, 3), inside the image
+    (`_clip_to_image`): samples every half pixel, each adding its share of the line spread
+    bilinearly over its four nearest pixels; samples behind the depth buffer (when given)
+    dropped."""
+    cover = np.zeros(h * w, np.float32)
     if len(a) == 0:
         return cover.reshape(h, w)
-    # keep the segments that touch the image (a generous box), bounded in length
-    lo = np.minimum(a[:, :2], b[:, :2])
-    hi = np.maximum(a[:, :2], b[:, :2])
-    inside = (hi[:, 0] >= -1) & (lo[:, 0] <= w + 1) & (hi[:, 1] >= -1) & (lo[:, 1] <= h + 1)
-    a, b = a[inside], b[inside]
     length = np.hypot(b[:, 0] - a[:, 0], b[:, 1] - a[:, 1])
-    length = np.minimum(length, 4.0 * (w + h))  # a segment beyond that is clipped below
     steps = np.maximum(np.ceil(length * 2.0).astype(np.int64), 1)
-    chunk = 1 << 22
+    chunk = 1 << 21
     starts = np.concatenate([[0], np.cumsum(steps)])
     first = 0
     while first < len(a):  # bounded memory: about `chunk` samples at a time
@@ -128,11 +154,15 @@ def _splat(a: np.ndarray, b: np.ndarray, w: int, h: int, depth: np.ndarray | Non
         x0 = np.floor(x).astype(np.int64)
         y0 = np.floor(y).astype(np.int64)
         fx, fy = x - x0, y - y0
+        idx, wts = [], []
         for dx, dy, wt in ((0, 0, (1 - fx) * (1 - fy)), (1, 0, fx * (1 - fy)),
                            (0, 1, (1 - fx) * fy), (1, 1, fx * fy)):
             xi, yi = x0 + dx, y0 + dy
             m = (xi >= 0) & (xi < w) & (yi >= 0) & (yi < h)
-            cover += np.bincount(yi[m] * w + xi[m], weights=(wt * share)[m], minlength=h * w)
+            idx.append(yi[m] * w + xi[m])
+            wts.append((wt * share)[m])
+        cover += np.bincount(np.concatenate(idx), weights=np.concatenate(wts),
+                             minlength=h * w).astype(np.float32)
         first = last
     return np.minimum(cover, 1.0).reshape(h, w)
 
@@ -201,24 +231,36 @@ def overlay(image: Image, scene: Scene, kinds: Sequence[str] | str = ("wireframe
         raise InputError(f"on_top = {on_top!r}; expected True or False",
                          where="argument on_top")
     palette: dict[str, tuple[float, ...]] = dict(COLOURS)
+    if colors is not None and not isinstance(colors, Mapping):
+        raise InputError(f"colors = {colors!r}; expected a dict of overlay -> rgb, keys from "
+                         f"{', '.join(palette)}", where="argument colors")
     for key, c in (colors or {}).items():
         if key not in palette:
             raise InputError(f"colors has {key!r}; expected keys from {', '.join(palette)}",
                              where="argument colors")
-        rgb = np.asarray(c, np.float64).reshape(-1)
-        if rgb.size != 3 or not np.isfinite(rgb).all():
-            raise InputError(f"colors[{key!r}] = {c!r}; expected 3 finite numbers",
-                             where="argument colors")
+        try:
+            rgb = np.asarray(c, np.float64).reshape(-1)
+        except (TypeError, ValueError):
+            rgb = np.zeros(0)
+        if rgb.size != 3 or not np.isfinite(rgb).all() or np.abs(rgb).max() > FLOAT32_MAX:
+            raise InputError(f"colors[{key!r}] = {c!r}; expected 3 finite numbers "
+                             "(|x| <= 3.4e38)", where="argument colors")
         palette[key] = tuple(float(v) for v in rgb)
     bounds = scene.bounds() if scene.triangle_count() else None
     diag = float(np.linalg.norm(bounds[1] - bounds[0])) if bounds is not None else 1.0
     diag = diag if diag > 0.0 else 1.0
     if length is None:
         length = 0.04 * diag
-    if isinstance(length, bool) or not isinstance(length, int | float) or \
-            not np.isfinite(length) or length <= 0:
-        raise InputError(f"length = {length!r}; expected a positive number of scene units",
+    try:
+        size = float(length) if isinstance(length, numbers.Real) and \
+            not isinstance(length, bool) else math.nan
+    except OverflowError:
+        size = math.inf
+    if not 0.0 < size <= 1e6 * diag:
+        raise InputError(f"length = {length!r}; expected a positive number of scene units, "
+                         f"at most 1e6 times the scene's size ({1e6 * diag:.3g})",
                          where="argument length")
+    length = size
     w, h = image.width, image.height
     view = scene.camera.view_from_world()
     clip_from_view = scene.camera.clip_from_view(w / h)
@@ -249,9 +291,11 @@ def overlay(image: Image, scene: Scene, kinds: Sequence[str] | str = ("wireframe
     rgb = image.rgb.astype(np.float32, copy=True)
     for key, a, b in layers:
         wa, wb = _project(a, b, clip_from_view, w, h)
-        cover = _splat(wa, wb, w, h, None if key == "lights" else depth)[..., None]
+        cover = _splat(wa, wb, w, h, None if key == "lights" else depth)
         colour = np.asarray(palette[key], np.float32)
-        rgb = (rgb * (1.0 - cover) + colour * cover).astype(np.float32)
+        for ch in range(3):  # rgb += cover·(colour - rgb), in place, a channel at a time
+            plane = rgb[:, :, ch]
+            plane += cover * (colour[ch] - plane)
     from dataclasses import replace
 
     return replace(image, rgb=rgb)

@@ -12,11 +12,15 @@ ambient, the sum before and after clamping and the value written (8-bit and floa
 The colours are the renderer's own: each term is drawn alone by the one lighting kernel at
 this pixel only (`render_term` with a one-pixel window), so they add up to the pixel exactly
 as `phong.terms` adds up the image; the value is the rendered pixel's (with supersampling,
-the mean of its samples, and each term likewise). The geometric quantities (L, H, d, att_i,
-...) are computed here, in float64, at the pixel centre, to explain those colours: under
-Phong shading the equation is evaluated there (per sample: at the samples), under Gouraud
-shading at the triangle's vertices (their lit colours are listed, and interpolated), under
-flat shading at the face's centroid, under constant shading at the object's centre.
+the mean of its samples, and each term likewise). S_i is the share of light i's diffuse
+term that its shadows leave (the term with shadows over the term without; 1 for a light
+that casts none). The geometric quantities (L, H, d, att_i, ...) are computed here, in
+float64, at the pixel centre. Under Phong shading (and traced) the equation is evaluated
+there, so they reproduce the colours (per sample: at the samples); under Gouraud shading it
+is evaluated at the triangle's vertices (their lit colours are listed, and interpolated),
+under flat shading at the face's centroid, under constant shading at the object's centre,
+so there the quantities at the pixel centre are for reference only and need not give its
+colours.
 
 Traced (method "trace"), the pixel's own camera rays are followed (`trace_pixel`: the same
 rays, seeds and sums as the traced frame's) and each sample's tree of rays is listed: per
@@ -103,7 +107,8 @@ class Probe:
                 lines.append(f"light {k}    {li['type']}: L = {f3(li['L'])}"
                              + (f", d = {li['d']:.6g}" if li["d"] is not None else "")
                              + f", att = {li['att']:.6g}, spot = {li['spot']:.6g}, "
-                             f"N·L = {li['NdotL']:.6f}, f = {li['f']:g}")
+                             f"N·L = {li['NdotL']:.6f}, f = {li['f']:g}, S = "
+                             + ("-" if li["S"] is None else f"{li['S']:.4g}"))
                 lines.append(f"           H = {f3(li['H'])}, N·H = {li['NdotH']:.6f}; R = "
                              f"{f3(li['R'])}, R·V = {li['RdotV']:.6f}; "
                              f"{li['specular_form']}^n = {li['specular_factor']:.6g}")
@@ -172,15 +177,15 @@ def probe(scene: Scene, x: int, y: int, width: int | None = None, height: int | 
     method = st.method if method is None else method
     if method not in ("raster", "trace"):
         raise InputError(f"method = {method!r}; expected raster or trace", where="argument method")
-    materials = [m for o in scene.objects for m in (o.material, o.back_material) if m]
+    for key, flag in (("shadows", shadows), ("srgb", srgb)):
+        if flag is not None and not isinstance(flag, bool):
+            raise InputError(f"{key} = {flag!r}; expected None, True or False",
+                             where=f"argument {key}")
+    from phong.pictures.terms import global_terms
+
     chosen = [Term("emission"), Term("global_ambient")]
     chosen += [Term(n, i) for i in range(len(scene.lights)) for n in LIGHT_TERMS]
-    reflects = any(any(m.reflective) for m in materials)
-    if reflects and (method == "trace" or scene.environment is not None):
-        chosen.append(Term("reflected"))
-    if method == "trace" and any(any(m.transmissive) for m in materials):
-        chosen.append(Term("transmitted"))
-    chosen.append(Term("background"))
+    chosen += global_terms(scene, method)
     info: dict[str, Any] = {"object": None}
     if method == "trace":
         value, pixel_term, frame = _traced(scene, x, y, w, h, specular, samples, shadows, srgb,
@@ -193,40 +198,52 @@ def probe(scene: Scene, x: int, y: int, width: int | None = None, height: int | 
         full = render_term(scene, None, frame=frame, **kw)
         value = full.rgb[y, x].astype(np.float64)
 
-        def pixel_term(t: Term) -> np.ndarray:
-            return render_term(scene, t, **kw).rgb[y, x].astype(np.float64)
+        def pixel_term(t: Term, **over) -> np.ndarray:
+            return render_term(scene, t, **{**kw, **over}).rgb[y, x].astype(np.float64)
 
     # the frame's arrays live in reused scratch memory: read them before the next render
-    _geometry(info, scene, frame, x, y, w, h, specular)
+    _geometry(info, scene, frame, x, y, w, h, specular, method)
     terms: dict[str, list[float]] = {}
-    per_light: list[dict[str, list[float]]] = [{} for _ in scene.lights]
+    per_light: list[dict[str, Any]] = [{} for _ in scene.lights]
     total = np.zeros(3)
     with warnings.catch_warnings():  # the full render said it once
         warnings.simplefilter("ignore", PhongWarning)
+        # decal and replace textures put their texels in every term's render: taken out of
+        # the others, they are the "texture" term (`phong.lighting.terms`)
+        z: np.ndarray = (pixel_term(Term("texture")) if chosen[-1].name == "texture"
+                         else np.zeros(3))
         for t in chosen:
-            v = pixel_term(t)
-            total += v
+            part = z if t.name == "texture" else pixel_term(t) - z
+            total += part
             if t.light is not None:
-                per_light[t.light][t.name] = _vec(v)
+                per_light[t.light][t.name] = _vec(part)
             else:
-                terms[t.name] = _vec(v)
+                terms[t.name] = _vec(part)
+        shadowed = _shadowed(scene, shadows, method)
+        for i, li in enumerate(per_light):  # S_i: the diffuse term's share left by shadows
+            d = np.asarray(li.get("diffuse", np.zeros(3)))
+            if not shadowed[i]:
+                li["S"] = 1.0
+                continue
+            free = pixel_term(Term("diffuse", i), shadows=False) - z
+            li["S"] = float(d.max() / free.max()) if free.max() > 0.0 else None
     clamped = np.clip(value, 0.0, 1.0)
-    encoded = clamped
-    if st.srgb if srgb is None else srgb:
-        from phong.image import srgb_encode
+    from phong.image import _encode
 
-        encoded = srgb_encode(clamped)
+    eight = _encode(value.astype(np.float32)[None, None], 255.0, np.uint8,
+                    bool(st.srgb if srgb is None else srgb))[0, 0]
     info.update({
         "pixel": [x, y], "size": [w, h], "method": method,
         "shading": "phong (per hit)" if method == "trace" else shading, "specular": specular,
         "samples": int(frame["samples"]) ** 2, "interpolation": frame["interpolation"],
         "terms": terms,
         "value": {"unclamped": _vec(value), "clamped": _vec(clamped),
-                  "uint8": [int(v) for v in np.floor(encoded * 255.0 + 0.5)],
+                  "uint8": [int(v) for v in eight],
                   "sum_of_terms": _vec(total)}})
     for li, colours in zip(info.get("lights", []), per_light, strict=False):
         for name in LIGHT_TERMS:
             li[name] = colours.get(name, [0.0] * 3)
+        li["S"] = colours["S"]
     return Probe(dict(sorted(info.items(), key=lambda kv: ORDER.index(kv[0]))))
 
 
@@ -257,6 +274,10 @@ def _traced(scene: Scene, x: int, y: int, w: int, h: int, specular: str, samples
         raise InputError(f"interpolation = {interpolation!r} applies to the rasterizer; a traced "
                          "pixel is interpolated on the triangle its ray hits",
                          where="argument interpolation")
+    from phong.raster.request import check_memory
+
+    check_memory(scene.triangle_count(), sum(o.mesh.positions.shape[0] for o in scene.objects),
+                 w * grid, h * grid, ())  # the camera rays' visibility, for the hybrid mode
     rgb, log, geo = trace_pixel(scene, w, h, grid, specular, bg, sky, shadows, x, y, use_srgb)
     view = scene.camera.view_from_world()
     frame = {"geo": geo, "maps": None, "interpolation": "perspective", "shading": "phong",
@@ -266,9 +287,9 @@ def _traced(scene: Scene, x: int, y: int, w: int, h: int, specular: str, samples
                                          model=pack_model(scene.light_model, specular))}
     info["rays"] = _ray_trees(scene, geo, log, grid * grid)
 
-    def pixel_term(t: Term) -> np.ndarray:
-        return trace_pixel(scene, w, h, grid, specular, bg, sky, shadows, x, y, use_srgb,
-                           t)[0].astype(np.float64)
+    def pixel_term(t: Term, **over) -> np.ndarray:
+        return trace_pixel(scene, w, h, grid, specular, bg, sky, over.get("shadows", shadows),
+                           x, y, use_srgb, t)[0].astype(np.float64)
 
     return rgb.astype(np.float64), pixel_term, frame
 
@@ -325,8 +346,20 @@ def _visible(frame: dict, w: int, h: int, x: int, y: int) -> tuple[int, np.ndarr
     return int(target.face_id[y, x]), target.bary[y, x].astype(np.float64)
 
 
+def _shadowed(scene: Scene, shadows: bool | None, method: str) -> list[bool]:
+    """Which lights cast shadows in this frame: the rasterizer's shadow maps or the tracer's
+    shadow rays (each method's rule for `shadows`)."""
+    if method == "trace":
+        from phong.trace.whitted import casting
+
+        return [bool(v) for v in casting(scene, shadows)]
+    from phong.raster.shadows import casting_lights
+
+    return [bool(v) for v in casting_lights(scene, shadows)]
+
+
 def _geometry(info: dict, scene: Scene, frame: dict, x: int, y: int, w: int, h: int,
-              specular: str) -> None:
+              specular: str, method: str) -> None:
     """Fill info's object, geometry and lights: the surface at the pixel centre, and the
     equation's quantities there."""
     face, bary = _visible(frame, w, h, x, y)
@@ -347,8 +380,8 @@ def _geometry(info: dict, scene: Scene, frame: dict, x: int, y: int, w: int, h: 
     g_unit, _ = _unit(g)
     ortho = scene.camera.projection != "perspective"
     back = bool(g @ (np.array([0.0, 0.0, 1.0]) if ortho else -vp[0]) < 0.0)
-    if geo.obj_mirror[o]:
-        back = not back
+    if geo.obj_mirror[o] and method == "raster":  # the raster's rule: the window winding;
+        back = not back  # a ray's: the (corrected) face normal against the ray
     two_side = bool(frame["state"].two_side)
     side = 1 if (back and two_side) else 0
     shading = frame["shading"]

@@ -51,7 +51,7 @@ def line_pixels(width: int, height: int, row: int | None = None, column: int | N
         return np.stack([np.full(height, x), np.arange(height)], axis=1).astype(np.int64)
     try:
         ends = np.asarray(line, dtype=np.float64).reshape(-1)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         ends = np.zeros(0)
     if ends.size != 4 or not np.isfinite(ends).all():
         raise InputError(f"line = {line!r}; expected four numbers x0, y0, x1, y1",

@@ -39,7 +39,11 @@ def as_rgb8(cell, srgb: bool = False, where: str = "image") -> np.ndarray:
 
     if isinstance(cell, Image):
         return cell.to_uint8(srgb=srgb)
-    a = np.asarray(cell)
+    try:
+        a = np.asarray(cell)
+    except (TypeError, ValueError):  # ragged nested lists
+        raise InputError(f"a {type(cell).__name__} that is not an array of pixels; expected "
+                         "(H, W), (H, W, 3) or (H, W, 4) pixels", where=where) from None
     if a.ndim == 2:
         a = np.repeat(a[:, :, None], 3, axis=2)
     if a.ndim != 3 or a.shape[2] not in (3, 4) or a.shape[0] < 1 or a.shape[1] < 1:
@@ -112,6 +116,12 @@ def grid(cells: Sequence[Sequence], rows: Sequence[str] = (), columns: Sequence[
     from PIL import Image as PILImage
     from PIL import ImageDraw
 
+    for name, texts in (("rows", rows), ("columns", columns),
+                        ("title", [] if title is None else [title])):
+        if isinstance(texts, str) or not all(isinstance(t, str) for t in texts):
+            raise InputError(f"{name} = {texts!r}; expected "
+                             + ("a string" if name == "title" else "a list of strings"),
+                             where=f"argument {name}")
     pixels = [[None if c is None else as_rgb8(c, srgb, f"cell ({i}, {j})")
                for j, c in enumerate(row)] for i, row in enumerate(cells)]
     n_rows = len(pixels)
@@ -163,6 +173,9 @@ def show(images: Sequence, labels: Sequence[str] | None = None, columns: int | N
     if isinstance(images, np.ndarray) or not isinstance(images, Sequence):
         images = [images]
     images = list(images)
+    if labels is not None and (isinstance(labels, str) or not isinstance(labels, Sequence)):
+        raise InputError(f"labels = {labels!r}; expected a list of strings, one per image",
+                         where="argument labels")
     labels = [] if labels is None else [str(t) for t in labels]
     if labels and len(labels) != len(images):
         raise InputError(f"{len(labels)} labels for {len(images)} images; expected one each",

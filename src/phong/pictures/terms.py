@@ -11,6 +11,7 @@ Each term is rendered alone by the one lighting kernel, the others' colours zero
 
 from __future__ import annotations
 
+import dataclasses
 import warnings
 from collections.abc import Iterator, Mapping, Sequence
 from typing import Any
@@ -55,6 +56,11 @@ class Terms(Mapping):
     def sheet(self, srgb: bool = False, columns: int = 4) -> Sheet:
         """The terms, their sum and the render, labelled, `columns` to a row (each term as
         its image shows it: clamped to [0, 1], so a bright term saturates as it would)."""
+        from phong.errors import InputError
+
+        if isinstance(columns, bool) or not isinstance(columns, int) or columns < 1:
+            raise InputError(f"columns = {columns!r}; expected a whole number >= 1",
+                             where="argument columns")
         cells = [*self._images.values(), self.sum(), self.render]
         labels = [name if img.rgb.any() else f"{name}: 0"  # a term this scene lacks
                   for name, img in self._images.items()] + ["sum of the terms", "render"]
@@ -73,19 +79,34 @@ def _terms_for(scene: Scene, method: str, per_light: bool) -> list[Term]:
     where something reflects (an environment map for the rasterizer), "transmitted" where
     something transmits (traced), "background" always (it is what camera rays that hit
     nothing see)."""
-    materials = [m for o in scene.objects for m in (o.material, o.back_material) if m]
     out = [Term("emission"), Term("global_ambient")]
     for name in LIGHT_TERMS:
         if per_light:
             out += [Term(name, i) for i in range(len(scene.lights))]
         else:
             out.append(Term(name))
+    out += global_terms(scene, method)
+    return out
+
+
+def global_terms(scene: Scene, method: str) -> list[Term]:
+    """The terms beyond the local ones that a frame of `scene` has: "reflected" where
+    something reflects (an environment map for the rasterizer; traced, a transmissive
+    material reflects too: Fresnel's share, total internal reflection), "transmitted"
+    (traced), "background" always, and "texture" where a decal or replace texture puts its
+    texels in place of the lit colour."""
+    materials = [m for o in scene.objects for m in (o.material, o.back_material) if m]
+    out = []
     reflects = any(any(m.reflective) for m in materials)
-    if reflects and (method == "trace" or scene.environment is not None):
+    transmits = any(any(m.transmissive) for m in materials)
+    if (reflects and scene.environment is not None) or (method == "trace"
+                                                        and (reflects or transmits)):
         out.append(Term("reflected"))
-    if method == "trace" and any(any(m.transmissive) for m in materials):
+    if method == "trace" and transmits:
         out.append(Term("transmitted"))
     out.append(Term("background"))
+    if any(m.texture is not None and m.texture_env in ("decal", "replace") for m in materials):
+        out.append(Term("texture"))
     return out
 
 
@@ -113,6 +134,9 @@ def terms(scene: Scene, width: int | None = None, height: int | None = None,
                               interpolation=interpolation)
     full = render(scene, **kw)  # checks every argument first, and is the sum's reference
     every = _terms_for(scene, method or scene.settings.method, per_light)
+    from phong.raster.request import require_memory
+
+    require_memory((len(every) + 2) * full.rgb.nbytes, f"{len(every)} term images")
     chosen = every
     if only is not None:
         from phong.lighting.terms import TERMS
@@ -127,4 +151,11 @@ def terms(scene: Scene, width: int | None = None, height: int | None = None,
     with warnings.catch_warnings():  # the full render said it once
         warnings.simplefilter("ignore", PhongWarning)
         images = {t.label: render_term(scene, t, **kw) for t in chosen}
+        if any(t.name == "texture" for t in every):  # every render holds the texels once
+            z = (images["texture"] if "texture" in images
+                 else render_term(scene, Term("texture"), **kw)).rgb
+            for t in chosen:
+                if t.name != "texture":
+                    images[t.label] = dataclasses.replace(images[t.label],
+                                                          rgb=images[t.label].rgb - z)
     return Terms(images, {t.label: t for t in chosen}, full)

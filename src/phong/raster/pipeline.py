@@ -187,6 +187,10 @@ def render_term(scene: Scene, term: Term | None, width: int | None = None,
         (the rasterizer only: `phong.probe`); frame : a dict that receives the frame's
         geometry ("geo"), packed lighting ("lighting") and shading inputs ("inputs")
     """
+    if term is not None:
+        from phong.lighting.terms import check_term
+
+        check_term(term, len(scene.lights) if isinstance(scene, Scene) else 0)
     return _render(scene, width, height, shading, specular, samples, background, cull, False,
                    None, (), shadows, srgb, method, interpolation, term, window, frame)
 

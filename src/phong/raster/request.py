@@ -59,10 +59,10 @@ def check_request(width: int, height: int, samples: int, shading: str, specular:
             samples not in SAMPLES:
         raise InputError(f"samples = {samples!r}; expected one of 1, 4, 16",
                          where="key render.samples")
-    if shading not in SHADING_MODELS:
+    if not isinstance(shading, str) or shading not in SHADING_MODELS:
         raise InputError(f"shading {shading!r}; expected one of {', '.join(SHADING_MODELS)}",
                          where="key render.shading")
-    if specular not in SPECULAR_FORMS:
+    if not isinstance(specular, str) or specular not in SPECULAR_FORMS:
         raise InputError(f"specular {specular!r}; expected one of {', '.join(SPECULAR_FORMS)}",
                          where="key render.specular")
     s = SAMPLES[int(samples)]
