@@ -272,7 +272,7 @@ def test_huge_list_ranges_cost_nothing():
 
 # --------------------------------------------------------------------------- random programs
 @pytest.mark.parametrize("target,examples,seed", [("gl", 150, 11), ("gl_arrays", 150, 12),
-                                                  ("scene", 200, 13)])
+                                                  ("scene", 200, 13), ("pictures", 200, 14)])
 def test_random_hostile_programs_never_crash(target, examples, seed):
     """tests/hostile/driver.py in a subprocess: a segfault or an abort ends it with a signal,
     which fails here with the example it was running."""

@@ -3,7 +3,8 @@
 Each target draws N examples with hypothesis (seeded: the same SEED gives the same inputs)
 and feeds them to phong: random shapes, dtypes and values into Mesh, Material, Light,
 Camera and render ("scene"); random sequences of GL calls with hostile arguments ("gl");
-random client arrays into glVertexPointer/glDrawElements/glCallLists ("gl_arrays"). Each
+random client arrays into glVertexPointer/glDrawElements/glCallLists ("gl_arrays"); the
+lecture's picture functions with hostile arguments ("pictures"). Each
 example must end in a PhongError (InputError, ResourceError, GLArgumentError, GLError) or a
 finite image; any other exception, a NumPy warning, or a crash (seen by the test that runs
 this file in a subprocess: a segfault ends the process) fails. Before each example the driver
@@ -21,6 +22,7 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 import phong
+import phong.scene.shapes
 from phong import Camera, Light, LightModel, Material, Mesh, Object, Scene
 from phong.errors import PhongError, PhongWarning
 
@@ -310,8 +312,76 @@ def run_gl(calls: list) -> None:
     assert ctx.width == 8
 
 
+PICTURE_CALLS = ("compare", "profile", "terms", "probe", "overlay", "show", "sheet")
+_PICTURE_SCENE: list = []
+
+
+@st.composite
+def picture_calls(draw) -> tuple:
+    """One of the lecture's picture functions with valid arguments and up to two hostile
+    ones, on a small lit sphere scene."""
+    name = draw(st.sampled_from(PICTURE_CALLS))
+    size = {"width": draw(st.sampled_from([8, 12, 16])), "height": draw(st.sampled_from([8, 12]))}
+    valid = {
+        "compare": {"shading": "flat,phong", "specular": "blinn", "interpolation": None,
+                    "method": None, "title": "t", **size},
+        "profile": {"row": 3, "shading": ("gouraud",), **size},
+        "terms": {"per_light": False, "only": None, "shading": "phong", **size},
+        "probe": {"x": 4, "y": 4, "shading": "phong", "method": None, **size},
+        "overlay": {"kinds": "wireframe,normals,lights", "on_top": False, "length": None,
+                    "colors": None},
+        "show": {"labels": None, "columns": None, "title": None},
+        "sheet": {"columns": 4},
+    }[name]
+    spots = draw(st.lists(st.sampled_from(list(valid)), max_size=2, unique=True))
+    hostile = {k: draw(st.one_of(anything, st.sampled_from(
+        [(0, 0, 1e9, 1), (1, 2, 3), [1.0, 2.0], {"wireframe": (1e300, 0, 0)}, "glossy", -1,
+         10**6, "flat,glossy", {"x": 1}, ("diffuse", 5)]))) for k in spots}
+    chosen = fields(draw, valid, hostile)
+    if name == "profile" and not any(k in chosen for k in ("row", "column", "line")):
+        chosen["row"] = 1
+    return name, chosen
+
+
+def run_pictures(example: tuple) -> None:
+    """A picture call: a PhongError, or a result whose pixels are finite."""
+    name, kw = example
+    if not _PICTURE_SCENE:
+        mat = Material(diffuse=(0.6, 0.5, 0.4), specular=(0.5, 0.5, 0.5), shininess=20.0)
+        _PICTURE_SCENE.append(Scene(
+            camera=Camera(eye=(0, 0, 4)), objects=[Object(phong.scene.shapes.sphere(1, 12, 6),
+                                                          mat)],
+            lights=[Light(type="point", position=(2, 2, 3))]))
+    scene = _PICTURE_SCENE[0]
+    try:
+        if name == "overlay":
+            out = phong.overlay(phong.render(scene, 12, 8), scene, **kw).rgb
+        elif name == "show":
+            out = phong.show([np.zeros((4, 5, 3)), phong.render(scene, 6, 6)], **kw).image
+        elif name == "sheet":
+            out = phong.terms(scene, 8, 8).sheet(**kw).image
+        elif name == "profile":
+            prof = phong.profile(scene, **kw)
+            prof.csv()
+            out = np.concatenate([v.reshape(-1) for v in prof.values.values()])
+        elif name == "probe":
+            x, y = kw.pop("x", 1), kw.pop("y", 1)
+            p = phong.probe(scene, x, y, **kw)
+            p.report()
+            p.to_json()
+            out = np.asarray(p.value)
+        elif name == "terms":
+            out = phong.terms(scene, **kw).sum()
+        else:
+            out = phong.compare(scene, **kw).image
+    except PhongError:
+        return
+    assert np.isfinite(np.asarray(out, dtype=np.float64)).all()
+    RENDERED[0] += 1
+
+
 TARGETS = {"scene": (scenes, run_scene), "gl": (gl_programs, run_gl),
-           "gl_arrays": (gl_array_programs, run_gl)}
+           "gl_arrays": (gl_array_programs, run_gl), "pictures": (picture_calls, run_pictures)}
 
 
 def main(target: str, examples: int, seed_value: int) -> None:
