@@ -385,3 +385,46 @@ def test_a_display_list_keeps_the_values_its_pointers_held_when_compiled():
     mesa, ours = on_both(program)
     assert mesa[12, 16, 0] > 150 and mesa[12, 3].any()  # compiled values: lit red, wide
     assert np.abs(mesa.astype(int) - ours.astype(int)).max() <= 1
+
+
+def test_draw_elements_lights_only_the_vertices_its_indices_reach():
+    """A strip of 64 indices into a 4096-vertex array (a height field's row) goes through
+    the vertex stage with its own vertices only: the pixels are those of the same strip
+    drawn from an array of just those vertices (flat and smooth, lit, colour arrays)."""
+    from phong import gl
+
+    rng = np.random.default_rng(3)
+    n = 64
+    x = np.linspace(-1, 1, n)
+    gx, gy = np.meshgrid(x, x)
+    p = np.stack([gx, gy, 0.2 * np.sin(3 * gx)], -1).reshape(-1, 3).astype(np.float32)
+    nrm = rng.normal(size=(n * n, 3)).astype(np.float32) + [0, 0, 2]
+    col = rng.uniform(0, 1, (n * n, 4)).astype(np.float32)
+    rows = [np.stack([np.arange(n) + r * n, np.arange(n) + (r + 1) * n], 1).reshape(-1)
+            .astype(np.uint32) for r in range(0, n - 1, 7)]
+
+    def frame(shade, compact):
+        ctx = gl.Context(48, 48)
+        gl.glEnable(gl.GL_LIGHTING)
+        gl.glEnable(gl.GL_LIGHT0)
+        gl.glEnable(gl.GL_COLOR_MATERIAL)
+        gl.glShadeModel(shade)
+        for kind in (gl.GL_VERTEX_ARRAY, gl.GL_NORMAL_ARRAY, gl.GL_COLOR_ARRAY):
+            gl.glEnableClientState(kind)
+        for idx in rows:
+            if compact:  # the strip's own vertices, in an array of their own
+                used, remap = np.unique(idx, return_inverse=True)
+                vp, vn, vc, vi = p[used], nrm[used], col[used], remap.astype(np.uint32)
+            else:
+                vp, vn, vc, vi = p, nrm, col, idx
+            gl.glVertexPointer(3, gl.GL_FLOAT, 0, vp)
+            gl.glNormalPointer(gl.GL_FLOAT, 0, vn)
+            gl.glColorPointer(4, gl.GL_FLOAT, 0, vc)
+            gl.glDrawElements(gl.GL_TRIANGLE_STRIP, vi.size, gl.GL_UNSIGNED_INT, vi)
+        gl.glFinish()
+        return ctx.image().rgb.copy()
+
+    for shade in (gl.GL_SMOOTH, gl.GL_FLAT):
+        whole = frame(shade, compact=False)
+        assert (whole > 0).any()
+        np.testing.assert_array_equal(whole, frame(shade, compact=True))

@@ -40,7 +40,7 @@ def random_rotation(rng):
 @pytest.mark.parametrize("size", [2, 3, 4])
 def test_vertex_stage_matches_its_twin(seed, size):
     rng = np.random.default_rng(seed)
-    n = 50
+    n = 50 if seed % 2 else 5000  # one thread, or the parallel loop (SERIAL_BELOW)
     m = np.eye(4)
     m[:3, :3] = random_rotation(rng) @ np.diag(rng.uniform(0.3, 3.0, 3))
     m[:3, 3] = rng.normal(size=3)
@@ -77,7 +77,7 @@ def random_lights(rng, n):
 @pytest.mark.parametrize("seed", range(12))
 def test_light_points_matches_the_equation_twin(seed):
     rng = np.random.default_rng(seed)
-    n, n_lights = 300, 1 + seed % 8
+    n, n_lights = (300 if seed % 2 else 1500), 1 + seed % 8  # one thread, or parallel
     lights = random_lights(rng, n_lights)
     model = layout.model_row(rng.uniform(0, 0.3, 3), local_viewer=seed % 2 == 1,
                              separate_specular=seed % 3 == 0,
@@ -185,3 +185,36 @@ def test_framebuffer_writes_match_their_twin(seed, depth_func):
     assert (diff > 0).mean() < 0.01
     if depth_func not in (0, 2):  # GL_NEVER and GL_EQUAL draw (almost) nothing here
         assert (color != color0).any()
+
+
+def test_small_batches_on_one_thread_light_and_move_as_the_parallel_loop():
+    """light_vertices_serial and transform_vertices_serial (GL draw calls' few vertices) give
+    the parallel kernels' results bit for bit."""
+    from phong._kernels.lighting import light_vertices, light_vertices_serial
+    from phong._kernels.vertex import VertexOutput, transform_vertices, transform_vertices_serial
+
+    rng = np.random.default_rng(5)
+    n = 700
+    lights = random_lights(rng, 5)
+    model = layout.model_row(rng.uniform(0, 0.3, 3), True, True, "phong")
+    mats = np.array([layout.material_row(*(rng.uniform(0, 1, (4, 3))), shininess=30.0)],
+                    dtype=np.float32)
+    surf = VertexSurfaces(mats, np.zeros((2, 1), np.int32), np.ones((1, 4), np.float32),
+                          np.zeros((2, 1), np.int32))
+    points = (rng.normal(size=(n, 3)) + [0, 0, -4]).astype(np.float32)
+    normals = rng.normal(size=(n, 3)).astype(np.float32)
+    a, b = (np.zeros((n, 2, 8), np.float32) for _ in range(2))
+    light_vertices(points, normals, surf, lights, model, None, 2, True, False, a)
+    light_vertices_serial(points, normals, surf, lights, model, None, 2, True, False, b)
+    np.testing.assert_array_equal(a, b)
+    m = np.eye(4)
+    m[:3, :3] = random_rotation(rng)
+    xf = VertexTransform(view_from_object=m, normal_matrix=m[:3, :3].copy(),
+                         clip_from_view=phong.scene.camera.perspective(50.0, 1.3, 0.1, 30.0),
+                         normal_scale=1.0, normalize=True)
+    outs = [VertexOutput(np.empty((n, 3), np.float32), np.empty((n, 3), np.float32),
+                         np.empty((n, 4))) for _ in range(2)]
+    transform_vertices(points.astype(np.float64), normals, xf, outs[0], 0)
+    transform_vertices_serial(points.astype(np.float64), normals, xf, outs[1], 0)
+    for x, y in zip(outs[0], outs[1], strict=True):
+        np.testing.assert_array_equal(x, y)

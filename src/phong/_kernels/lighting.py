@@ -268,33 +268,53 @@ def light_vertices(points, normals, surfaces, lights, model, visibility, sides, 
         and a zero.
     """
     mats, rows, colors, tracking = surfaces
+    for i in prange(points.shape[0]):
+        _light_point(i, points, normals, mats, rows, colors, tracking, lights, model,
+                     visibility, sides, normalize, clamp, out)
+
+
+@kernel
+def light_vertices_serial(points, normals, surfaces, lights, model, visibility, sides,
+                          normalize, clamp, out):
+    """`light_vertices` on one thread, for small batches (a GL draw call's vertices): there
+    starting the parallel loop's threads costs more than the lighting (~100 us against a
+    few us for 128 vertices, measured in a GL program's frame)."""
+    mats, rows, colors, tracking = surfaces
+    for i in range(points.shape[0]):
+        _light_point(i, points, normals, mats, rows, colors, tracking, lights, model,
+                     visibility, sides, normalize, clamp, out)
+
+
+@kernel(inline=True)
+def _light_point(i, points, normals, mats, rows, colors, tracking, lights, model, visibility,
+                 sides, normalize, clamp, out):
+    """Point i of `light_vertices`: out[i, side] for each side."""
     n_rows = rows.shape[1]
     n_colors = colors.shape[0]
     n_tracking = tracking.shape[1]
-    for i in prange(points.shape[0]):
-        p = (points[i, 0], points[i, 1], points[i, 2])
-        nx, ny, nz = normals[i, 0], normals[i, 1], normals[i, 2]
-        nl = 1.0
-        if normalize:
-            nl = math.sqrt(nx * nx + ny * ny + nz * nz)
-            nl = 1.0 / nl if nl > 0.0 else 1.0
-        v = eye_direction(p, model)
-        c = min(np.int64(i), n_colors - 1)  # one shared row, or one per point
-        color = (np.float32(colors[c, 0]), np.float32(colors[c, 1]), np.float32(colors[c, 2]))
-        for side in range(sides):
-            sign = -nl if side == 1 else nl
-            m = rows[side, min(np.int64(i), n_rows - 1)]
-            surface = material_surface(mats, m)
-            alpha = mats[m, MAT_ALPHA]
-            bits = tracking[side, min(np.int64(i), n_tracking - 1)]
-            if bits != 0:
-                surface = tracked_surface(surface, color, bits)
-                if bits & TRACK_DIFFUSE:
-                    alpha = colors[c, 3]
-            col = shade_point(p, (nx * sign, ny * sign, nz * sign), v, surface, lights, model,
-                              visibility, i)
-            for j in range(3):
-                out[i, side, j] = clamp01(col[j]) if clamp else col[j]
-                out[i, side, 4 + j] = clamp01(col[3 + j]) if clamp else col[3 + j]
-            out[i, side, 3] = clamp01(alpha) if clamp else alpha
-            out[i, side, 7] = 0.0
+    p = (points[i, 0], points[i, 1], points[i, 2])
+    nx, ny, nz = normals[i, 0], normals[i, 1], normals[i, 2]
+    nl = 1.0
+    if normalize:
+        nl = math.sqrt(nx * nx + ny * ny + nz * nz)
+        nl = 1.0 / nl if nl > 0.0 else 1.0
+    v = eye_direction(p, model)
+    c = min(np.int64(i), n_colors - 1)  # one shared row, or one per point
+    color = (np.float32(colors[c, 0]), np.float32(colors[c, 1]), np.float32(colors[c, 2]))
+    for side in range(sides):
+        sign = -nl if side == 1 else nl
+        m = rows[side, min(np.int64(i), n_rows - 1)]
+        surface = material_surface(mats, m)
+        alpha = mats[m, MAT_ALPHA]
+        bits = tracking[side, min(np.int64(i), n_tracking - 1)]
+        if bits != 0:
+            surface = tracked_surface(surface, color, bits)
+            if bits & TRACK_DIFFUSE:
+                alpha = colors[c, 3]
+        col = shade_point(p, (nx * sign, ny * sign, nz * sign), v, surface, lights, model,
+                          visibility, i)
+        for j in range(3):
+            out[i, side, j] = clamp01(col[j]) if clamp else col[j]
+            out[i, side, 4 + j] = clamp01(col[3 + j]) if clamp else col[3 + j]
+        out[i, side, 3] = clamp01(alpha) if clamp else alpha
+        out[i, side, 7] = 0.0

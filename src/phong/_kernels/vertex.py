@@ -62,33 +62,52 @@ def transform_vertices(positions, normals, xf, out, base):
     """
     m, q, c, scale, normalize = xf
     view_pos, view_nrm, clip = out
+    for i in prange(positions.shape[0]):
+        _transform_vertex(i, positions, normals, m, q, c, scale, normalize, view_pos, view_nrm,
+                          clip, base)
+
+
+@kernel
+def transform_vertices_serial(positions, normals, xf, out, base):
+    """`transform_vertices` on one thread, for small batches (a GL draw call's vertices),
+    where starting the parallel loop costs more than the work."""
+    m, q, c, scale, normalize = xf
+    view_pos, view_nrm, clip = out
+    for i in range(positions.shape[0]):
+        _transform_vertex(i, positions, normals, m, q, c, scale, normalize, view_pos, view_nrm,
+                          clip, base)
+
+
+@kernel(inline=True)
+def _transform_vertex(i, positions, normals, m, q, c, scale, normalize, view_pos, view_nrm,
+                      clip, base):
+    """Vertex i of `transform_vertices`, written to row base + i."""
     size = positions.shape[1]
     n_normals = normals.shape[0]
-    for i in prange(positions.shape[0]):
-        x, y = positions[i, 0], positions[i, 1]
-        z = positions[i, 2] if size > 2 else 0.0
-        w = positions[i, 3] if size > 3 else 1.0
-        ex = m[0, 0] * x + m[0, 1] * y + m[0, 2] * z + m[0, 3] * w
-        ey = m[1, 0] * x + m[1, 1] * y + m[1, 2] * z + m[1, 3] * w
-        ez = m[2, 0] * x + m[2, 1] * y + m[2, 2] * z + m[2, 3] * w
-        ew = m[3, 0] * x + m[3, 1] * y + m[3, 2] * z + m[3, 3] * w
-        r = base + i
-        for k in range(4):
-            clip[r, k] = c[k, 0] * ex + c[k, 1] * ey + c[k, 2] * ez + c[k, 3] * ew
-        # lighting reads the eye-space point's x, y, z as they are, not divided by its w
-        # (Mesa's ffvertex_prog.c does so; it matters only for projective modelviews)
-        view_pos[r, 0] = ex
-        view_pos[r, 1] = ey
-        view_pos[r, 2] = ez
-        j = min(np.int64(i), n_normals - 1)  # one shared normal, or one per vertex
-        a, b, d = normals[j, 0], normals[j, 1], normals[j, 2]
-        nx = (q[0, 0] * a + q[0, 1] * b + q[0, 2] * d) * scale
-        ny = (q[1, 0] * a + q[1, 1] * b + q[1, 2] * d) * scale
-        nz = (q[2, 0] * a + q[2, 1] * b + q[2, 2] * d) * scale
-        if normalize:
-            nl = math.sqrt(nx * nx + ny * ny + nz * nz)
-            if nl > 0.0:
-                nx, ny, nz = nx / nl, ny / nl, nz / nl
-        view_nrm[r, 0] = nx
-        view_nrm[r, 1] = ny
-        view_nrm[r, 2] = nz
+    x, y = positions[i, 0], positions[i, 1]
+    z = positions[i, 2] if size > 2 else 0.0
+    w = positions[i, 3] if size > 3 else 1.0
+    ex = m[0, 0] * x + m[0, 1] * y + m[0, 2] * z + m[0, 3] * w
+    ey = m[1, 0] * x + m[1, 1] * y + m[1, 2] * z + m[1, 3] * w
+    ez = m[2, 0] * x + m[2, 1] * y + m[2, 2] * z + m[2, 3] * w
+    ew = m[3, 0] * x + m[3, 1] * y + m[3, 2] * z + m[3, 3] * w
+    r = base + i
+    for k in range(4):
+        clip[r, k] = c[k, 0] * ex + c[k, 1] * ey + c[k, 2] * ez + c[k, 3] * ew
+    # lighting reads the eye-space point's x, y, z as they are, not divided by its w
+    # (Mesa's ffvertex_prog.c does so; it matters only for projective modelviews)
+    view_pos[r, 0] = ex
+    view_pos[r, 1] = ey
+    view_pos[r, 2] = ez
+    j = min(np.int64(i), n_normals - 1)  # one shared normal, or one per vertex
+    a, b, d = normals[j, 0], normals[j, 1], normals[j, 2]
+    nx = (q[0, 0] * a + q[0, 1] * b + q[0, 2] * d) * scale
+    ny = (q[1, 0] * a + q[1, 1] * b + q[1, 2] * d) * scale
+    nz = (q[2, 0] * a + q[2, 1] * b + q[2, 2] * d) * scale
+    if normalize:
+        nl = math.sqrt(nx * nx + ny * ny + nz * nz)
+        if nl > 0.0:
+            nx, ny, nz = nx / nl, ny / nl, nz / nl
+    view_nrm[r, 0] = nx
+    view_nrm[r, 1] = ny
+    view_nrm[r, 2] = nz

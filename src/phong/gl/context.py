@@ -40,6 +40,13 @@ CONTEXT_BYTES_PER_PIXEL = 28
 BATCH_VERTICES = 1 << 20
 
 
+
+# GL_COLOR_MATERIAL: glColorMaterial's face -> material sides, mode -> material colours
+_TRACKED_SIDES = {int(C.GL_FRONT): (0,), int(C.GL_BACK): (1,), int(C.GL_FRONT_AND_BACK): (0, 1)}
+_TRACKED_FIELDS = {int(C.GL_AMBIENT): ("ambient",), int(C.GL_DIFFUSE): ("diffuse",),
+                   int(C.GL_AMBIENT_AND_DIFFUSE): ("ambient", "diffuse"),
+                   int(C.GL_SPECULAR): ("specular",), int(C.GL_EMISSION): ("emission",)}
+
 class GLError(PhongError):
     """Raised in strict mode at the call that set a GL error flag."""
 
@@ -229,17 +236,18 @@ class Context:
         """glColor under GL_COLOR_MATERIAL also sets the tracked material (GL 2.1 §2.14.3)."""
         if not self.is_enabled(C.GL_COLOR_MATERIAL):
             return
-        sides = {int(C.GL_FRONT): (0,), int(C.GL_BACK): (1,),
-                 int(C.GL_FRONT_AND_BACK): (0, 1)}[self.color_material_face]
-        fields = {int(C.GL_AMBIENT): ("ambient",), int(C.GL_DIFFUSE): ("diffuse",),
-                  int(C.GL_AMBIENT_AND_DIFFUSE): ("ambient", "diffuse"),
-                  int(C.GL_SPECULAR): ("specular",),
-                  int(C.GL_EMISSION): ("emission",)}[self.color_material_mode]
+        sides = _TRACKED_SIDES[self.color_material_face]
+        fields = _TRACKED_FIELDS[self.color_material_mode]
+        value = np.array(color, dtype=np.float64)
         for s in sides:
-            m = self.material[s].copy()  # copy on write: queued vertices keep theirs
-            for f in fields:
-                setattr(m, f, np.array(color, dtype=np.float64))
-            self.material[s] = m
+            m = self.material[s]
+            # a new state, sharing the untouched colours (materials change by a new state,
+            # never in place: queued vertices keep the one they saw)
+            self.material[s] = MaterialState(
+                value if "ambient" in fields else m.ambient,
+                value if "diffuse" in fields else m.diffuse,
+                value if "specular" in fields else m.specular,
+                value if "emission" in fields else m.emission, m.shininess)
 
     # ------------------------------------------------------------------ raster
     def flush(self) -> None:

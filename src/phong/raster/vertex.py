@@ -8,7 +8,12 @@ import numpy as np
 
 from phong._arena import scratch
 from phong._kernels.lighting import TRACK_AMBIENT, TRACK_DIFFUSE, TRACK_EMISSION, TRACK_SPECULAR
-from phong._kernels.vertex import VertexOutput, VertexTransform, transform_vertices
+from phong._kernels.vertex import (
+    VertexOutput,
+    VertexTransform,
+    transform_vertices,
+    transform_vertices_serial,
+)
 from phong.errors import InputError
 from phong.scene.mesh import mesh_with_normals
 from phong.scene.scene import Scene
@@ -129,6 +134,9 @@ def inverse_upper3(m: np.ndarray) -> np.ndarray:
         return np.eye(3)
 
 
+SERIAL_BELOW = 4096  # vertices moved on one thread: fewer cost less than the parallel start
+
+
 def transform(positions: np.ndarray, normals: np.ndarray, xf: VertexTransform) -> VertexOutput:
     """One batch of vertices through `xf`, into new arrays.
 
@@ -138,8 +146,9 @@ def transform(positions: np.ndarray, normals: np.ndarray, xf: VertexTransform) -
     out = VertexOutput(view_pos=np.empty((n, 3), dtype=np.float32),
                        view_nrm=np.empty((n, 3), dtype=np.float32),
                        clip=np.empty((n, 4), dtype=np.float64))
+    run = transform_vertices_serial if n < SERIAL_BELOW else transform_vertices
     with np.errstate(all="ignore"):  # as compiled: IEEE results, overflow to inf, no warning
-        transform_vertices(positions, normals, xf, out, 0)
+        run(positions, normals, xf, out, 0)
     return out
 
 

@@ -483,6 +483,12 @@ def _draw_arrays(ctx, mode, count: int, indices, call: str, first: int = 0):
                          f"the vertex array holds fewer than {n_vertices} vertices")
     if first:
         p, n, c, t = (a[first:] if a.shape[0] > 1 else a for a in (p, n, c, t))
+    if indices is not None and 2 * indices.size < n_vertices:
+        # only the vertices the indices reach go through the vertex stage (a strip of a
+        # height field reaches 128 of the array's thousands): each is lit as it would be
+        used, remap = np.unique(indices, return_inverse=True)
+        p, n, c, t = (a[used] if a.shape[0] > 1 else a for a in (p, n, c, t))
+        indices = remap.reshape(-1).astype(np.int64)
     indexed = indices is not None  # glDrawElements: llvmpipe splits quads differently
     block = (int(mode), p, n, c, indices)
     if ctx.compiling is not None:  # arrays are dereferenced (copied) when the list is compiled
