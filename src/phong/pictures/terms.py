@@ -26,8 +26,9 @@ from phong.scene.scene import Scene
 
 class Terms(Mapping):
     """The term images of one frame by label ("emission", "global ambient", "ambient",
-    "diffuse", "specular", "reflected", "transmitted", "background"; with per_light,
-    "diffuse (light 0)", ...), in the equation's order, and `render`, the frame itself."""
+    "diffuse", "specular", "reflected", "transmitted", "background", "texture"; with
+    per_light, "diffuse (light 0)", ...), in the equation's order, and `render`, the frame
+    itself."""
 
     def __init__(self, images: dict[str, Image], terms: dict[str, Term], render: Image):
         self._images = images
