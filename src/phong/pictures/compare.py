@@ -15,6 +15,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from phong.errors import InputError, PhongWarning
+from phong.pictures.names import choices
 from phong.pictures.sheet import Sheet, grid
 from phong.scene.scene import Scene
 from phong.shading.interpolation import INTERPOLATIONS
@@ -22,28 +23,6 @@ from phong.shading.models import SHADING_MODELS
 
 SPECULAR_FORMS = ("blinn", "phong")
 METHODS = ("raster", "trace")
-
-
-def choices(value, allowed: Sequence[str], name: str, default: Sequence[str]) -> tuple[str, ...]:
-    """`value` (None, a name, a comma-separated string or a sequence of names) as a tuple of
-    names from `allowed`, each once, in the order given."""
-    if value is None:
-        return tuple(default)
-    if isinstance(value, str):
-        value = [v.strip() for v in value.split(",") if v.strip()]
-    try:
-        names = list(value)
-    except TypeError:
-        raise InputError(f"{name} = {value!r}; expected names from {', '.join(allowed)}",
-                         where=f"argument {name}") from None
-    if not names:
-        raise InputError(f"{name} is empty; expected at least one of {', '.join(allowed)}",
-                         where=f"argument {name}")
-    for n in names:
-        if n not in allowed:
-            raise InputError(f"unknown {name} {n!r}; expected names from {', '.join(allowed)}",
-                             where=f"argument {name}")
-    return tuple(dict.fromkeys(names))
 
 
 def compare(scene: Scene, shading: Sequence[str] | str | None = None,

@@ -43,22 +43,11 @@ NEAR_W = 1e-6  # segments are clipped to w >= NEAR_W (in front of the eye)
 
 
 def check_overlays(kinds) -> tuple[str, ...]:
-    """The overlay names asked for (a name, a comma-separated string, or a sequence)."""
-    if isinstance(kinds, str):
-        kinds = [k.strip() for k in kinds.split(",") if k.strip()]
-    try:
-        names = list(kinds)
-    except TypeError:
-        raise InputError(f"overlay = {kinds!r}; expected names from {', '.join(OVERLAYS)}",
-                         where="argument overlay") from None
-    for k in names:
-        if k not in OVERLAYS:
-            raise InputError(f"unknown overlay {k!r}; expected names from {', '.join(OVERLAYS)}",
-                             where="argument overlay")
-    if not names:
-        raise InputError(f"no overlay named; expected names from {', '.join(OVERLAYS)}",
-                         where="argument overlay")
-    return tuple(dict.fromkeys(names))
+    """The overlay names asked for (a name, a comma-separated string, or a sequence; None:
+    the wireframe)."""
+    from phong.pictures.names import choices
+
+    return choices(kinds, OVERLAYS, "overlay", ("wireframe",))
 
 
 def _edges(faces: np.ndarray) -> np.ndarray:

@@ -22,7 +22,7 @@ under flat shading at the face's centroid, under constant shading at the object'
 so there the quantities at the pixel centre are for reference only and need not give its
 colours.
 
-Traced (method "trace"), the pixel's own camera rays are followed (`trace_pixel`: the same
+Traced (method "trace"), the pixel's own camera rays are followed (`PixelTracer`: the same
 rays, seeds and sums as the traced frame's) and each sample's tree of rays is listed: per
 ray its kind, origin, direction, weight, what it hits and the light it adds; the terms are
 the first hits' local terms, "reflected", "transmitted" and the background.
@@ -181,11 +181,9 @@ def probe(scene: Scene, x: int, y: int, width: int | None = None, height: int | 
         if flag is not None and not isinstance(flag, bool):
             raise InputError(f"{key} = {flag!r}; expected None, True or False",
                              where=f"argument {key}")
-    from phong.pictures.terms import global_terms
+    from phong.pictures.terms import frame_terms
 
-    chosen = [Term("emission"), Term("global_ambient")]
-    chosen += [Term(n, i) for i in range(len(scene.lights)) for n in LIGHT_TERMS]
-    chosen += global_terms(scene, method)
+    chosen = frame_terms(scene, method, per_light=True)
     info: dict[str, Any] = {"object": None}
     if method == "trace":
         value, pixel_term, frame = _traced(scene, x, y, w, h, specular, samples, shadows, srgb,
@@ -261,7 +259,7 @@ def _traced(scene: Scene, x: int, y: int, w: int, h: int, specular: str, samples
     from phong.lighting.layout import pack_lights, pack_model
     from phong.raster.request import SAMPLES
     from phong.raster.state import CULL, raster_state
-    from phong.trace.whitted import trace_pixel
+    from phong.trace.whitted import PixelTracer
 
     st = scene.settings
     n = st.samples if samples is None else samples
@@ -278,7 +276,9 @@ def _traced(scene: Scene, x: int, y: int, w: int, h: int, specular: str, samples
 
     check_memory(scene.triangle_count(), sum(o.mesh.positions.shape[0] for o in scene.objects),
                  w * grid, h * grid, ())  # the camera rays' visibility, for the hybrid mode
-    rgb, log, geo = trace_pixel(scene, w, h, grid, specular, bg, sky, shadows, x, y, use_srgb)
+    tracer = PixelTracer(scene, w, h, grid, specular, bg, sky, x, y, use_srgb)
+    rgb, log = tracer.trace(shadows)
+    geo = tracer.geo
     view = scene.camera.view_from_world()
     frame = {"geo": geo, "maps": None, "interpolation": "perspective", "shading": "phong",
              "samples": grid, "view_from_world": view, "inputs": None,
@@ -288,8 +288,7 @@ def _traced(scene: Scene, x: int, y: int, w: int, h: int, specular: str, samples
     info["rays"] = _ray_trees(scene, geo, log, grid * grid)
 
     def pixel_term(t: Term, **over) -> np.ndarray:
-        return trace_pixel(scene, w, h, grid, specular, bg, sky, over.get("shadows", shadows),
-                           x, y, use_srgb, t)[0].astype(np.float64)
+        return tracer.trace(over.get("shadows", shadows), t)[0].astype(np.float64)
 
     return rgb.astype(np.float64), pixel_term, frame
 

@@ -24,7 +24,7 @@ import numpy as np
 
 from phong.errors import InputError
 from phong.image import Image
-from phong.pictures.compare import choices
+from phong.pictures.names import choices
 from phong.scene.scene import Scene
 from phong.shading.models import SHADING_MODELS
 
@@ -175,15 +175,9 @@ class Profile:
 
     def save(self, path: str | os.PathLike) -> Path:
         """Write the picture (`figure`) as a PNG at `path` (atomically)."""
-        from phong.io.atomic import write_atomic
-        from phong.scene._checks import file_path
+        from phong.pictures.sheet import save_png
 
-        path = file_path("path", path)
-        if path.suffix.lower() != ".png":
-            raise InputError(f"a profile's picture is saved as .png; got "
-                             f"{path.suffix or '(no extension)'!r}", source=str(path))
-        write_atomic(path, self.png_bytes())
-        return path
+        return save_png(path, self.png_bytes, "a profile's picture")
 
     def _repr_png_(self) -> bytes:
         return self.png_bytes()

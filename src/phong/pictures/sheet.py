@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import io
 import os
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -90,18 +90,24 @@ class Sheet:
 
     def save(self, path: str | os.PathLike) -> Path:
         """Write the sheet as a PNG at `path` (atomically: a failed write leaves no file)."""
-        from phong.io.atomic import write_atomic
-        from phong.scene._checks import file_path
-
-        path = file_path("path", path)
-        if path.suffix.lower() != ".png":
-            raise InputError(f"a sheet is saved as .png; got "
-                             f"{path.suffix or '(no extension)'!r}", source=str(path))
-        write_atomic(path, self.png_bytes())
-        return path
+        return save_png(path, self.png_bytes, "a sheet")
 
     def _repr_png_(self) -> bytes:
         return self.png_bytes()
+
+
+def save_png(path: str | os.PathLike, png: Callable[[], bytes], what: str) -> Path:
+    """Write the PNG that `png()` makes at `path` (a .png, checked before `png` runs),
+    atomically: a failed write leaves no file."""
+    from phong.io.atomic import write_atomic
+    from phong.scene._checks import file_path
+
+    path = file_path("path", path)
+    if path.suffix.lower() != ".png":
+        raise InputError(f"{what} is saved as .png; got {path.suffix or '(no extension)'!r}",
+                         source=str(path))
+    write_atomic(path, png())
+    return path
 
 
 def _text_size(draw, text: str, font) -> tuple[int, int]:

@@ -75,7 +75,7 @@ class Terms(Mapping):
         return self.sheet().png_bytes()
 
 
-def _terms_for(scene: Scene, method: str, per_light: bool) -> list[Term]:
+def frame_terms(scene: Scene, method: str, per_light: bool) -> list[Term]:
     """The terms a frame of `scene` has under `method`: the local ones always, "reflected"
     where something reflects (an environment map for the rasterizer), "transmitted" where
     something transmits (traced), "background" always (it is what camera rays that hit
@@ -134,14 +134,14 @@ def terms(scene: Scene, width: int | None = None, height: int | None = None,
                               samples=samples, shadows=shadows, srgb=srgb, method=method,
                               interpolation=interpolation)
     full = render(scene, **kw)  # checks every argument first, and is the sum's reference
-    every = _terms_for(scene, method or scene.settings.method, per_light)
+    every = frame_terms(scene, method or scene.settings.method, per_light)
     from phong.raster.request import require_memory
 
     require_memory((len(every) + 2) * full.rgb.nbytes, f"{len(every)} term images")
     chosen = every
     if only is not None:
         from phong.lighting.terms import TERMS
-        from phong.pictures.compare import choices
+        from phong.pictures.names import choices
 
         names = choices(only, TERMS, "term", TERMS)
         chosen = [t for t in every if t.name in names]

@@ -298,7 +298,7 @@ def _bounces(frame: _Frame, settings: TraceSettings, org, dirs, tmax, cone, samp
     term: one term at the camera rays' hits (`phong.lighting.terms`): the local terms of the
     first hit alone (no rays spawned), its reflected or its transmitted rays' whole light
     (the first hit unlit), or the background the camera rays see; None: all of them.
-    log: a list that receives each bounce's rays, hits and colours (`trace_pixel`); base:
+    log: a list that receives each bounce's rays, hits and colours (`PixelTracer`); base:
     acc's row 0 is sample `base` (acc holds samples base, base + 1, ...)."""
     zero = np.zeros(3, np.float32)
     weight = np.ones((sample.size, 3), np.float32)
@@ -375,40 +375,59 @@ def _frame(scene: Scene, width: int, height: int, specular: str, shadows: bool |
     return frame, geo, env, world_from_view, clip_from_view
 
 
-def trace_pixel(scene: Scene, width: int, height: int, grid: int, specular: str, background,
-                sky: bool, shadows: bool | None, x: int, y: int, srgb: bool = False,
-                term: Term | None = None) -> tuple[np.ndarray, list[dict], FrameGeometry]:
-    """Pixel (x, y) (top-left origin) of `trace`'s frame, traced alone, unclamped: its rgb
-    (3,) float32, as `trace` computes it (the same rays, seeds and sums), the bounces' log
-    (`_bounces`), and the frame's geometry."""
-    settings = scene.trace
-    frame, geo, env, world_from_view, clip_from_view = _frame(
-        scene, width, height, specular, shadows, None, None, srgb)
-    per = grid * grid
-    first = (y * width + x) * per
-    org = np.empty((per, 3), np.float32)
-    dirs = np.empty((per, 3), np.float32)
-    tmax = np.empty(per, np.float32)
-    cone = np.empty((per, 2), np.float32)
-    hybrid = settings.primary == "raster"
-    k.camera_rays(np.linalg.inv(clip_from_view), width, height, grid,
-                  jitter(grid, ordered=hybrid), first, org, dirs, tmax, cone)
-    first_hits = None
-    if hybrid:
-        face0, u0, v0 = raster_hits(scene, geo, width, height, grid)
-        part = slice(first, first + per)
-        first_hits = Hits(np.empty(per, np.float32), face0[part], u0[part], v0[part])
-        k.ray_distances(org, dirs, first_hits.face, first_hits.u, first_hits.v,
-                        geo.vertices.view_pos, geo.faces, first_hits.t)
-    acc = np.zeros((per, 3), np.float32)
-    depth = np.ones(per, np.float32)
-    log: list[dict] = []
-    stats = {"camera": per, "shadow": 0, "secondary": 0}
-    _bounces(frame, settings, org, dirs, tmax, cone, np.arange(first, first + per), acc, depth,
-             stats, env, sky, world_from_view, np.asarray(background, np.float32),
-             clip_from_view, False, first_hits, term, log, first)
-    rgb = acc.reshape(1, 1, per, 3).mean(axis=2)[0, 0]
-    return rgb.astype(np.float32), log, geo
+class PixelTracer:
+    """Pixel (x, y) (top-left origin) of `trace`'s frame, traced alone and unclamped, as
+    often as asked (`phong.probe`: once per term): the frame's set-up (geometry, the
+    intersector, the camera rays and, in the hybrid mode, their rasterized first hits) made
+    once; `trace` gives the pixel's rgb as `trace` computes it (the same rays, seeds and
+    sums) and the bounces' log (`_bounces`)."""
+
+    def __init__(self, scene: Scene, width: int, height: int, grid: int, specular: str,
+                 background, sky: bool, x: int, y: int, srgb: bool = False):
+        self.scene, self.specular, self.srgb, self.sky = scene, specular, srgb, sky
+        self.background = np.asarray(background, np.float32)
+        self._frames: dict = {}
+        frame, self.geo, self.env, self.world_from_view, self.clip_from_view = _frame(
+            scene, width, height, specular, None, None, None, srgb)
+        self._frames[None] = frame
+        per = grid * grid
+        self.per, self.first = per, (y * width + x) * per
+        self.rays = (np.empty((per, 3), np.float32), np.empty((per, 3), np.float32),
+                     np.empty(per, np.float32), np.empty((per, 2), np.float32))
+        hybrid = scene.trace.primary == "raster"
+        k.camera_rays(np.linalg.inv(self.clip_from_view), width, height, grid,
+                      jitter(grid, ordered=hybrid), self.first, *self.rays)
+        self.first_hits = None
+        if hybrid:
+            face0, u0, v0 = raster_hits(scene, self.geo, width, height, grid)
+            part = slice(self.first, self.first + per)
+            org, dirs = self.rays[0], self.rays[1]
+            self.first_hits = Hits(np.empty(per, np.float32), face0[part], u0[part], v0[part])
+            k.ray_distances(org, dirs, self.first_hits.face, self.first_hits.u,
+                            self.first_hits.v, self.geo.vertices.view_pos, self.geo.faces,
+                            self.first_hits.t)
+
+    def trace(self, shadows: bool | None = None, term: Term | None = None
+              ) -> tuple[np.ndarray, list[dict]]:
+        """The pixel's rgb (3,) float32 and the bounces' log, with `shadows` as `trace`'s
+        argument and one `term` of the equation (None: all of them)."""
+        frame = self._frames.get(shadows)
+        if frame is None:  # another set of casting lights: the same intersector
+            frame = _Frame(self.scene, self.geo, self.specular, self.scene.trace, shadows,
+                           self._frames[None].isect, self.srgb)
+            self._frames[shadows] = frame
+        per, first = self.per, self.first
+        acc = np.zeros((per, 3), np.float32)
+        depth = np.ones(per, np.float32)
+        log: list[dict] = []
+        stats = {"camera": per, "shadow": 0, "secondary": 0}
+        org, dirs, tmax, cone = (a.copy() for a in self.rays)  # each trace its own rays
+        hits = None if self.first_hits is None else Hits(*(a.copy() for a in self.first_hits))
+        _bounces(frame, self.scene.trace, org, dirs, tmax, cone, np.arange(first, first + per),
+                 acc, depth, stats, self.env, self.sky, self.world_from_view, self.background,
+                 self.clip_from_view, False, hits, term, log, first)
+        rgb = acc.reshape(1, 1, per, 3).mean(axis=2)[0, 0]
+        return rgb.astype(np.float32), log
 
 
 def trace(scene: Scene, width: int, height: int, grid: int, specular: str, background,
