@@ -172,7 +172,7 @@ def test_by_type_picks_the_implementation_of_the_argument_class():
 
 
 def test_the_first_compile_is_announced_once_from_the_api(monkeypatch, capsys):
-    """An installation's first render compiles the kernels for 20-30 s: render() says so on
+    """An installation's first render compiles the kernels for 30-60 s: render() says so on
     stderr, once per process, and marks them compiled afterwards."""
     import phong
     import phong._jit as jit

@@ -84,7 +84,7 @@ _announced = False
 
 def first_use() -> bool:
     """True when this installation has not compiled its kernels yet (the first render
-    compiles them: 20-30 s); then says so once per process on stderr, so that the wait does
+    compiles them: 30-60 s); then says so once per process on stderr, so that the wait does
     not look like a hang. The caller marks them compiled after its render (`mark_compiled`).
     """
     global _announced
@@ -95,7 +95,7 @@ def first_use() -> bool:
         import sys
 
         print("phong: compiling the renderer's kernels on first use (once per installation, "
-              "20-30 s; NUMBA_CACHE_DIR sets where they are kept)", file=sys.stderr, flush=True)
+              "30-60 s; NUMBA_CACHE_DIR sets where they are kept)", file=sys.stderr, flush=True)
     return True
 
 
@@ -187,6 +187,7 @@ def kernel(fn=None, *, parallel: bool = False, inline: bool = False, counted: bo
 
     def wrap(f):
         k = numba.njit(cache=True, nogil=True, fastmath=FASTMATH, parallel=parallel,
+                       error_model="numpy",
                        inline="always" if inline else "never",
                        **({} if counted else {"_nrt": False}))(f)
         KERNELS.append(k)

@@ -285,7 +285,9 @@ def light_vertices_serial(points, normals, surfaces, lights, model, visibility, 
                      visibility, sides, normalize, clamp, out)
 
 
-@kernel(inline=True)
+# compiled once, uncounted, and called by both loops: inlined into each, the lighting equation
+# was typed and compiled twice (a GL program's first frame: 8.8 s of its compile, measured)
+@kernel(counted=False)
 def _light_point(i, points, normals, mats, rows, colors, tracking, lights, model, visibility,
                  sides, normalize, clamp, out):
     """Point i of `light_vertices`: out[i, side] for each side."""

@@ -88,11 +88,9 @@ def rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, depth, vis, maps):
     # a polygon offset can take depth out of [0, 1]: each fragment's is clamped back (GL 2.1
     # §3.5.5); without one, interpolation stays inside (to rounding) and needs no clamp
     offset = state.offset_factor != 0.0 or state.offset_units != 0.0
-    # the common depth states are compiled apart, so that their samples test one comparison
-    if f == DEPTH_LESS and w and q == 0.0 and not offset:  # phong.render's
-        _rasterize(setup, bins.items, lo, hi, x0, y0, x1, y1, depth, tri, bw, DEPTH_LESS,
-                   True, 0.0, False, maps, state.two_side)
-    elif f == DEPTH_LESS and w and not offset:  # phong.gl's usual
+    # the common depth state (phong.render's, phong.gl's usual) is compiled apart, so that
+    # its samples test one comparison; zquant is loop-invariant: its test is hoisted
+    if f == DEPTH_LESS and w and not offset:
         _rasterize(setup, bins.items, lo, hi, x0, y0, x1, y1, depth, tri, bw, DEPTH_LESS,
                    True, q, False, maps, state.two_side)
     else:
