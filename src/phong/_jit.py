@@ -173,7 +173,8 @@ KERNELS: list = []
 """Every kernel compiled under this policy (a test checks that phong has no other)."""
 
 
-def kernel(fn=None, *, parallel: bool = False, inline: bool = False, counted: bool = True):
+def kernel(fn=None, *, parallel: bool = False, inline: bool = False, counted: bool = True,
+           llvm_inline: bool = False):
     """Compile `fn` with the project's numba settings (``cache=True``, one fastmath policy).
 
     inline : inline into callers at the IR level; used for the per-sample helpers, so that
@@ -183,13 +184,20 @@ def kernel(fn=None, *, parallel: bool = False, inline: bool = False, counted: bo
         per-sample helpers that are not inlined (rule 3 above): each call otherwise adds
         and drops a reference to every array of its tuples, atomically. Such a kernel reads
         and writes arrays its caller holds, and allocates none.
+    llvm_inline : compile `fn` once per signature and let LLVM inline it into its callers
+        (numba's forceinline): the same code as an IR inline at no per-call cost, where an
+        IR inline copies and re-types the helper's body (its own inlines included) at every
+        call site, most of the first render's compile. With counted=False for the
+        per-sample helpers that take tuples of arrays (`shade_point`, Phong shading's
+        sample).
     """
 
     def wrap(f):
         k = numba.njit(cache=True, nogil=True, fastmath=FASTMATH, parallel=parallel,
                        error_model="numpy",
                        inline="always" if inline else "never",
-                       **({} if counted else {"_nrt": False}))(f)
+                       **({} if counted else {"_nrt": False}),
+                       **({"forceinline": True} if llvm_inline else {}))(f)
         KERNELS.append(k)
         return k
 

@@ -165,7 +165,7 @@ def _lerp3(a, i0, i1, i2, o0, o1, o2):
             o0 * a[i0, 2] + o1 * a[i1, 2] + o2 * a[i2, 2])
 
 
-@kernel(inline=True)
+@kernel(counted=False, llvm_inline=True)
 def _lit_sample(inputs, maps, setup, t, w1, w2, side, visibility):
     i0, i1, i2, o0, o1, o2 = _corners(inputs, setup, t, w1, w2)
     p = _lerp3(inputs.view_pos, i0, i1, i2, o0, o1, o2)

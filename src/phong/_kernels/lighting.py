@@ -133,7 +133,7 @@ def eye_direction(p, model):
     return (F0, F0, F1)
 
 
-@kernel(inline=True)
+@kernel(counted=False, llvm_inline=True)
 def shade_point(p, n, v, surface, lights, model, visibility, k):
     """Lit colour at point p with unit normal n seen from unit direction v: (primary rgb,
     secondary rgb), float32.
