@@ -39,13 +39,12 @@ CONTEXT_BYTES_PER_PIXEL = 28
 # programs draw in a few batches, small enough that queueing is not what runs out of memory
 BATCH_VERTICES = 1 << 20
 
-
-
 # GL_COLOR_MATERIAL: glColorMaterial's face -> material sides, mode -> material colours
 _TRACKED_SIDES = {int(C.GL_FRONT): (0,), int(C.GL_BACK): (1,), int(C.GL_FRONT_AND_BACK): (0, 1)}
 _TRACKED_FIELDS = {int(C.GL_AMBIENT): ("ambient",), int(C.GL_DIFFUSE): ("diffuse",),
                    int(C.GL_AMBIENT_AND_DIFFUSE): ("ambient", "diffuse"),
                    int(C.GL_SPECULAR): ("specular",), int(C.GL_EMISSION): ("emission",)}
+
 
 class GLError(PhongError):
     """Raised in strict mode at the call that set a GL error flag."""
