@@ -297,15 +297,3 @@ def test_infinite_and_huge_matrices_draw_nothing_and_warn_nothing():
             gl.glutSolidTeapot(1.0)
             gl.glPopMatrix()
         gl.glFinish()
-
-
-@pytest.mark.parametrize("mode", ["GL_POINTS", "GL_LINES", "GL_LINE_STRIP", "GL_LINE_LOOP"])
-def test_points_and_lines_are_named_in_their_warning(mode):
-    from phong.errors import PhongWarning
-
-    gl.Context(8, 8)
-    with pytest.warns(PhongWarning, match=f"{mode} is not rasterized"):
-        gl.glBegin(getattr(gl, mode))
-        gl.glVertex3f(0.0, 0.0, 0.0)
-        gl.glVertex3f(0.5, 0.0, 0.0)
-        gl.glEnd()

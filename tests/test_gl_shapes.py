@@ -468,10 +468,15 @@ def test_glut_polyhedra_commands():
         gl.glutSolidSierpinskiSponge(1, (0.0, 0.0, 0.0), "big")
     with pytest.raises(ResourceError):                  # 12 * 4^15 vertices: refused
         gl.glutSolidSierpinskiSponge(15, (0.0, 0.0, 0.0), 1.0)
-    with pytest.warns(Warning, match="lines"):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")                  # the wire solids draw lines
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT)
         gl.glutWireTetrahedron()
-    with pytest.warns(Warning, match="lines"):
         gl.glutWireSierpinskiSponge(1, (0.0, 0.0, 0.0), 1.0)
+        rgb = gl.glReadPixels(0, 0, 32, 32, gl.GL_RGB, gl.GL_UNSIGNED_BYTE)
+    assert np.frombuffer(bytes(rgb), np.uint8).any()
+    with pytest.raises(ResourceError):
+        gl.glutWireSierpinskiSponge(15, (0.0, 0.0, 0.0), 1.0)
 
 
 # -- against Mesa's libGLU and freeglut through OSMesa ------------------------------------------

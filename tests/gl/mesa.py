@@ -72,7 +72,7 @@ def mesa_namespace():
             from OpenGL import GLUT
 
             for k in dir(GLUT):
-                if k.startswith("glutSolid"):
+                if k.startswith(("glutSolid", "glutWire")):
                     setattr(ns, k, getattr(GLUT, k))
         ns._osmesa = osmesa
         ns._GL = GL

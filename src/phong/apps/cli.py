@@ -4,6 +4,7 @@
                                --srgb --bits 8|16 --cull --overlay NAMES -q]
     phong info SCENE
     phong compare | profile | terms | probe SCENE ...   (the lecture's pictures: pictures.py)
+    phong run PROGRAM -o OUT [--frames N ...]          (a PyOpenGL + GLUT program: runner.py)
 
 Bad input prints one line on stderr (file, line or key, what was expected) and exits 2;
 the output file is written only when the render succeeded (atomically).
@@ -62,7 +63,8 @@ def _parser() -> argparse.ArgumentParser:
                "  phong compare examples/sphere.toml -o sheet.png\n"
                "  phong profile examples/cylinder.toml --row 200 -o profile.png\n"
                "  phong terms examples/teapot.toml -o terms.png\n"
-               "  phong probe examples/teapot.toml 400 300 --shading gouraud",
+               "  phong probe examples/teapot.toml 400 300 --shading gouraud\n"
+               "  phong run examples/glut/teapots.py -o teapots.png",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     from phong import __version__
@@ -112,8 +114,10 @@ def _parser() -> argparse.ArgumentParser:
                                    "triangles, bounds, lights and materials.")
     i.add_argument("scene", metavar="SCENE", help="scene file (.toml or .json)")
     from phong.apps.pictures import add_commands
+    from phong.apps.runner import add_command
 
     add_commands(sub)
+    add_command(sub)
     return p
 
 
@@ -331,12 +335,17 @@ def _run(args) -> int:
             from phong.apps import pictures
 
             return pictures.run(args)
+        if args.command == "run":
+            from phong.apps import runner
+
+            return runner.run(args)
         return _render(args) if args.command == "render" else _info(args)
     except PhongError as e:
         print(f"phong: error: {_one_line(str(e))}", file=sys.stderr)
         return EXIT_BAD_INPUT
     except MemoryError:
-        print(f"phong: error: {args.scene}: out of memory; expected a smaller scene or image",
+        what = getattr(args, "scene", None) or getattr(args, "program", "")
+        print(f"phong: error: {what}: out of memory; expected a smaller scene or image",
               file=sys.stderr)
         return EXIT_BAD_INPUT
     except KeyboardInterrupt:

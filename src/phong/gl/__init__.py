@@ -26,6 +26,7 @@ from phong.gl.api import lists as _lists
 from phong.gl.api import matrices as _matrices
 from phong.gl.api import modes as _modes
 from phong.gl.api import queries as _queries
+from phong.gl.api import rasterization as _rasterization
 from phong.gl.api import textures as _textures
 from phong.gl.api import undrawn as _undrawn
 from phong.gl.constants import *  # noqa: F403
@@ -42,8 +43,8 @@ from phong.gl.glut import windows as _glut_windows
 _FUNCTIONS = {}
 # the stubs of commands phong.gl does not draw first: an implementation below replaces one
 _MODULES = (_undrawn, _modes, _framebuffer, _queries, _lighting, _matrices, _geometry, _lists,
-            _accepted, _arrays, _attrib, _textures, _glu_errors, _glu_matrices, _glu_mipmaps,
-            _glu_project, _glu_quadrics, _glut_solids, _glut_windows)
+            _accepted, _rasterization, _arrays, _attrib, _textures, _glu_errors,
+            _glu_matrices, _glu_mipmaps, _glu_project, _glu_quadrics, _glut_solids, _glut_windows)
 for _module in _MODULES:
     for _name in dir(_module):
         if _name.startswith(("gl", "glu", "glut")) and callable(getattr(_module, _name)):

@@ -59,3 +59,23 @@ def _pairs(first, second, pv):
     faces = np.stack([np.stack(first, axis=1), np.stack(second, axis=1)], axis=1)
     return (faces.reshape(-1, 3).astype(np.int32),
             np.stack([pv, pv], axis=1).reshape(-1).astype(np.int32))
+
+
+def edge_flags(mode: int, n: int, split_13: bool = False) -> np.ndarray:
+    """(F, 3) bool: which edges (v0-v1, v1-v2, v2-v0) of each triangle `triangulate` makes
+    are edges of the primitive's polygons (GL 2.1 §2.6.2: the boundary edges that
+    glPolygonMode's GL_LINE draws, the vertices GL_POINT draws), not the diagonals that split
+    a quadrilateral or a polygon. glEdgeFlag is not kept: every boundary edge is flagged."""
+    faces, _ = triangulate(mode, n, split_13)
+    flags = np.ones(faces.shape, dtype=bool)
+    if mode == C.GL_QUADS:
+        pattern = ([[1, 0, 1], [1, 1, 0]] if split_13 or n // 4 > 1 else
+                   [[1, 1, 0], [0, 1, 1]])
+        flags = np.tile(np.array(pattern, dtype=bool), (faces.shape[0] // 2, 1))
+    elif mode == C.GL_QUAD_STRIP:
+        flags = np.tile(np.array([[1, 0, 1], [1, 1, 0]], dtype=bool), (faces.shape[0] // 2, 1))
+    elif mode == C.GL_POLYGON:
+        k = np.arange(1, faces.shape[0] + 1)
+        flags[:, 0] = k == 1
+        flags[:, 2] = k + 1 == n - 1
+    return flags

@@ -14,8 +14,8 @@ import numpy as np
 
 from phong.errors import InputError, PhongError
 from phong.gl import constants as C
-from phong.gl import draw
-from phong.gl.assembly import triangulate
+from phong.gl import draw, lines
+from phong.gl.assembly import edge_flags, triangulate
 from phong.gl.state import (
     MAX_LIGHTS,
     MAX_MODELVIEW_STACK_DEPTH,
@@ -33,6 +33,8 @@ from phong.lighting.layout import model_row, stack_lights
 from phong.raster.request import require_memory
 
 _current: Context | None = None
+_LINE_OR_POINT = (*lines.LINE_MODES, int(C.GL_POINTS))
+_FILLED = (int(C.GL_FILL), int(C.GL_FILL))
 # colour and depth (4 + 4), the image read back (12) and a frame's working buffers (8)
 CONTEXT_BYTES_PER_PIXEL = 28
 # queued vertices that make a batch draw before the next glFlush: big enough that classic
@@ -109,6 +111,9 @@ class Context:
         self.scissor = (0, 0, width, height)  # glScissor's box
         self.depth_range = (0.0, 1.0)  # glDepthRange's near, far
         self.polygon_offset = (0.0, 0.0)  # glPolygonOffset's factor, units
+        self.polygon_mode = _FILLED  # glPolygonMode's front, back
+        self.line_width = 1.0  # glLineWidth's (drawn clamped to llvmpipe's [1, 255])
+        self.point_size = 1.0  # glPointSize's (likewise)
         self.other: dict = {}  # state kept for queries and stacks only (glClipPlane, names)
         self.warned: set[str] = set()  # the commands that warned in this context (once each)
         self.matrix_mode = int(C.GL_MODELVIEW)
@@ -208,21 +213,37 @@ class Context:
             primitives' vertices (`phong.gl.shapes`' merged draw calls); mode is not used
         """
         split_13 = indexed or self.shade_model == int(C.GL_FLAT)
+        if triangles is None and mode in _LINE_OR_POINT:
+            return self._submit_lines(mode, positions, normals, colors, indices, materials,
+                                      texcoords)
+        unfilled = self.polygon_mode != _FILLED
+        flags = None
         if triangles is not None:
             faces, provoking = triangles
-        elif indices is not None and mode == int(C.GL_TRIANGLES):
+            if unfilled:
+                flags = np.ones(faces.shape, dtype=bool)
+        elif indices is not None and mode == int(C.GL_TRIANGLES) and not unfilled:
             faces = indices[:indices.shape[0] // 3 * 3].reshape(-1, 3).astype(np.int32)
             provoking = faces[:, 2].copy()
-        elif indices is None:
-            faces, provoking = triangulate(mode, positions.shape[0], split_13)
         else:
-            faces, provoking = triangulate(mode, indices.shape[0], split_13)
-            faces, provoking = indices[faces].astype(np.int32), indices[provoking].astype(np.int32)
+            n = positions.shape[0] if indices is None else indices.shape[0]
+            faces, provoking = triangulate(mode, n, split_13)
+            if unfilled:
+                flags = edge_flags(mode, n, split_13)
+            if indices is not None:
+                faces = indices[faces].astype(np.int32)
+                provoking = indices[provoking].astype(np.int32)
         if faces.shape[0] == 0:
             return
         clip, lit, uv, texture = draw.vertex_stage(self, positions, normals, colors, materials,
                                                    texcoords)
-        key = draw.batch_key(self)
+        if flags is not None:
+            return self._submit_unfilled(faces, provoking, flags, clip, lit, uv, texture)
+        self._queue(draw.batch_key(self), clip, lit, faces, provoking, uv, texture)
+
+    def _queue(self, key: tuple, clip, lit, faces, provoking, uv, texture) -> None:
+        """Queue triangles drawn under batch key `key`, flushing the batch before when the
+        key changes and after when it is big."""
         if key != self._batch_key:
             self.flush()
             self._batch_key = key
@@ -230,6 +251,97 @@ class Context:
         self._batch_vertices += clip.shape[0]
         if self._batch_vertices > BATCH_VERTICES:  # bounded memory; drawing order is kept
             self.flush()
+
+    def _queue_primitives(self, quads: tuple, texture) -> None:
+        """Queue `phong.gl.lines`' quadrilaterals (clip, colours, faces, provoking, uv)."""
+        clip, lit, faces, provoking, uv = quads
+        self._queue(draw.batch_key(self, primitive=True), clip, lit, faces, provoking, uv,
+                    texture)
+
+    def _submit_lines(self, mode, positions, normals, colors, indices, materials,
+                      texcoords) -> None:
+        """GL_POINTS, GL_LINES, GL_LINE_STRIP, GL_LINE_LOOP: lit and transformed as any
+        vertex, then drawn as `phong.gl.lines` quadrilaterals."""
+        n = positions.shape[0] if indices is None else indices.shape[0]
+        if mode == int(C.GL_POINTS):
+            order = np.arange(n, dtype=np.int32)
+            if indices is not None:
+                order = indices.astype(np.int32)
+            if order.shape[0] == 0:
+                return
+        else:
+            pairs, pv = lines.segments(mode, n)
+            if pairs.shape[0] == 0:
+                return
+            if indices is not None:
+                pairs, pv = indices[pairs].astype(np.int32), indices[pv].astype(np.int32)
+        clip, lit, uv, texture = draw.vertex_stage(self, positions, normals, colors, materials,
+                                                   texcoords)
+        if mode == int(C.GL_POINTS):
+            quads = lines.points(clip, lit, uv, order, size=self.point_size,
+                                 viewport=self.viewport, height=self.height)
+        else:
+            quads = lines.lines(clip, lit, uv, pairs, pv, width=self.line_width,
+                                flat=self.shade_model == int(C.GL_FLAT),
+                                viewport=self.viewport, height=self.height)
+        if quads is not None:
+            self._queue_primitives(quads, texture)
+
+    def _submit_unfilled(self, faces, provoking, flags, clip, lit, uv, texture) -> None:
+        """glPolygonMode's GL_LINE and GL_POINT: each triangle's facing decides its mode
+        (after culling); a GL_FILL one is queued as a triangle, the others draw their
+        boundary edges (`flags`) as lines or their vertices as points, as Mesa's draw
+        module (draw_pipe_unfilled.c, after its cull, flat-shade, offset and two-side stages)
+        does: with the triangle's side's colours, its provoking colour under GL_FLAT, and
+        its polygon offset (GL_POLYGON_OFFSET_LINE / _POINT)."""
+        front = lines.front_facing(clip, faces, self.front_face == int(C.GL_CCW))
+        keep = np.ones(faces.shape[0], dtype=bool)
+        if self.is_enabled(C.GL_CULL_FACE):
+            cull = self.cull_face_mode
+            if cull in (int(C.GL_FRONT), int(C.GL_FRONT_AND_BACK)):
+                keep &= ~front
+            if cull in (int(C.GL_BACK), int(C.GL_FRONT_AND_BACK)):
+                keep &= front
+        face_mode = np.where(front, self.polygon_mode[0], self.polygon_mode[1])
+        two_side = self.is_enabled(C.GL_LIGHTING) and self.light_model.two_side
+        side = np.where(front | (not two_side), 0, 1).astype(np.int64)
+        flat = self.shade_model == int(C.GL_FLAT)
+        fill = keep & (face_mode == int(C.GL_FILL))
+        if fill.any():
+            self._queue(draw.batch_key(self), clip, lit, faces[fill], provoking[fill], uv,
+                        texture)
+        for kind, cap in ((int(C.GL_LINE), C.GL_POLYGON_OFFSET_LINE),
+                          (int(C.GL_POINT), C.GL_POLYGON_OFFSET_POINT)):
+            sel = keep & (face_mode == kind)
+            if not sel.any():
+                continue
+            offset = (lines.face_offsets(clip, faces[sel], self.viewport, self.depth_range,
+                                         self.polygon_offset)
+                      if self.is_enabled(cap) else None)
+            f, fl, pv, sd = faces[sel], flags[sel], provoking[sel], side[sel]
+            if kind == int(C.GL_LINE):
+                # draw_pipe_unfilled's order: edges v2-v0, v0-v1, v1-v2 where flagged
+                ends = np.stack([f[:, [2, 0]], f[:, [0, 1]], f[:, [1, 2]]], axis=1)
+                use = fl[:, [2, 0, 1]]
+                pairs = ends[use]
+                count = use.sum(axis=1)
+                quads = lines.lines(
+                    clip, lit, uv, pairs.astype(np.int32), np.repeat(pv, count),
+                    width=self.line_width, flat=flat, viewport=self.viewport,
+                    height=self.height, side=np.repeat(sd, count),
+                    offset=None if offset is None else np.repeat(offset, count),
+                    depth_range=self.depth_range)
+            else:
+                order = f[fl]
+                count = fl.sum(axis=1)
+                quads = lines.points(
+                    clip, lit, uv, order.astype(np.int32), size=self.point_size,
+                    viewport=self.viewport, height=self.height, side=np.repeat(sd, count),
+                    colors_from=np.repeat(pv, count) if flat else None,
+                    offset=None if offset is None else np.repeat(offset, count),
+                    depth_range=self.depth_range)
+            if quads is not None:
+                self._queue_primitives(quads, texture)
 
     def track_color(self, color: np.ndarray) -> None:
         """glColor under GL_COLOR_MATERIAL also sets the tracked material (GL 2.1 §2.14.3)."""

@@ -110,16 +110,19 @@ def surfaces(ctx, colors: np.ndarray, n: int, materials: tuple | None) -> Vertex
                           tracking=tracking)
 
 
-def batch_key(ctx) -> tuple:
+def batch_key(ctx, primitive: bool = False) -> tuple:
     """The state a batch of primitives shares: what the raster state and fragment code are
-    made of. A change of key flushes the batch."""
-    return (ctx.is_enabled(C.GL_CULL_FACE) and ctx.cull_face_mode, ctx.front_face,
-            ctx.is_enabled(C.GL_DEPTH_TEST), ctx.depth_func, ctx.depth_mask, ctx.viewport,
+    made of. A change of key flushes the batch. primitive: the quadrilaterals of points and
+    lines (`phong.gl.lines`), which are never culled, take the front colours (GL 2.1
+    §2.14.1), carry their colours per corner (smooth, their GL_FLAT colour already chosen)
+    and their polygon offset in their depth."""
+    depth = (ctx.is_enabled(C.GL_DEPTH_TEST), ctx.depth_func, ctx.depth_mask, ctx.viewport)
+    scissor = ctx.scissor if ctx.is_enabled(C.GL_SCISSOR_TEST) else None
+    if primitive:
+        return (0, ctx.front_face, *depth, False, False, scissor, ctx.depth_range, (0.0, 0.0))
+    return (ctx.is_enabled(C.GL_CULL_FACE) and ctx.cull_face_mode, ctx.front_face, *depth,
             ctx.is_enabled(C.GL_LIGHTING) and ctx.light_model.two_side,
-            ctx.shade_model == int(C.GL_FLAT),
-            ctx.scissor if ctx.is_enabled(C.GL_SCISSOR_TEST) else None, ctx.depth_range,
-            # phong.gl fills every polygon (glPolygonMode warns), so GL_POLYGON_OFFSET_FILL
-            # is the offset that applies
+            ctx.shade_model == int(C.GL_FLAT), scissor, ctx.depth_range,
             ctx.polygon_offset if ctx.is_enabled(C.GL_POLYGON_OFFSET_FILL) else (0.0, 0.0))
 
 

@@ -173,11 +173,13 @@ class _Group:
 
 _POLYGON_MODES = (GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP,
                   GL_POLYGON)
+_LINE_MODES = (0x0001, 0x0002, 0x0003)  # GL_LINES, GL_LINE_LOOP, GL_LINE_STRIP
 
 
 def _groups(calls: list[DrawCall]) -> tuple[_Group, ...]:
-    """The draw calls of a shape as `_Group`s: runs of polygon calls that all carry normals
-    (or all none) and all texture coordinates (or all none) become one group."""
+    """The draw calls of a shape as `_Group`s: runs of polygon calls, or of line calls, that
+    all carry normals (or all none) and all texture coordinates (or all none) become one
+    group."""
     out: list[_Group] = []
     run: list[DrawCall] = []
 
@@ -199,11 +201,12 @@ def _groups(calls: list[DrawCall]) -> tuple[_Group, ...]:
                 a.flags.writeable = False
         out.append(_Group(p, nn, tc, tuple((c.mode, int(f), len(c))
                                            for c, f in zip(run, firsts, strict=False)),
-                          single=run[0].mode not in _POLYGON_MODES))
+                          single=run[0].mode not in _POLYGON_MODES + _LINE_MODES))
         run.clear()
 
     for c in calls:
-        joins = (run and c.mode in _POLYGON_MODES and run[0].mode in _POLYGON_MODES
+        joins = (run and any(c.mode in kind and run[0].mode in kind
+                             for kind in (_POLYGON_MODES, _LINE_MODES))
                  and (c.normals is None) == (run[0].normals is None)
                  and (c.texcoords is None) == (run[0].texcoords is None))
         if not joins:
@@ -216,18 +219,32 @@ def _groups(calls: list[DrawCall]) -> tuple[_Group, ...]:
 def _submit_groups(ctx, groups: tuple[_Group, ...]) -> None:
     """Submit a shape's groups with the current colour: each group as one primitive whose
     triangles and provoking vertices are those GL makes of each of its calls (as separate
-    submissions would make them), the normals they carry made current, as the C libraries'
-    glNormal calls make them."""
+    submissions would make them), a group of line calls as one indexed GL_LINES of their
+    segments in order, the normals they carry made current, as the C libraries' glNormal
+    calls make them. Under a glPolygonMode other than GL_FILL, polygon calls go one by one:
+    their edges are those of their own mode's polygons."""
     from phong.gl import constants as C
     from phong.gl.assembly import triangulate as _triangulate
-
     split_13 = ctx.shade_model == int(C.GL_FLAT)  # `GLContext.submit`'s rule, not indexed
+    unfilled = ctx.polygon_mode != (int(C.GL_FILL), int(C.GL_FILL))
     color = np.array([ctx.current_color])
     for g in groups:
         normals = g.normals if g.normals is not None else np.array([ctx.current_normal])
-        if g.single:
-            mode, _, _ = g.calls[0]
-            ctx.submit(int(mode), g.positions, normals, color, texcoords=g.texcoords)
+        mode0 = g.calls[0][0]
+        if g.single or (unfilled and mode0 in _POLYGON_MODES):
+            for mode, first, n in g.calls:
+                ctx.submit(int(mode), g.positions[first:first + n],
+                           normals if g.normals is None else normals[first:first + n],
+                           color, texcoords=None if g.texcoords is None
+                           else g.texcoords[first:first + n])
+        elif mode0 in _LINE_MODES:
+            pairs = g.triangles.get("lines")
+            if pairs is None:
+                pairs = _line_pairs(g.calls)
+                pairs.flags.writeable = False
+                pairs = g.triangles.setdefault("lines", pairs)
+            ctx.submit(0x0001, g.positions, normals, color, indices=pairs,
+                       texcoords=g.texcoords)
         else:
             tri = g.triangles.get(split_13)
             if tri is None:
@@ -245,6 +262,21 @@ def _submit_groups(ctx, groups: tuple[_Group, ...]) -> None:
             ctx.current_normal = tuple(float(x) for x in g.normals[-1])
         if g.texcoords is not None:
             ctx.current_texcoord = (*(float(x) for x in g.texcoords[-1, :2]), 0.0, 1.0)
+
+
+def _line_pairs(calls: tuple) -> np.ndarray:
+    """(2S,) int32: the segments (`phong.gl.lines.segments`) of line calls (mode, first
+    vertex, count), end to end in drawing order, as vertex pairs."""
+    modes, firsts, counts = (np.array([c[k] for c in calls], dtype=np.int64) for k in range(3))
+    lines = modes == 0x0001
+    loop = modes == 0x0002
+    m = np.where(lines, counts // 2, np.where(counts >= 2, counts - (~loop), 0))
+    starts = np.repeat(np.cumsum(m) - m, m)
+    j = np.arange(int(m.sum())) - starts  # the segment's index within its call
+    first = np.repeat(firsts, m)
+    a = first + np.where(np.repeat(lines, m), 2 * j, j)
+    b = np.where(np.repeat(loop, m) & (j == np.repeat(counts, m) - 1), first, a + 1)
+    return np.stack([a, b], axis=1).reshape(-1).astype(np.int32)
 
 
 # a shape's peak memory per (slices + 1)(stacks + 1) through the pipeline (measured: 750 B

@@ -1,16 +1,16 @@
 """Calls classic programs make that change nothing that phong.gl draws.
 
 They are accepted with GL's argument checks so that programs run unchanged. Where a call
-asks for something phong.gl does not draw (wireframe polygons, blending, colour masks), a
-PhongWarning says so.
+asks for something phong.gl does not draw (blending, colour masks), a
+PhongWarning says so. (Line widths, point sizes and polygon modes are drawn:
+`phong.gl.api.rasterization`.)
 """
 
 from __future__ import annotations
 
 from phong.gl import constants as C
-from phong.gl.api.command import _bad_enum, command, real, warn_once
+from phong.gl.api.command import command, warn_once
 
-GL_LINE, GL_POINT, GL_FILL = int(C.GL_LINE), int(C.GL_POINT), int(C.GL_FILL)
 GL_PACK_ALIGNMENT, GL_UNPACK_ALIGNMENT = int(C.GL_PACK_ALIGNMENT), int(C.GL_UNPACK_ALIGNMENT)
 
 
@@ -25,35 +25,6 @@ def _ignored(name: str, in_begin: bool = False):
 # edge flags: accepted (they only matter to polygons drawn as lines)
 glEdgeFlag = _ignored("glEdgeFlag", True)
 glEdgeFlagv = _ignored("glEdgeFlagv", True)
-
-
-@command
-def glLineWidth(ctx, width):
-    width = real(width)
-    if width <= 0:
-        ctx.error(C.GL_INVALID_VALUE, "glLineWidth", f"width {width} <= 0")
-
-
-@command
-def glPointSize(ctx, size):
-    size = real(size)
-    if size <= 0:
-        ctx.error(C.GL_INVALID_VALUE, "glPointSize", f"size {size} <= 0")
-
-
-@command
-def glPolygonMode(ctx, face, mode):
-    if int(face) not in (int(C.GL_FRONT), int(C.GL_BACK), int(C.GL_FRONT_AND_BACK)):
-        return _bad_enum(ctx, "glPolygonMode", "face", face)
-    if int(mode) not in (GL_LINE, GL_POINT, GL_FILL):
-        return _bad_enum(ctx, "glPolygonMode", "mode", mode)
-    front, back = ctx.other.get(int(C.GL_POLYGON_MODE), (GL_FILL, GL_FILL))
-    face = int(face)
-    ctx.other[int(C.GL_POLYGON_MODE)] = (int(mode) if face != int(C.GL_BACK) else front,
-                                         int(mode) if face != int(C.GL_FRONT) else back)
-    if int(mode) != GL_FILL:
-        warn_once(ctx, "glPolygonMode", "GL_LINE and GL_POINT are not drawn by phong.gl; "
-                  "polygons stay filled")
 
 
 @command

@@ -63,10 +63,11 @@ DOCS: dict[str, str] = {
                  "(GL 2.1 §4.1.2)",
     "glPolygonOffset": "set the depth offset m·factor + r·units of offset polygons "
                        "(GL 2.1 §3.5.5)",
-    "glPolygonMode": "set how polygons are drawn (GL 2.1 §3.5.4); phong.gl fills them all",
+    "glPolygonMode": "set how front and back polygons are drawn: filled, as their edges or "
+                     "as their vertices (GL 2.1 §3.5.4)",
     "glHint": "give an implementation hint (accepted) (GL 2.1 §5.6)",
-    "glLineWidth": "set the width of lines (which phong.gl does not rasterize) (GL 2.1 §3.4)",
-    "glPointSize": "set the size of points (which phong.gl does not rasterize) (GL 2.1 §3.3)",
+    "glLineWidth": "set the width of lines, in whole pixels when drawn (GL 2.1 §3.4)",
+    "glPointSize": "set the size of points, in whole pixels when drawn (GL 2.1 §3.3)",
     "glBlendFunc": "set the blend factors (blending itself warns when enabled) "
                    "(GL 2.1 §4.1.8)",
     "glColorMask": "enable or disable writes of each colour channel (GL 2.1 §4.2.2)",
@@ -190,6 +191,17 @@ DOCS: dict[str, str] = {
     "glutSolidSierpinskiSponge": "draw 4^num_levels tetrahedra of a Sierpinski "
                                  "tetrahedron about offset, circumradius scale, flat "
                                  "(freeglut's geometry)",
+    "glutWireSphere": "draw a wire sphere: slices and stacks as lines (freeglut's geometry)",
+    "glutWireCube": "draw a wire cube: its faces' outlines (freeglut's geometry)",
+    "glutWireCone": "draw a wire cone: slices and stacks as lines (freeglut's geometry)",
+    "glutWireTorus": "draw a wire torus: rings and sides as line loops (freeglut's geometry)",
+    "glutWireCylinder": "draw a wire cylinder: slices and stacks as lines (freeglut's "
+                        "geometry)",
+    "glutWireTeapot": "draw the wire Utah teapot: its patches' lines (freeglut's geometry)",
+    "glutWire(Tetrahedron|Octahedron|Icosahedron|Dodecahedron|RhombicDodecahedron)":
+        "draw a wire polyhedron: its faces' outlines (freeglut's geometry)",
+    "glutWireSierpinskiSponge": "draw a Sierpinski tetrahedron's faces as outlines "
+                                "(freeglut's geometry)",
 }
 
 

@@ -8,12 +8,10 @@ glBegin/glEnd block as arrays, so replaying it costs one submission per block.
 from __future__ import annotations
 
 import inspect
-import warnings
 from typing import Any
 
 import numpy as np
 
-from phong.errors import PhongWarning
 from phong.gl import constants as C
 from phong.gl.api.command import _bad_enum, command, leading
 from phong.gl.api.signatures import checker
@@ -38,11 +36,7 @@ MODE_NAMES = {int(getattr(C, n)): n for n in (
 
 def _draw(ctx, mode: int, positions, normals, colors, indices=None, call="glEnd",
           indexed=False, materials=None, texcoords=None) -> None:
-    """Submit a primitive; points and lines are accepted and not drawn (with a warning)."""
-    if mode in {int(m) for m in OTHER_MODES}:
-        warnings.warn(f"{call}: {MODE_NAMES[int(mode)]} is not rasterized by phong.gl (triangles, "
-                      "quads and polygons are)", PhongWarning, stacklevel=4)
-        return
+    """Submit a primitive of any mode (points and lines: `phong.gl.lines`)."""
     ctx.submit(mode, positions, normals, colors, indices, indexed, materials, texcoords)
 
 

@@ -9,6 +9,7 @@ from phong.gl.api.attrib import MAX_ATTRIB_STACK_DEPTH
 from phong.gl.api.command import INT_SCALE, MAX_LIST_NESTING, _bad_enum, command
 from phong.gl.api.modes import CAPS
 from phong.gl.context import Context
+from phong.gl.lines import MAX_WIDTH
 from phong.gl.state import MAX_VIEWPORT_DIMS
 
 
@@ -87,8 +88,11 @@ def _get(ctx: Context, pname: int, call: str):
         int(C.GL_POLYGON_OFFSET_UNITS): (ctx.polygon_offset[1],),
         int(C.GL_DEPTH_RANGE): ctx.depth_range,
         int(C.GL_SCISSOR_BOX): ctx.scissor,
-        int(C.GL_POLYGON_MODE): ctx.other.get(int(C.GL_POLYGON_MODE),
-                                              (int(C.GL_FILL), int(C.GL_FILL))),
+        int(C.GL_POLYGON_MODE): ctx.polygon_mode,
+        int(C.GL_LINE_WIDTH): (ctx.line_width,),
+        int(C.GL_POINT_SIZE): (ctx.point_size,),
+        int(C.GL_ALIASED_LINE_WIDTH_RANGE): (1.0, MAX_WIDTH),
+        int(C.GL_ALIASED_POINT_SIZE_RANGE): (1.0, MAX_WIDTH),
         int(C.GL_COLOR_WRITEMASK): ctx.other.get(int(C.GL_COLOR_WRITEMASK), (1, 1, 1, 1)),
         int(C.GL_ATTRIB_STACK_DEPTH): (len(ctx.other.get("attrib stack", ())),),
         int(C.GL_CLIENT_ATTRIB_STACK_DEPTH): (len(ctx.other.get("client attrib stack", ())),),

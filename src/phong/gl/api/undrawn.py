@@ -59,11 +59,12 @@ GROUPS: list[tuple[str, str, str | None, bool]] = [
     (r"glGetClipPlane", "the equation of user clip plane GL_CLIP_PLANEi, in eye "
      "coordinates (GL 2.1 §6.1.11)", None, False),
     (r"glLineStipple", "set the line stipple pattern (GL 2.1 §3.4.2)",
-     "lines are not rasterized by phong.gl", False),
+     "line stippling is not implemented by phong.gl; lines are solid", False),
     (r"gl(Get)?PolygonStipple", "set or read the polygon stipple pattern (GL 2.1 §3.5.6)",
      "polygon stippling is not implemented by phong.gl; polygons are solid", False),
     (r"glPointParameter", "set a point parameter (GL 2.1 §3.3)",
-     "points are not rasterized by phong.gl", False),
+     "point parameters (attenuation, fade, sprites) are not implemented by phong.gl; "
+     "points keep glPointSize's size", False),
     (r"glSampleCoverage", "set the multisample coverage value (GL 2.1 §4.1.3)",
      "multisampling is not implemented by phong.gl; coverage is per pixel centre", False),
     (r"glSecondaryColor\d", "set the current secondary colour (GL 2.1 §2.7)",

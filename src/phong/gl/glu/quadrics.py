@@ -1,20 +1,19 @@
 """GLU quadrics: gluNewQuadric, its settings, gluSphere, gluCylinder, gluDisk.
 
-The vertex streams come from `phong.gl.glu.shapes` (ported from Mesa's libGLU quad.c), so flat
-shading picks the same provoking vertices and smooth shading interpolates the same triangles
-as real OpenGL.
+The vertex streams come from `phong.gl.glu.shapes` (GLU_FILL) and `phong.gl.glu.wires`
+(GLU_LINE, GLU_SILHOUETTE, GLU_POINT), both ported from Mesa's libGLU quad.c, so flat shading
+picks the same provoking vertices and smooth shading interpolates the same triangles and
+lines as real OpenGL.
 """
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass
 
-from phong.errors import PhongWarning
 from phong.gl import constants as C
 from phong.gl.api.command import _bad_enum, command
 from phong.gl.api.signatures import checked
-from phong.gl.glu import shapes
+from phong.gl.glu import shapes, wires
 from phong.gl.shapes import draw_shape
 
 
@@ -65,42 +64,45 @@ def _style(quad: GLUquadric) -> tuple[str, str]:
     normals = {int(C.GLU_SMOOTH): "smooth", int(C.GLU_FLAT): "flat",
                int(C.GLU_NONE): "none"}[quad.normals]
     orientation = "inside" if quad.orientation == int(C.GLU_INSIDE) else "outside"
-    if quad.draw_style != int(C.GLU_FILL):
-        warnings.warn("GLU_LINE / GLU_POINT / GLU_SILHOUETTE quadrics are drawn filled by "
-                      "phong.gl", PhongWarning, stacklevel=4)
     return normals, orientation
+
+
+def _draw(ctx, quad: GLUquadric, name: str, counts: tuple, fill, lines, *args) -> None:
+    """Draw a quadric in its draw style: GLU_FILL's polygons (`phong.gl.glu.shapes`), or
+    GLU_LINE's, GLU_SILHOUETTE's and GLU_POINT's lines and points (`phong.gl.glu.wires`)."""
+    normals, orientation = _style(quad)
+    kwargs = dict(current_normal=ctx.current_normal, texture=quad.texture)
+    if quad.draw_style == int(C.GLU_FILL):
+        draw_shape(ctx, name, counts, fill, *args, normals, orientation, **kwargs)
+    else:
+        draw_shape(ctx, name, counts, lines, *args, style=quad.draw_style, normals=normals,
+                   orientation=orientation, **kwargs)
 
 
 @command
 def gluSphere(ctx, quad, radius, slices, stacks):
-    normals, orientation = _style(quad)
-    draw_shape(ctx, "gluSphere", (slices, stacks), shapes.glu_sphere, float(radius),
-               int(slices), int(stacks), normals, orientation,
-               current_normal=ctx.current_normal, texture=quad.texture)
+    _draw(ctx, quad, "gluSphere", (slices, stacks), shapes.glu_sphere, wires.glu_sphere_lines,
+          float(radius), int(slices), int(stacks))
 
 
 @command
 def gluCylinder(ctx, quad, base, top, height, slices, stacks):
-    normals, orientation = _style(quad)
-    draw_shape(ctx, "gluCylinder", (slices, stacks), shapes.glu_cylinder, float(base),
-               float(top), float(height), int(slices), int(stacks), normals, orientation,
-               current_normal=ctx.current_normal, texture=quad.texture)
+    _draw(ctx, quad, "gluCylinder", (slices, stacks), shapes.glu_cylinder,
+          wires.glu_cylinder_lines, float(base), float(top), float(height), int(slices),
+          int(stacks))
 
 
 @command
 def gluDisk(ctx, quad, inner, outer, slices, loops):
-    normals, orientation = _style(quad)
-    draw_shape(ctx, "gluDisk", (slices, loops), shapes.glu_disk, float(inner), float(outer),
-               int(slices), int(loops), normals, orientation,
-               current_normal=ctx.current_normal, texture=quad.texture)
+    _draw(ctx, quad, "gluDisk", (slices, loops), shapes.glu_disk, wires.glu_disk_lines,
+          float(inner), float(outer), int(slices), int(loops))
 
 
 @command
 def gluPartialDisk(ctx, quad, inner, outer, slices, loops, start, sweep):
-    normals, orientation = _style(quad)
-    draw_shape(ctx, "gluPartialDisk", (slices, loops), shapes.glu_partial_disk, float(inner),
-               float(outer), int(slices), int(loops), float(start), float(sweep), normals,
-               orientation, current_normal=ctx.current_normal, texture=quad.texture)
+    _draw(ctx, quad, "gluPartialDisk", (slices, loops), shapes.glu_partial_disk,
+          wires.glu_partial_disk_lines, float(inner), float(outer), int(slices), int(loops),
+          float(start), float(sweep))
 
 
 @command

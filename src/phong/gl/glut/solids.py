@@ -1,21 +1,17 @@
-"""GLUT's solid shapes, drawn with freeglut's geometry (`phong.gl.glut.shapes`, the polyhedra
-in `phong.gl.glut.polyhedra`); the wire shapes (lines) are accepted, drawn nothing, and
-warn."""
+"""GLUT's solid and wire shapes, drawn with freeglut's geometry (`phong.gl.glut.shapes`, the
+polyhedra in `phong.gl.glut.polyhedra`, the wire streams in `phong.gl.glut.wires`)."""
 
 from __future__ import annotations
 
 import functools
-import inspect
-import re
 
 import numpy as np
 
 from phong.errors import InputError
-from phong.gl.api.command import command, int32, warn_once
+from phong.gl.api.command import command, int32
 from phong.gl.api.geometry import client_memory
-from phong.gl.api.signatures import C_SIGNATURES
 from phong.gl.context import GLArgumentError
-from phong.gl.glut import polyhedra, shapes
+from phong.gl.glut import polyhedra, shapes, wires
 from phong.gl.shapes import SHAPE_BYTES_PER_VERTEX, draw_shape
 from phong.raster.request import SMALL_BYTES, require_memory
 
@@ -104,8 +100,8 @@ def glutSolidSierpinskiSponge(ctx, num_levels, offset, scale):
     n = polyhedra.sponge_vertex_count(levels)
     require_memory(n * SHAPE_BYTES_PER_VERTEX, f"{name}({levels}) ({n} vertices)",
                    floor=SMALL_BYTES)
-    draw_shape(ctx, name, (), polyhedra.glut_solid_sierpinski_sponge, levels, where,
-               float(scale))
+    draw_shape(ctx, name, (), polyhedra.glut_solid_sierpinski_sponge, levels,
+               tuple(float(v) for v in where), float(scale))
 
 
 def _sponge_offset(name: str, offset) -> np.ndarray:
@@ -140,23 +136,80 @@ def _offset_first(sponge):
 glutSolidSierpinskiSponge = _offset_first(glutSolidSierpinskiSponge)
 
 
-def _undrawn_solid(name: str, lost: str):
-    params = C_SIGNATURES[name][0]
-
-    def f(ctx, *args):
-        warn_once(ctx, name, lost)
-
-    f.__name__ = f.__qualname__ = name
-    shape = re.sub(r"glut(Wire|Solid)", "", name)
-    kind = "wireframe" if "Wire" in name else "solid"
-    f.__doc__ = f"{name}({', '.join(params)}): draw a {kind} {shape.lower()} (freeglut); {lost}"
-    f.__signature__ = inspect.Signature(  # type: ignore[attr-defined]
-        [inspect.Parameter(p, inspect.Parameter.POSITIONAL_OR_KEYWORD) for p in ["ctx", *params]])
-    return command(f)
+@command
+def glutWireSphere(ctx, radius, slices, stacks):
+    _refuse_negative("glutWireSphere", slices, stacks, 2)
+    draw_shape(ctx, "glutWireSphere", (slices, stacks), wires.glut_wire_sphere,
+               float(radius), int(slices), int(stacks))
 
 
-_WIRE = "wireframe solids are lines, which phong.gl does not rasterize; nothing is drawn"
-for _name in C_SIGNATURES:
-    if _name.startswith("glutWire"):
-        globals()[_name] = _undrawn_solid(_name, _WIRE)
-glutWireSierpinskiSponge = _offset_first(globals()["glutWireSierpinskiSponge"])
+@command
+def glutWireCube(ctx, size):
+    draw_shape(ctx, "glutWireCube", (), wires.glut_wire_cube, float(size))
+
+
+@command
+def glutWireTorus(ctx, innerRadius, outerRadius, sides, rings):
+    draw_shape(ctx, "glutWireTorus", (sides, rings), wires.glut_wire_torus,
+               float(innerRadius), float(outerRadius), int(sides), int(rings))
+
+
+@command
+def glutWireCone(ctx, base, height, slices, stacks):
+    _refuse_negative("glutWireCone", slices, stacks, 1)
+    draw_shape(ctx, "glutWireCone", (slices, stacks), wires.glut_wire_cone,
+               float(base), float(height), int(slices), int(stacks))
+
+
+@command
+def glutWireCylinder(ctx, radius, height, slices, stacks):
+    _refuse_negative("glutWireCylinder", slices, stacks, 1)
+    draw_shape(ctx, "glutWireCylinder", (slices, stacks), wires.glut_wire_cylinder,
+               float(radius), float(height), int(slices), int(stacks))
+
+
+@command
+def glutWireTeapot(ctx, size):
+    draw_shape(ctx, "glutWireTeapot", (), wires.glut_wire_teapot, float(size))
+
+
+@command
+def glutWireTetrahedron(ctx):
+    draw_shape(ctx, "glutWireTetrahedron", (), wires.glut_wire_tetrahedron)
+
+
+@command
+def glutWireOctahedron(ctx):
+    draw_shape(ctx, "glutWireOctahedron", (), wires.glut_wire_octahedron)
+
+
+@command
+def glutWireIcosahedron(ctx):
+    draw_shape(ctx, "glutWireIcosahedron", (), wires.glut_wire_icosahedron)
+
+
+@command
+def glutWireDodecahedron(ctx):
+    draw_shape(ctx, "glutWireDodecahedron", (), wires.glut_wire_dodecahedron)
+
+
+@command
+def glutWireRhombicDodecahedron(ctx):
+    draw_shape(ctx, "glutWireRhombicDodecahedron", (),
+               wires.glut_wire_rhombic_dodecahedron)
+
+
+@command
+def glutWireSierpinskiSponge(ctx, num_levels, offset, scale):
+    """As glutSolidSierpinskiSponge, drawn as the faces' outlines (line loops)."""
+    name = "glutWireSierpinskiSponge"
+    levels = int32(num_levels)
+    where = _sponge_offset(name, offset)
+    n = polyhedra.sponge_vertex_count(levels)
+    require_memory(n * SHAPE_BYTES_PER_VERTEX, f"{name}({levels}) ({n} vertices)",
+                   floor=SMALL_BYTES)
+    draw_shape(ctx, name, (), wires.glut_wire_sierpinski_sponge, levels,
+               tuple(float(v) for v in where), float(scale))
+
+
+glutWireSierpinskiSponge = _offset_first(glutWireSierpinskiSponge)

@@ -1,25 +1,31 @@
-"""GLUT's windows, callbacks, menus and text, headless.
+"""GLUT's windows, callbacks, timers, menus and text, headless.
 
-There is no window system and no event loop (yet): a GLUT window is a `phong.gl.Context`
-of glutInitWindowSize (300 x 300 by default, as freeglut), made current by
-glutCreateWindow and glutSetWindow. Callbacks are kept per window; glutMainLoop (and
-glutMainLoopEvent, glutCheckLoop) draws each window once, its reshape callback (or GLUT's
-default, glViewport of the whole window) then its display callback, and returns, so the
-program goes on after it (a warning says so, once). glutSwapBuffers finishes drawing (the
-one buffer is front and back); glutGet answers from the current window. Input, timer and
-idle callbacks are never called; menus, overlays, game mode, colour maps and text draw
-nothing; window placement, titles and cursors change nothing in the image and are
-accepted in silence. GLUT's warnings are once per command and process (there may be no
-context yet when GLUT is called).
+There is no window system: a GLUT window is a `phong.gl.Context` of glutInitWindowSize
+(300 x 300 by default, as freeglut), made current by glutCreateWindow and glutSetWindow.
+Callbacks are kept per window (the idle callback and timers, as GLUT's, for the program).
+
+Under `phong run` (`phong.run`), glutMainLoop runs GLUT's event loop (`STATE.loop`, a
+`phong.run.loop.Loop`) on a virtual clock: reshape, then display, scripted keys and mouse
+events between frames, timers and the idle callback; glutSwapBuffers (or, single-buffered,
+the end of a display callback) captures a frame, and glutGet(GLUT_ELAPSED_TIME) reads the
+virtual clock. Without it, glutMainLoop (and glutMainLoopEvent, glutCheckLoop) draws each
+window once, its reshape callback (or GLUT's default, glViewport of the whole window) then
+its display callback, and returns, so the program goes on after it (a warning says so,
+once); input, timer and idle callbacks are then never called. Menus, overlays, game mode and
+colour maps draw nothing; window placement, titles and cursors change nothing in the image
+and are accepted in silence. GLUT's warnings are once per command and process (there may be
+no context yet when GLUT is called).
 """
 
 from __future__ import annotations
 
+import heapq
 import inspect
 import re
 import time
 import warnings
 from dataclasses import dataclass, field
+from typing import Any
 
 from phong.errors import PhongWarning
 from phong.gl import constants as C
@@ -38,6 +44,9 @@ class Window:
     callbacks: dict = field(default_factory=dict)
     data: object = None
     parent: int = 0  # the window a subwindow was made in, 0 for a top-level window
+    redisplay: bool = True  # glutPostRedisplay (and a new window's first expose)
+    reshaped: bool = False  # its reshape callback has run (a new window's first map)
+    double: bool = False  # GLUT_DOUBLE when it was made: frames at glutSwapBuffers
 
 
 @dataclass
@@ -51,6 +60,13 @@ class _Glut:
     menus: int = 0
     menu: int = 0
     menu_data: dict = field(default_factory=dict)
+    idle: Any = None  # glutIdleFunc's, for the program
+    timers: list = field(default_factory=list)  # heap of (due ms, order, function, value)
+    timer_count: int = 0
+    clock_ms: float = 0.0  # the virtual clock of `phong run`'s loop
+    modifiers: int = 0  # GLUT_ACTIVE_* of the input event being delivered
+    size: tuple[int, int] | None = None  # `phong run --size`: every window's size
+    loop: Any = None  # `phong run`'s running loop (`phong.run.loop.Loop`), or None
 
 
 STATE = _Glut()
@@ -114,10 +130,13 @@ def glutInitWindowPosition(x, y):
 
 
 def _create_window(title, size: tuple[int, int], parent: int = 0) -> int:
+    if STATE.size is not None and not parent:
+        size = STATE.size
     ctx = context.Context(max(size[0], 1), max(size[1], 1))
     wid = max(STATE.windows, default=0) + 1
     STATE.windows[wid] = Window(ctx, title.decode() if isinstance(title, bytes) else str(title),
-                                parent=parent)
+                                parent=parent,
+                                double=bool(STATE.display_mode & int(C.GLUT_DOUBLE)))
     STATE.window = wid
     return wid
 
@@ -175,77 +194,129 @@ def glutSetWindow(window):
 
 
 # --------------------------------------------------------------------------- the loop
+def reshape_window(wid: int) -> None:
+    """Call window wid's reshape callback with its size, or GLUT's default (glViewport of
+    the whole window), with the window current."""
+    w = STATE.windows[wid]
+    glutSetWindow(wid)
+    ctx = w.ctx
+    w.reshaped = True
+    reshape = w.callbacks.get("glutReshapeFunc")
+    if reshape is not None:
+        reshape(ctx.width, ctx.height)  # type: ignore[attr-defined]
+    else:  # GLUT's default reshape
+        from phong.gl.api.modes import glViewport
+
+        glViewport(0, 0, ctx.width, ctx.height)  # type: ignore[attr-defined]
+
+
+def display_window(wid: int) -> bool:
+    """Call window wid's display callback, current; False when it has none."""
+    w = STATE.windows[wid]
+    w.redisplay = False
+    display = w.callbacks.get("glutDisplayFunc")
+    glutSetWindow(wid)
+    if display is None:
+        return False
+    display()
+    return True
+
+
 def _draw_all() -> None:
-    for wid, w in list(STATE.windows.items()):
+    for wid in list(STATE.windows):
         if wid not in STATE.windows:  # destroyed by an earlier window's callback
             continue
-        glutSetWindow(wid)
-        ctx = w.ctx
-        reshape, display = w.callbacks.get("glutReshapeFunc"), w.callbacks.get("glutDisplayFunc")
-        if reshape is not None:
-            reshape(ctx.width, ctx.height)  # type: ignore[attr-defined]
-        else:  # GLUT's default reshape
-            from phong.gl.api.modes import glViewport
-
-            glViewport(0, 0, ctx.width, ctx.height)  # type: ignore[attr-defined]
-        if display is not None:
-            display()
-        ctx.flush()  # type: ignore[attr-defined]
+        reshape_window(wid)
+        if wid in STATE.windows and display_window(wid) and wid in STATE.windows:
+            STATE.windows[wid].ctx.flush()  # type: ignore[attr-defined]
 
 
 _ONCE = ("there is no event loop in phong.gl: each window is drawn once (reshape, then "
-         "display) and the call returns")
+         "display) and the call returns; `phong run PROGRAM` runs GLUT's loop")
 
 
-@_glut("run GLUT's event loop", _ONCE)
+def _main_loop(name: str) -> None:
+    if STATE.loop is not None:
+        STATE.loop.run()
+    else:
+        _warn(name, _ONCE)
+        _draw_all()
+
+
+@_glut("run GLUT's event loop (under `phong run`: until the frames asked for are drawn)")
 def glutMainLoop():
-    _draw_all()
+    _main_loop("glutMainLoop")
 
 
-@_glut("run one pass of GLUT's event loop (freeglut)", _ONCE)
+@_glut("run one pass of GLUT's event loop (freeglut)")
 def glutMainLoopEvent():
-    _draw_all()
+    if STATE.loop is not None:
+        STATE.loop.step()
+    else:
+        _main_loop("glutMainLoopEvent")
 
 
-@_glut("run one pass of GLUT's event loop (PyOpenGL's name for glutMainLoopEvent)", _ONCE)
+@_glut("run one pass of GLUT's event loop (PyOpenGL's name for glutMainLoopEvent)")
 def glutCheckLoop():
-    _draw_all()
+    glutMainLoopEvent()
 
 
 @_glut("leave GLUT's event loop (freeglut)")
 def glutLeaveMainLoop():
-    return None
+    if STATE.loop is not None:
+        STATE.loop.leave()
 
 
-@_glut("swap the window's buffers: here, finish drawing into its one buffer")
+@_glut("swap the window's buffers: finish drawing (under `phong run`, a frame)")
 def glutSwapBuffers():
     w = _current()
     if w is not None:
         w.ctx.flush()
+        if STATE.loop is not None:
+            STATE.loop.swapped(STATE.window)
 
 
-@_glut("mark the current window for redisplay (the display callback runs in glutMainLoop)")
+@_glut("mark the current window for redisplay (its display callback runs in the loop)")
 def glutPostRedisplay():
-    return None
+    w = _current()
+    if w is not None:
+        w.redisplay = True
 
 
-@_glut("mark a window for redisplay (the display callback runs in glutMainLoop)")
+@_glut("mark a window for redisplay (its display callback runs in the loop)")
 def glutPostWindowRedisplay(window):
-    return None
+    w = STATE.windows.get(int32(window))
+    if w is not None:
+        w.redisplay = True
 
 
 # --------------------------------------------------------------------------- callbacks
-def _callback(name: str, does: str, lost: str | None):
+# the callbacks `phong run`'s loop calls; without it only display and reshape are
+_DELIVERED = {"glutDisplayFunc", "glutReshapeFunc", "glutKeyboardFunc", "glutKeyboardUpFunc",
+              "glutSpecialFunc", "glutSpecialUpFunc", "glutMouseFunc", "glutMotionFunc",
+              "glutPassiveMotionFunc", "glutVisibilityFunc", "glutEntryFunc",
+              "glutWindowStatusFunc", "glutIdleFunc"}
+
+
+def _callback(name: str, does: str):
     def f(function, *rest):
+        if name != "glutDisplayFunc" and name != "glutReshapeFunc" and STATE.loop is None:
+            _warn(name, _NEVER)
+        elif name not in _DELIVERED and STATE.loop is not None:
+            _warn(name, "`phong run` never delivers this event; the callback is kept")
+        if name == "glutIdleFunc":
+            STATE.idle = function
+            return
         w = _current()
         if w is not None:
             w.callbacks[name] = function
 
     f.__name__ = name
-    return _glut(does, lost)(f)
+    return _glut(does)(f)
 
 
-_NEVER = "phong.gl has no window events; the callback is kept and never called"
+_NEVER = ("phong.gl has no window events outside `phong run`; the callback is kept and never "
+          "called")
 for _name in C_SIGNATURES:
     if _name.endswith("Func") and _name.startswith("glut") and _name not in (
             "glutTimerFunc", "glutForceJoystickFunc"):
@@ -253,13 +324,18 @@ for _name in C_SIGNATURES:
         _used = _name in ("glutDisplayFunc", "glutReshapeFunc")
         globals()[_name] = _callback(
             _name, f"set the current window's {_event.lower()} callback"
-            + (" (called by glutMainLoop)" if _used else ""), None if _used else _NEVER)
+            + (" (called by glutMainLoop)" if _used else " (called under `phong run`)"))
 
 
-@_glut("call function(value) after milliseconds", "phong.gl has no event loop; timers never "
-       "fire")
+@_glut("call function(value) once, milliseconds from now (under `phong run`, on its "
+       "virtual clock)")
 def glutTimerFunc(milliseconds, function, value):
-    return None
+    if STATE.loop is None:
+        _warn("glutTimerFunc", "phong.gl has no event loop outside `phong run`; timers "
+              "never fire")
+    STATE.timer_count += 1
+    heapq.heappush(STATE.timers, (STATE.clock_ms + max(int(milliseconds), 0),
+                                  STATE.timer_count, function, value))
 
 
 # --------------------------------------------------------------------------- state
@@ -282,7 +358,8 @@ def glutGet(query):
               "GLUT_INIT_WINDOW_X": STATE.init_position[0],
               "GLUT_INIT_WINDOW_Y": STATE.init_position[1],
               "GLUT_INIT_DISPLAY_MODE": STATE.display_mode,
-              "GLUT_ELAPSED_TIME": int((time.monotonic() - STATE.started) * 1000),
+              "GLUT_ELAPSED_TIME": (int(STATE.clock_ms) if STATE.loop is not None else
+                                    int((time.monotonic() - STATE.started) * 1000)),
               "GLUT_WINDOW_DOUBLEBUFFER": int(bool(STATE.display_mode & int(C.GLUT_DOUBLE))),
               "GLUT_WINDOW_STENCIL_SIZE": 0, "GLUT_WINDOW_PARENT": 0,
               "GLUT_WINDOW_NUM_CHILDREN": 0, "GLUT_WINDOW_COLORMAP_SIZE": 0,
@@ -299,9 +376,10 @@ def glutDeviceGet(query):
     return 0
 
 
-@_glut("the modifier keys of the current input event: 0, there are none headless")
+@_glut("the modifier keys (GLUT_ACTIVE_SHIFT, _CTRL, _ALT) of the input event being "
+       "delivered (`phong run`'s scripted events), 0 otherwise")
 def glutGetModifiers():
-    return 0
+    return STATE.modifiers
 
 
 @_glut("an overlay layer's property: 0, there are no overlays headless")

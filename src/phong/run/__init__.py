@@ -1,0 +1,200 @@
+"""`phong run`: an unmodified PyOpenGL + GLUT program, headless, frame by frame.
+
+    phong run teapots.py -o teapots.png                 # the first frame
+    phong run gears.py --frames 120 -o gears.gif        # an animation, idle/timer driven
+    python -m phong.run movelight.py --mouse "left,200,150" --frames 2 -o move.png
+
+    from phong.run import run_program
+    result = run_program("gears.py", frames=30)         # result.frames: (H, W, 3) uint8 each
+
+The program runs in this process as `__main__` (its folder first on sys.path, its arguments
+in sys.argv) with `OpenGL`, `OpenGL.GL`, `OpenGL.GLU` and `OpenGL.GLUT` served by phong.gl
+(`phong.run.modules`); its file is not touched. glutMainLoop runs `phong.run.loop.Loop`:
+reshape and display, scripted keys and mouse events between frames (`phong.run.events`),
+timers and the idle callback on a virtual clock; frames are captured at glutSwapBuffers
+(double-buffered) or at the end of a display callback (single-buffered); Python's clocks
+follow the virtual one (`phong.run.clock`). Afterwards the process is as before:
+sys.modules, sys.argv, sys.path, the clocks and GLUT's state are put back.
+"""
+
+from __future__ import annotations
+
+import _thread
+import contextlib
+import os
+import runpy
+import sys
+import threading
+import traceback
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from phong.errors import InputError, PhongError
+from phong.gl import context as gl_context
+from phong.gl.glut import windows
+from phong.run.clock import virtual_time
+from phong.run.events import Event, parse_keys, parse_mouse
+from phong.run.loop import Loop, LoopEnded
+from phong.run.modules import served
+
+__all__ = ["run_program", "RunResult", "ProgramError", "Event", "parse_keys", "parse_mouse"]
+
+
+class ProgramError(PhongError):
+    """The program raised an exception, or was stopped: the message names its file and line."""
+
+
+@dataclass
+class RunResult:
+    """frames : (H, W, 3) uint8 per captured frame, top row first; ended : why the run
+    stopped ("frames": as many as asked; "left": glutLeaveMainLoop; "exit": sys.exit, with
+    `exit_code`; "closed": the last window destroyed; "waiting": nothing more could happen;
+    "returned": the program ended without entering glutMainLoop); clock_ms : the virtual
+    clock at the end."""
+
+    frames: list[np.ndarray] = field(default_factory=list)
+    ended: str = "frames"
+    exit_code: int | str | None = None
+    clock_ms: float = 0.0
+
+
+def run_program(program: str | os.PathLike, *, argv: Sequence[str] = (), frames: int = 1,
+                size: tuple[int, int] | None = None, events: Sequence[Event] = (),
+                fps: float = 30.0, timeout: float | None = None,
+                seed: int | None = None, real_time: bool = False) -> RunResult:
+    """Run `program` (a .py file) until it has drawn `frames` frames (or stops earlier).
+
+    argv : the program's arguments (sys.argv[1:]); size : (width, height) for every window,
+        whatever glutInitWindowSize asked; events : scripted input (`parse_keys`,
+        `parse_mouse`), one event per gap between frames; fps : frames per second of the
+        virtual clock (GLUT_ELAPSED_TIME, timers); timeout : seconds of wall clock after
+        which the program is stopped (a ProgramError), None for no limit; seed : seeds
+        Python's `random` and NumPy's global generator before the program starts (a
+        program that draws random numbers then draws the same frames every run);
+        real_time : leave Python's clocks alone (by default time.time(), monotonic(),
+        perf_counter() and sleep() follow the virtual clock: `phong.run.clock`).
+    """
+    path = Path(program)
+    if not path.is_file():
+        raise InputError(f"{path}: no such program file; expected a Python file",
+                         where="phong run")
+    if not isinstance(frames, int) or isinstance(frames, bool) or frames < 1:
+        raise InputError(f"frames is {frames!r}; expected a whole number >= 1",
+                         where="phong run")
+    if not fps > 0 or fps != fps:
+        raise InputError(f"fps is {fps!r}; expected a number > 0", where="phong run")
+    if size is not None and (len(size) != 2 or not all(
+            isinstance(v, int) and not isinstance(v, bool) and v >= 1 for v in size)):
+        raise InputError(f"size is {size!r}; expected (width, height), whole numbers >= 1",
+                         where="phong run")
+    loop = Loop(frames=frames, fps=float(fps), events=list(events))
+    result = RunResult()
+    saved_state, saved_current = windows.STATE, gl_context._current
+    saved_argv, saved_path = sys.argv, list(sys.path)
+    windows.STATE = windows._Glut(size=(size[0], size[1]) if size is not None else None,
+                                  loop=loop)
+    sys.argv = [str(path), *argv]
+    sys.path.insert(0, str(path.resolve().parent))
+    if seed is not None:
+        seed_generators(seed)
+    timer, fired = _watchdog(timeout)
+    clocks = (contextlib.nullcontext() if real_time else
+              virtual_time(lambda: windows.STATE.clock_ms, _advance))
+    try:
+        with served(), clocks:
+            try:
+                runpy.run_path(str(path), run_name="__main__")
+                result.ended = "returned"
+            except LoopEnded:
+                result.ended = _why(loop)
+            except SystemExit as e:
+                result.ended, result.exit_code = "exit", e.code
+            except KeyboardInterrupt:
+                if not fired.is_set():
+                    raise
+                raise ProgramError(f"{path}: stopped after {timeout:g} s (--timeout) with "
+                                   f"{len(loop.captured)} frame(s) drawn"
+                                   + ("; it never drew a frame: does it call glutMainLoop, "
+                                      "and its display callback glutSwapBuffers or glFlush?"
+                                      if not loop.captured else "")) from None
+            except PhongError as e:
+                raise ProgramError(f"{_where(e, path)}: {e}") from e
+            except Exception as e:  # noqa: BLE001 - the program's own error, reported
+                raise ProgramError(f"{_where(e, path)}: {type(e).__name__}: {e}") from e
+    finally:
+        if timer is not None:
+            timer.cancel()
+        if result.ended == "returned" and not loop.captured:
+            _capture_at_exit(loop)
+        result.clock_ms = windows.STATE.clock_ms
+        windows.STATE, gl_context._current = saved_state, saved_current
+        sys.argv, sys.path[:] = saved_argv, saved_path
+    result.frames = list(loop.captured)
+    return result
+
+
+def _advance(ms: float) -> None:
+    windows.STATE.clock_ms += ms
+
+
+def seed_generators(seed: int) -> None:
+    """Seed `random` and NumPy's legacy global generator (what programs call)."""
+    import random
+
+    if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0:
+        raise InputError(f"seed is {seed!r}; expected a whole number >= 0", where="phong run")
+    random.seed(seed)
+    np.random.seed(seed % 2**32)
+
+
+def _why(loop: Loop) -> str:
+    if len(loop.captured) >= loop.frames:
+        return "frames"
+    if loop.left:
+        return "left"
+    if not any(not w.parent for w in windows.STATE.windows.values()):
+        return "closed"
+    return "waiting"
+
+
+def _capture_at_exit(loop: Loop) -> None:
+    """A program that draws into its window and ends without glutMainLoop: its first
+    window's framebuffer as the one frame."""
+    w = windows.STATE.windows.get(min(windows.STATE.windows, default=0))
+    if w is not None:
+        w.ctx.flush()  # type: ignore[attr-defined]
+        loop.captured.append(w.ctx.color[::-1, :, :3].copy())  # type: ignore[attr-defined]
+
+
+def _where(e: BaseException, path: Path) -> str:
+    """'prog.py:LINE' of the innermost frame of the traceback in the program's file."""
+    target = str(path.resolve())
+    line = None
+    for frame in traceback.extract_tb(e.__traceback__):
+        try:
+            if str(Path(frame.filename).resolve()) == target:
+                line = frame.lineno
+        except (OSError, ValueError):
+            continue
+    return f"{path}:{line}" if line is not None else str(path)
+
+
+def _watchdog(timeout: float | None):
+    """A timer that interrupts the main thread after `timeout` s, and the event it sets."""
+    fired = threading.Event()
+    if timeout is None:
+        return None, fired
+    if not timeout > 0:
+        raise InputError(f"timeout is {timeout!r}; expected seconds > 0", where="phong run")
+
+    def stop() -> None:
+        fired.set()
+        _thread.interrupt_main()
+
+    timer = threading.Timer(float(timeout), stop)
+    timer.daemon = True
+    timer.start()
+    return timer, fired
