@@ -205,6 +205,43 @@ def test_lines_through_the_near_plane_are_clipped_not_lost():
     assert len(pixels(run_phong_frame()[0])) > 20
 
 
+def test_glut_text_draws_at_the_raster_position_and_advances():
+    gl.Context(W, H)
+    _ortho(gl)
+    gl.glColor3f(1.0, 1.0, 0.0)
+    gl.glRasterPos2i(10, 50)
+    width = gl.glutBitmapWidth(gl.GLUT_BITMAP_9_BY_15, ord("H"))
+    assert width == 9  # the fixed font's cell
+    gl.glutBitmapCharacter(gl.GLUT_BITMAP_9_BY_15, ord("H"))
+    assert gl.glGetFloatv(gl.GL_CURRENT_RASTER_POSITION)[0] == 10 + width
+    gl.glutBitmapString(gl.GLUT_BITMAP_HELVETICA_18, "ij\nk")
+    drawn = pixels(run_phong_frame()[0])
+    assert {(x, y) for x, y in drawn if x < 19}  # the H
+    assert {y for x, y in drawn if x >= 19} & set(range(20, 30))  # the second line, 23 lower
+    assert gl.glutBitmapLength(gl.GLUT_BITMAP_HELVETICA_18, b"ij\nk") == max(
+        gl.glutBitmapWidth(gl.GLUT_BITMAP_HELVETICA_18, ord("i"))
+        + gl.glutBitmapWidth(gl.GLUT_BITMAP_HELVETICA_18, ord("j")),
+        gl.glutBitmapWidth(gl.GLUT_BITMAP_HELVETICA_18, ord("k")))
+    assert gl.glutBitmapHeight(gl.GLUT_BITMAP_HELVETICA_18) == 23
+    with pytest.raises(gl.GLArgumentError, match="font"):
+        gl.glutBitmapCharacter(12345, ord("a"))
+
+
+def test_glut_stroke_text_draws_lines_and_moves_the_model_view():
+    gl.Context(W, H)
+    _ortho(gl)
+    gl.glTranslatef(10, 40, 0)
+    gl.glScalef(0.2, 0.2, 1.0)
+    before = gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX)
+    gl.glutStrokeCharacter(gl.GLUT_STROKE_MONO_ROMAN, ord("A"))
+    after = gl.glGetFloatv(gl.GL_MODELVIEW_MATRIX)
+    assert after[3][0] - before[3][0] == pytest.approx(104.76 * 0.2, rel=1e-5)
+    drawn = pixels(run_phong_frame()[0])
+    assert len(drawn) > 20 and all(10 <= x <= 32 and 38 <= y <= 40 + 25 for x, y in drawn)
+    assert gl.glutStrokeWidth(gl.GLUT_STROKE_MONO_ROMAN, ord("W")) == 105
+    assert gl.glutStrokeHeight(gl.GLUT_STROKE_ROMAN) == pytest.approx(152.381)
+
+
 # -------------------------------------------------------------------- against Mesa
 def _random_lines(mode, width=1.0, size=1.0, shade=None, ortho=True):
     def program(g):
@@ -329,6 +366,33 @@ def flat_polygon_edges(g):
     g.glEnd()
 
 
+def bitmaps(g):
+    """glBitmap at glRasterPos and glWindowPos positions: the raster colour (lit, too), the
+    origin and the move, GL_UNPACK_ALIGNMENT's row padding, the depth test, and a raster
+    position outside the view volume (nothing drawn)."""
+    _ortho(g)
+    g.glEnable(g.GL_DEPTH_TEST)
+    g.glColor3f(1.0, 0.5, 0.25)
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+    pattern = bytes((k * 37 + 11) % 256 for k in range(30))  # 10 rows of 3 bytes
+    for x, y in [(10.3, 10.7), (40.5, 20.5), (70.9, 30.1)]:
+        g.glRasterPos2f(x, y)
+        g.glBitmap(20, 10, 2.5, 1.5, 25.0, 3.0, pattern)
+        g.glBitmap(20, 10, 0, 0, 0, 0, pattern)  # where the first moved it
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 4)
+    g.glColor3f(0.2, 0.9, 0.9)
+    g.glWindowPos2i(100, 80)
+    g.glBitmap(13, 7, 0, 0, 0, 0, bytes((k * 53 + 5) % 256 for k in range(28)))
+    g.glRasterPos3f(10.0, 60.0, 5.0)  # outside the view volume: invalid, nothing drawn
+    g.glBitmap(20, 10, 0, 0, 0, 0, pattern)
+    g.glEnable(g.GL_LIGHTING)
+    g.glEnable(g.GL_LIGHT0)
+    g.glMaterialfv(g.GL_FRONT, g.GL_DIFFUSE, (0.9, 0.3, 0.6, 1.0))
+    g.glRasterPos3f(120.0, 10.0, 0.5)
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)  # (under 4, its rows would read past the data)
+    g.glBitmap(20, 10, 0, 0, 0, 0, pattern)
+
+
 MESA_PROGRAMS = {
     "lines": _random_lines("GL_LINES"),
     "lines_width_2": _random_lines("GL_LINES", width=2),
@@ -350,6 +414,7 @@ MESA_PROGRAMS = {
     "wire_solids": wire_solids,
     "glu_draw_styles": glu_draw_styles,
     "flat_polygon_edges": flat_polygon_edges,
+    "bitmaps": bitmaps,
 }
 
 

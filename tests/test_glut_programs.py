@@ -48,6 +48,7 @@ PROGRAMS = {
     "redbook_cube": ("redbook/cube.py", 1, []),
     "redbook_movelight": ("redbook/movelight.py", 3, [["mouse", "left,100,100 left,100,100"]]),
     "redbook_double": ("redbook/double.py", 4, [["mouse", "left,10,10"]]),
+    "redbook_drawf": ("redbook/drawf.py", 1, []),
     "glut_gears": ("GLUT/gears.py", 3, [["keys", "z Up"]]),
     "nehe_lesson2": ("NeHe/lesson2.py", 1, []),
     "nehe_lesson4": ("NeHe/lesson4.py", 3, []),
@@ -56,6 +57,10 @@ PROGRAMS = {
     "proesch_color_cube": ("proesch/colorCube/colorCube.py", 2, []),
     "proesch_simple_animation": ("proesch/simple/simpleAnimation.py", 3, []),
     "proesch_textured_quad": ("proesch/simpleTexture/texturedQuad.py", 1, []),
+    "tom_checker": ("GLUT/tom/checker.py", 2, []),
+    "tom_cone": ("GLUT/tom/cone.py", 2, []),
+    "tom_conechecker": ("GLUT/tom/conechecker.py", 2, []),
+    "tom_lorentz": ("GLUT/tom/lorentz.py", 2, []),
     "proesch_interaction_pot": ("proesch/interactionMatrix/interactionPot.py", 2,
                                 [["mouse", "left,150,150,down drag,180,170 left,180,170,up"]]),
 }

@@ -75,13 +75,15 @@ def test_an_animated_program_draws_its_frames_on_the_virtual_clock(tmp_path):
     assert result.ended == "frames" and len(result.frames) == 4
     assert all(f.shape == (48, 64, 3) and f.dtype == np.uint8 for f in result.frames)
     # each frame the square turned by 10 degrees: every frame differs from the last
-    assert all(not np.array_equal(a, b) for a, b in zip(result.frames, result.frames[1:]))
+    assert all(not np.array_equal(a, b)
+               for a, b in zip(result.frames, result.frames[1:], strict=False))
     assert (result.frames[0][24, 32] == (255, 128, 0)).all()  # the square's centre
     assert W.STATE is before  # GLUT's state put back
 
 
 def test_reshape_comes_first_and_the_clock_advances_per_frame(tmp_path):
-    body = ANIMATED.replace("glutMainLoop()", "import builtins\nbuiltins._log = LOG\nglutMainLoop()")
+    body = ANIMATED.replace("glutMainLoop()",
+                            "import builtins\nbuiltins._log = LOG\nglutMainLoop()")
     path = program(tmp_path, body)
     run_program(path, frames=3, fps=25.0)
     import builtins

@@ -25,6 +25,8 @@ from phong.gl.api import lighting as _lighting
 from phong.gl.api import lists as _lists
 from phong.gl.api import matrices as _matrices
 from phong.gl.api import modes as _modes
+from phong.gl.api import pixels as _pixels
+from phong.gl.api import pythonic as _pythonic
 from phong.gl.api import queries as _queries
 from phong.gl.api import rasterization as _rasterization
 from phong.gl.api import textures as _textures
@@ -37,14 +39,16 @@ from phong.gl.glu import matrices as _glu_matrices
 from phong.gl.glu import mipmaps as _glu_mipmaps
 from phong.gl.glu import project as _glu_project
 from phong.gl.glu import quadrics as _glu_quadrics
+from phong.gl.glut import fonts as _glut_fonts
 from phong.gl.glut import solids as _glut_solids
 from phong.gl.glut import windows as _glut_windows
 
 _FUNCTIONS = {}
 # the stubs of commands phong.gl does not draw first: an implementation below replaces one
-_MODULES = (_undrawn, _modes, _framebuffer, _queries, _lighting, _matrices, _geometry, _lists,
-            _accepted, _rasterization, _arrays, _attrib, _textures, _glu_errors,
-            _glu_matrices, _glu_mipmaps, _glu_project, _glu_quadrics, _glut_solids, _glut_windows)
+_MODULES = (_undrawn, _pixels, _modes, _framebuffer, _queries, _lighting, _matrices,
+            _geometry, _lists, _accepted, _rasterization, _arrays, _attrib, _textures,
+            _glu_errors, _glu_matrices, _glu_mipmaps, _glu_project, _glu_quadrics,
+            _glut_solids, _glut_windows, _glut_fonts, _pythonic)
 for _module in _MODULES:
     for _name in dir(_module):
         if _name.startswith(("gl", "glu", "glut")) and callable(getattr(_module, _name)):

@@ -65,6 +65,7 @@ def clip_segments(a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray,
                 t0 = np.where((da < 0) & (db >= 0), np.maximum(t0, t), t0)
                 t1 = np.where((db < 0) & (da >= 0), np.minimum(t1, t), t1)
     kept &= (t0 <= t1) & np.isfinite(t0) & np.isfinite(t1)
+    kept &= np.isfinite(a).all(axis=1) & np.isfinite(b).all(axis=1)
     return t0, t1, kept
 
 
@@ -72,10 +73,11 @@ def window(clip: np.ndarray, viewport, height: int) -> tuple[np.ndarray, np.ndar
     """(x, y') window coordinates of clip coordinates (S, 4), y' = H - y (llvmpipe's rows),
     in float32 as llvmpipe's set-up sees them."""
     vx, vy, vw, vh = viewport
-    iw = 1.0 / clip[:, 3]
-    x = (clip[:, 0] * iw + 1.0) * 0.5 * vw + vx
-    y = (clip[:, 1] * iw + 1.0) * 0.5 * vh + vy
-    return x.astype(np.float32), (height - y).astype(np.float32)
+    with np.errstate(all="ignore"):  # a point at w = 0 or beyond float32: dropped by callers
+        iw = 1.0 / clip[:, 3]
+        x = (clip[:, 0] * iw + 1.0) * 0.5 * vw + vx
+        y = (clip[:, 1] * iw + 1.0) * 0.5 * vh + vy
+        return x.astype(np.float32), (height - y).astype(np.float32)
 
 
 def _snap(v) -> np.ndarray:
@@ -259,7 +261,8 @@ def lines(clip: np.ndarray, colors: np.ndarray, uv: np.ndarray | None, pairs: np
     cb = a + t1[:, None] * (b - a)
     x1, y1 = window(ca, viewport, height)
     x2, y2 = window(cb, viewport, height)
-    drawn = (x1 != x2) | (y1 != y2)
+    drawn = ((x1 != x2) | (y1 != y2)) & np.isfinite(x1) & np.isfinite(y1) & \
+        np.isfinite(x2) & np.isfinite(y2)
     if not drawn.any():
         return None
     X, Y, s, swap = line_corners(x1[drawn], y1[drawn], x2[drawn], y2[drawn], width)
@@ -316,17 +319,22 @@ def points(clip: np.ndarray, colors: np.ndarray, uv: np.ndarray | None, index: n
     colors_from : (P,) the vertex whose colours each point takes (a flat-shaded polygon's
     provoking vertex), default its own; side, offset : as `lines`'."""
     p = clip[index]
-    inside = np.all(np.abs(p[:, :3]) <= p[:, 3:4], axis=1) & (p[:, 3] > 0)
-    if not inside.any():
+    with np.errstate(invalid="ignore"):
+        inside = np.all(np.abs(p[:, :3]) <= p[:, 3:4], axis=1) & (p[:, 3] > 0) & \
+            np.isfinite(p).all(axis=1)
+    sel = np.flatnonzero(inside)
+    x, y = window(p[sel], viewport, height)
+    finite = np.isfinite(x) & np.isfinite(y)
+    sel, x, y = sel[finite], x[finite], y[finite]
+    if sel.size == 0:
         return None
-    index, p = index[inside], p[inside]
-    x, y = window(p, viewport, height)
+    index, p = index[sel], p[sel]
     X, Y = point_corners(x, y, size)
     corners = to_clip(X, Y, np.repeat(p[:, None, :], 4, axis=1), viewport, height)
     if offset is not None:
-        _add_depth(corners, offset[inside], depth_range)
-    ss = np.zeros(index.shape[0], np.int64) if side is None else side[inside]
-    source = index if colors_from is None else colors_from[inside]
+        _add_depth(corners, offset[sel], depth_range)
+    ss = np.zeros(index.shape[0], np.int64) if side is None else side[sel]
+    source = index if colors_from is None else colors_from[sel]
     col = colors[source, ss]
     lit = np.zeros((index.shape[0] * 4, 2, colors.shape[2]), np.float32)
     lit[:, 0] = np.repeat(col, 4, axis=0)

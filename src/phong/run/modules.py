@@ -3,12 +3,13 @@
 `import OpenGL`, `from OpenGL.GL import *`, `from OpenGL.GLU import *`,
 `from OpenGL.GLUT import *`, `import OpenGL.GL as gl`, and the submodules programs commonly
 import (`OpenGL.GL.ARB.*`, `OpenGL.GL.VERSION.*`, `OpenGL.raw.GL.*`, `OpenGL.GLUT.freeglut`,
-`OpenGL.constants`, `OpenGL.error`, `OpenGL._bytes`) resolve to modules holding phong.gl's functions and
-constants, whatever PyOpenGL is installed or not: a finder first on `sys.meta_path`, and the
-`OpenGL` entries of `sys.modules` set aside for the run and put back after it. Each GL module
-also holds PyOpenGL's ctypes type names (GLfloat, GLint, ...), for `(GLfloat * 4)(...)`.
-What phong.gl cannot serve (GLSL shaders, buffer objects through OpenGL.arrays.vbo, platform
-modules) is an ImportError that says so.
+`OpenGL.constants`, `OpenGL.error`, `OpenGL._bytes`) resolve to modules holding phong.gl's
+functions and constants, whatever PyOpenGL is installed or not: a finder first on
+`sys.meta_path`, and the `OpenGL` entries of `sys.modules` set aside for the run and put
+back after it. Each GL module also holds PyOpenGL's ctypes type names (GLfloat, GLint, ...),
+for `(GLfloat * 4)(...)`, and the helpers its `import *` gives (as_8_bit...). What phong.gl
+cannot serve (GLSL shaders, buffer objects through OpenGL.arrays.vbo, platform modules) is
+an ImportError that says so.
 """
 
 from __future__ import annotations

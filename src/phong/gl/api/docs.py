@@ -202,6 +202,25 @@ DOCS: dict[str, str] = {
         "draw a wire polyhedron: its faces' outlines (freeglut's geometry)",
     "glutWireSierpinskiSponge": "draw a Sierpinski tetrahedron's faces as outlines "
                                 "(freeglut's geometry)",
+    "glutBitmapCharacter": "draw a character of a bitmap font at the raster position and "
+                           "move it by the advance (glBitmap; gl/glut/fonts.py's glyphs)",
+    "glutBitmapString": "draw a string of a bitmap font at the raster position, a newline "
+                        "going down one line (freeglut)",
+    "glutBitmapWidth": "a bitmap font character's advance in pixels",
+    "glutBitmapLength": "a string's width in pixels in a bitmap font (its longest line)",
+    "glutBitmapHeight": "a bitmap font's line height in pixels (freeglut's)",
+    "glutStrokeCharacter": "draw a stroke font character as lines in model space, then "
+                           "translate by its advance",
+    "glutStrokeString": "draw a string of a stroke font as lines, a newline going down one "
+                        "line (freeglut)",
+    "glutStrokeWidth": "a stroke font character's advance in model units",
+    "glutStrokeLength": "a string's width in model units in a stroke font (its longest line)",
+    "glutStrokeHeight": "a stroke font's height in model units: 152.38 (GLUT's Roman)",
+    "glLight": "PyOpenGL's glLight: glLightfv(light, pname, params)",
+    "glRotate": "PyOpenGL's glRotate: glRotated(angle, x, y, z)",
+    "glScale": "PyOpenGL's glScale: glScaled(x, y, z)",
+    "glTranslate": "PyOpenGL's glTranslate: glTranslated(x, y, z)",
+    "glTexCoord": "PyOpenGL's glTexCoord: glTexCoord2d(s, t)",
 }
 
 

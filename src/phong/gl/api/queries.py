@@ -8,6 +8,7 @@ from phong.gl import constants as C
 from phong.gl.api.attrib import MAX_ATTRIB_STACK_DEPTH
 from phong.gl.api.command import INT_SCALE, MAX_LIST_NESTING, _bad_enum, command
 from phong.gl.api.modes import CAPS
+from phong.gl.api.pixels import raster
 from phong.gl.context import Context
 from phong.gl.lines import MAX_WIDTH
 from phong.gl.state import MAX_VIEWPORT_DIMS
@@ -89,6 +90,9 @@ def _get(ctx: Context, pname: int, call: str):
         int(C.GL_DEPTH_RANGE): ctx.depth_range,
         int(C.GL_SCISSOR_BOX): ctx.scissor,
         int(C.GL_POLYGON_MODE): ctx.polygon_mode,
+        int(C.GL_CURRENT_RASTER_POSITION): (raster(ctx).x, raster(ctx).y, raster(ctx).z, 1.0),
+        int(C.GL_CURRENT_RASTER_POSITION_VALID): (int(raster(ctx).valid),),
+        int(C.GL_CURRENT_RASTER_COLOR): raster(ctx).color,
         int(C.GL_LINE_WIDTH): (ctx.line_width,),
         int(C.GL_POINT_SIZE): (ctx.point_size,),
         int(C.GL_ALIASED_LINE_WIDTH_RANGE): (1.0, MAX_WIDTH),

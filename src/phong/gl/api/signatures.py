@@ -80,13 +80,18 @@ SIGNATURES: dict[str, str] = {
     "glTexParameteriv": "iiv", "glTexGenfv": "iiv", "glTexGeniv": "iiv", "glTexGendv": "iiv",
     "glTexCoordPointer": "iiip", "gluBuild2DMipmaps": "iiiiiip",
 }
-for _n in (1, 2, 3, 4):  # glTexCoord{1234}{fdis}[v], glVertex{234}{fdis}v, glColor{34}*
+for _n in (1, 2, 3, 4):  # glTexCoord, glVertex, glRasterPos, glWindowPos; glColor below
     for _t in "fdis":
         SIGNATURES[f"glTexCoord{_n}{_t}"] = ("f" if _t in "fd" else "i") * _n
         SIGNATURES[f"glTexCoord{_n}{_t}v"] = f"v{_n}"
         if _n > 1:
             SIGNATURES[f"glVertex{_n}{_t}"] = ("f" if _t in "fd" else "i") * _n
             SIGNATURES[f"glVertex{_n}{_t}v"] = f"v{_n}"
+            SIGNATURES[f"glRasterPos{_n}{_t}"] = ("f" if _t in "fd" else "i") * _n
+            SIGNATURES[f"glRasterPos{_n}{_t}v"] = f"v{_n}"
+        if 1 < _n < 4:
+            SIGNATURES[f"glWindowPos{_n}{_t}"] = ("f" if _t in "fd" else "i") * _n
+            SIGNATURES[f"glWindowPos{_n}{_t}v"] = f"v{_n}"
 for _n in (3, 4):
     for _t in ("f", "d", "ub", "us", "ui", "b", "s", "i"):
         SIGNATURES[f"glColor{_n}{_t}"] = ("f" if _t in "fd" else "i") * _n

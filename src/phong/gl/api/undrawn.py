@@ -29,7 +29,8 @@ from phong.raster.request import SMALL_BYTES, require_memory
 _TEX = ("phong.gl applies only GL_TEXTURE_2D and GL_TEXTURE_CUBE_MAP images of texture unit 0 "
         "given by glTexImage2D, glTexSubImage2D or gluBuild2DMipmaps; this call changes nothing "
         "drawn")
-_PIXELS = "pixel rectangles are not drawn by phong.gl; the framebuffer is unchanged"
+_PIXELS = ("pixel rectangles (glDrawPixels, glCopyPixels) are not drawn by phong.gl; the "
+           "framebuffer is unchanged")
 _IMAGING = "the imaging subset is not implemented by phong.gl; pixel transfers are unchanged"
 _SELECT = ("selection and feedback are not implemented by phong.gl; glRenderMode reports "
            "no hits")
@@ -82,10 +83,8 @@ GROUPS: list[tuple[str, str, str | None, bool]] = [
      False),
     (r"glEval(Coord|Point|Mesh)", "evaluate the enabled maps (GL 2.1 §5.1)",
      "evaluators are not drawn by phong.gl; the curve or surface is missing", True),
-    (r"glDrawPixels|glBitmap|glCopyPixels", "draw or copy a pixel rectangle at the raster "
-     "position (GL 2.1 §3.6, §3.7, §4.3.3)", _PIXELS, False),
-    (r"glRasterPos|glWindowPos", "set the current raster position (GL 2.1 §2.13)",
-     "the raster position serves only pixel rectangles, which phong.gl does not draw", False),
+    (r"glDrawPixels|glCopyPixels", "draw or copy a pixel rectangle at the raster "
+     "position (GL 2.1 §3.6, §4.3.3)", _PIXELS, False),
     (r"glPixel(Zoom|Transfer|Map)|glGetPixelMap", "set or read pixel zoom, transfer or maps "
      "(GL 2.1 §3.6.3)", _PIXELS, False),
     (r"gl(Get)?(ColorTable|ColorSubTable|CopyColorTable|CopyColorSubTable|Convolution"

@@ -11,10 +11,11 @@ the end of a display callback) captures a frame, and glutGet(GLUT_ELAPSED_TIME) 
 virtual clock. Without it, glutMainLoop (and glutMainLoopEvent, glutCheckLoop) draws each
 window once, its reshape callback (or GLUT's default, glViewport of the whole window) then
 its display callback, and returns, so the program goes on after it (a warning says so,
-once); input, timer and idle callbacks are then never called. Menus, overlays, game mode and
-colour maps draw nothing; window placement, titles and cursors change nothing in the image
-and are accepted in silence. GLUT's warnings are once per command and process (there may be
-no context yet when GLUT is called).
+once); input, timer and idle callbacks are then never called. Text is drawn by
+`phong.gl.glut.fonts`. Menus, overlays, game mode and colour maps draw nothing; window
+placement, titles and cursors change nothing in the image and are accepted in silence.
+GLUT's warnings are once per command and process (there may be no context yet when GLUT is
+called).
 """
 
 from __future__ import annotations
@@ -449,7 +450,6 @@ def _accept(name: str, does: str, lost: str | None, result=None):
 
 
 _MENUS = "menus do not exist headless; menu callbacks are never called"
-_TEXT = "text is not drawn by phong.gl"
 _NO_WINDOW = "there is no window system headless; the framebuffer keeps its size"
 _NOT_HERE = "not available headless (no window system); nothing changes"
 _REST: dict[str, tuple[str, str | None, object]] = {
@@ -461,17 +461,6 @@ _REST: dict[str, tuple[str, str | None, object]] = {
     "glutRemoveMenuItem": ("remove a menu item", _MENUS, None),
     "glutAttachMenu": ("attach the current menu to a mouse button", _MENUS, None),
     "glutDetachMenu": ("detach the menu of a mouse button", _MENUS, None),
-    "glutBitmapCharacter": ("draw a bitmap character at the raster position", _TEXT, None),
-    "glutBitmapString": ("draw a bitmap string at the raster position (freeglut)", _TEXT,
-                         None),
-    "glutStrokeCharacter": ("draw a stroke (line) character", _TEXT, None),
-    "glutStrokeString": ("draw a stroke (line) string (freeglut)", _TEXT, None),
-    "glutBitmapWidth": ("a bitmap character's width in pixels: 0, no font is kept", _TEXT, 0),
-    "glutBitmapLength": ("a bitmap string's width in pixels: 0, no font is kept", _TEXT, 0),
-    "glutBitmapHeight": ("a bitmap font's height in pixels: 0, no font is kept", _TEXT, 0),
-    "glutStrokeWidth": ("a stroke character's width: 0, no font is kept", _TEXT, 0),
-    "glutStrokeLength": ("a stroke string's width: 0, no font is kept", _TEXT, 0),
-    "glutStrokeHeight": ("a stroke font's height: 0, no font is kept", _TEXT, 0.0),
     "glutReshapeWindow": ("ask for a new window size", _NO_WINDOW, None),
     "glutFullScreen": ("make the window full screen", _NO_WINDOW, None),
     "glutFullScreenToggle": ("toggle full screen (freeglut)", _NO_WINDOW, None),

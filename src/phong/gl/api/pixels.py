@@ -1,0 +1,198 @@
+"""The current raster position and bitmaps (GL 2.1 §2.13, §3.7.7): glRasterPos, glWindowPos,
+glBitmap. GLUT's bitmap characters are glBitmap calls (`phong.gl.glut.fonts`).
+
+glRasterPos transforms its point as a vertex (modelview, projection, the view-volume test,
+viewport and depth range) and takes the colour a vertex there would get (lit when lighting
+is on, from the current normal and materials); glWindowPos sets window coordinates and the
+current colour directly. glBitmap draws its set bits in the raster colour at
+(floor(x_r - xorig) + i, floor(y_r - yorig) + j), through the scissor and depth tests, then
+moves the raster position by (xmove, ymove); an invalid raster position draws nothing.
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from phong.gl import constants as C
+from phong.gl.api.command import command, leading
+from phong.gl.api.geometry import client_memory
+from phong.gl.api.signatures import _is_integer
+from phong.raster.request import SMALL_BYTES, require_memory
+
+
+@dataclass(frozen=True)
+class RasterPos:
+    """x, y, z: window coordinates (z in [0, 1]); valid: GL's raster position valid bit;
+    color: RGBA in [0, 1]."""
+
+    x: float = 0.0
+    y: float = 0.0
+    z: float = 0.0
+    valid: bool = True
+    color: tuple = (1.0, 1.0, 1.0, 1.0)
+
+
+def raster(ctx) -> RasterPos:
+    """The context's current raster position (GL's initial one: (0, 0, 0), valid, white)."""
+    return ctx.other.get("raster position", RasterPos())
+
+
+def _set(ctx, pos: RasterPos) -> None:
+    ctx.other["raster position"] = pos
+
+
+def _raster_pos(ctx, x, y, z=0.0, w=1.0) -> None:
+    from phong.gl.draw import vertex_stage
+
+    p = np.array([[float(x), float(y), float(z), float(w)]])
+    with np.errstate(all="ignore"):
+        clip, lit, _, _ = vertex_stage(ctx, p, np.array([ctx.current_normal]),
+                                       np.array([ctx.current_color]), None)
+        c = clip[0]
+        valid = bool(c[3] > 0 and np.all(np.abs(c[:3]) <= c[3]) and np.all(np.isfinite(c)))
+    if not valid:
+        _set(ctx, RasterPos(valid=False))
+        return
+    vx, vy, vw, vh = ctx.viewport
+    near, far = ctx.depth_range
+    xw = (c[0] / c[3] + 1.0) * 0.5 * vw + vx
+    yw = (c[1] / c[3] + 1.0) * 0.5 * vh + vy
+    zw = (c[2] / c[3] + 1.0) * 0.5 * (far - near) + near
+    # kept in float32, as Mesa keeps it: 9.999999999999998 from the transform is 10, whose
+    # floor places the bitmap (GL 2.1 §3.7.7)
+    x32, y32, z32 = (float(np.float32(v)) for v in (xw, yw, zw))
+    _set(ctx, RasterPos(x32, y32, z32, True, tuple(float(v) for v in lit[0, 0, :4])))
+
+
+def _window_pos(ctx, x, y, z=0.0) -> None:
+    near, far = ctx.depth_range
+    zc = min(max(float(z), 0.0), 1.0)
+    _set(ctx, RasterPos(float(x), float(y), near + zc * (far - near), True,
+                        tuple(float(min(max(v, 0.0), 1.0)) for v in ctx.current_color)))
+
+
+def _family(name: str, size: int, vector: bool, window: bool):
+    target: Any = _window_pos if window else _raster_pos
+
+    def f(ctx, *args):
+        target(ctx, *(leading(args[0], size) if vector else args))
+    f.__name__ = f.__qualname__ = name
+    f.__doc__ = ("set the current raster position in window coordinates (GL 1.4 §2.13)"
+                 if window else "set the current raster position, transformed as a vertex "
+                 "(GL 2.1 §2.13)")
+    import inspect
+
+    from phong.gl.api.signatures import C_SIGNATURES
+
+    params = C_SIGNATURES[name][0]
+    f.__signature__ = inspect.Signature(  # type: ignore[attr-defined]
+        [inspect.Parameter(p, inspect.Parameter.POSITIONAL_OR_KEYWORD)
+         for p in ["ctx", *params]])
+    return command(f)
+
+
+for _size in (2, 3, 4):
+    for _t in "sifd":
+        for _v in ("", "v"):
+            globals()[f"glRasterPos{_size}{_t}{_v}"] = _family(
+                f"glRasterPos{_size}{_t}{_v}", _size, bool(_v), False)
+            if _size < 4:
+                globals()[f"glWindowPos{_size}{_t}{_v}"] = _family(
+                    f"glWindowPos{_size}{_t}{_v}", _size, bool(_v), True)
+
+
+def row_bytes(width: int, alignment: int) -> int:
+    """Bytes per row of a bitmap: ceil(width / 8), rounded up to GL_UNPACK_ALIGNMENT."""
+    return ((width + 7) // 8 + alignment - 1) // alignment * alignment
+
+
+def bitmap_mask(data: np.ndarray, width: int, height: int, alignment: int,
+                lsb_first: bool = False) -> np.ndarray:
+    """(height, width) bool, bottom row first, of a GL bitmap: rows of ceil(width / 8)
+    bytes padded to `alignment`, most significant bit first (GL_UNPACK_LSB_FIRST off)."""
+    row = row_bytes(width, alignment)
+    need = row * height
+    raw = np.zeros(need, np.uint8)
+    raw[:min(need, data.size)] = data[:need]
+    bits = np.unpackbits(raw.reshape(height, row), axis=1,
+                         bitorder="little" if lsb_first else "big")
+    return bits[:, :width].astype(bool)
+
+
+def draw_bitmap(ctx, width: int, height: int, xorig: float, yorig: float, xmove: float,
+                ymove: float, mask: np.ndarray | None) -> None:
+    """glBitmap with its bits already unpacked (`bitmap_mask`), or None for no bits."""
+    pos = raster(ctx)
+    if not pos.valid:
+        return
+    if mask is not None and mask.any():
+        ctx.flush()  # what was drawn before is under it
+        x0 = math.floor(pos.x - xorig)
+        y0 = math.floor(pos.y - yorig)
+        ys, xs = np.nonzero(mask)
+        xs, ys = xs + x0, ys + y0
+        x_lo, y_lo, x_hi, y_hi = 0, 0, ctx.width, ctx.height
+        if ctx.is_enabled(C.GL_SCISSOR_TEST):
+            sx, sy, sw, sh = ctx.scissor
+            x_lo, y_lo = max(x_lo, sx), max(y_lo, sy)
+            x_hi, y_hi = min(x_hi, sx + sw), min(y_hi, sy + sh)
+        keep = (xs >= x_lo) & (xs < x_hi) & (ys >= y_lo) & (ys < y_hi)
+        xs, ys = xs[keep], ys[keep]
+        z = np.float32(min(max(pos.z, 0.0), 1.0))
+        if ctx.is_enabled(C.GL_DEPTH_TEST):
+            d = ctx.depth[ys, xs]
+            passes = _DEPTH_TESTS[ctx.depth_func](np.full_like(d, z), d)
+            xs, ys = xs[passes], ys[passes]
+            if ctx.depth_mask:
+                ctx.depth[ys, xs] = z
+        rgba = np.clip(np.rint(np.array(pos.color) * 255.0), 0, 255).astype(np.uint8)
+        ctx.color[ys, xs] = rgba
+    _set(ctx, RasterPos(pos.x + float(xmove), pos.y + float(ymove), pos.z, True, pos.color))
+
+
+_DEPTH_TESTS: dict[int, Any] = {
+    int(C.GL_NEVER): lambda z, d: np.zeros(z.shape, bool), int(C.GL_LESS): np.less,
+    int(C.GL_EQUAL): np.equal, int(C.GL_LEQUAL): np.less_equal, int(C.GL_GREATER): np.greater,
+    int(C.GL_NOTEQUAL): np.not_equal, int(C.GL_GEQUAL): np.greater_equal,
+    int(C.GL_ALWAYS): lambda z, d: np.ones(z.shape, bool)}
+
+
+def _bitmap_first(cmd):
+    """The public glBitmap: its bitmap checked (numbers, a size that fits in memory) before
+    the command runs, so that a bad one is refused before anything changes (compiled into a
+    list, drawn)."""
+    @functools.wraps(cmd)
+    def call(*args):
+        if len(args) == 7 and _is_integer(args[0]) and _is_integer(args[1]):
+            w, h = int(args[0]), int(args[1])
+            if w > 0 and h > 0 and args[6] is not None:
+                require_memory(3 * w * h + row_bytes(w, 8) * h, f"glBitmap({w}, {h})",
+                               floor=SMALL_BYTES)
+                client_memory(args[6], np.uint8, "glBitmap", "bitmap", row_bytes(w, 8) * h)
+        return cmd(*args)
+
+    call.gl_impl = cmd.gl_impl
+    return call
+
+
+@command
+def glBitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap):
+    """Draw a bitmap at the raster position and move it (GL 2.1 §3.7.7)."""
+    w, h = int(width), int(height)
+    if w < 0 or h < 0:
+        return ctx.error(C.GL_INVALID_VALUE, "glBitmap", f"size {w}x{h}: negative")
+    mask = None
+    if w and h and bitmap is not None:
+        alignment = ctx.unpack[int(C.GL_UNPACK_ALIGNMENT)]
+        row = row_bytes(w, alignment)
+        data = client_memory(bitmap, np.uint8, "glBitmap", "bitmap", row * h)
+        mask = bitmap_mask(np.asarray(data, np.uint8).reshape(-1), w, h, alignment)
+    draw_bitmap(ctx, w, h, float(xorig), float(yorig), float(xmove), float(ymove), mask)
+
+
+glBitmap = _bitmap_first(glBitmap)

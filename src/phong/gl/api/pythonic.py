@@ -1,0 +1,74 @@
+"""PyOpenGL's suffix-less conveniences, which classic Python programs call: glVertex,
+glColor, glRasterPos (the variant chosen by the number of arguments, or one sequence),
+glNormal, glTexCoord, glRotate, glScale, glTranslate (the double variants), glLight,
+glMaterial and glTexParameter (the scalar or vector variant chosen by the parameter).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from phong.gl.api import geometry, lighting, matrices, pixels, textures
+from phong.gl.context import GLArgumentError
+
+
+def _numbers(name: str, args: tuple, sizes: tuple[int, ...]) -> tuple:
+    """The arguments, or the one sequence given, as a tuple whose length is in `sizes`."""
+    if len(args) == 1 and not np.isscalar(args[0]):
+        try:
+            a = np.asarray(args[0])
+            if a.dtype.kind not in "biuf":
+                raise TypeError(a.dtype)
+            args = tuple(a.astype(np.float64).reshape(-1))
+        except (TypeError, ValueError):
+            raise GLArgumentError(f"{name}: {args[0]!r:.40} is not a sequence of numbers") \
+                from None
+    if len(args) not in sizes:
+        raise GLArgumentError(f"{name} takes {' or '.join(map(str, sizes))} numbers (or one "
+                              f"sequence of them), {len(args)} given")
+    return args
+
+
+def glVertex(*args):
+    """glVertex(x, y[, z[, w]]) or glVertex(sequence): glVertex2d/3d/4d by the count."""
+    v = _numbers("glVertex", args, (2, 3, 4))
+    return vars(geometry)[f"glVertex{len(v)}d"](*(float(x) for x in v))
+
+
+def glColor(*args):
+    """glColor(r, g, b[, a]) or glColor(sequence): glColor3d or glColor4d by the count."""
+    v = _numbers("glColor", args, (3, 4))
+    return vars(geometry)[f"glColor{len(v)}d"](*(float(x) for x in v))
+
+
+def glRasterPos(*args):
+    """glRasterPos(x, y[, z[, w]]) or glRasterPos(sequence): glRasterPos2d/3d/4d."""
+    v = _numbers("glRasterPos", args, (2, 3, 4))
+    return vars(pixels)[f"glRasterPos{len(v)}d"](*(float(x) for x in v))
+
+
+def glMaterial(face, pname, param):
+    """glMaterialfv for a sequence, glMaterialf for one number."""
+    if isinstance(param, (Sequence, np.ndarray)) and not isinstance(param, (str, bytes)):
+        return lighting.glMaterialfv(face, pname, param)
+    return lighting.glMaterialf(face, pname, param)
+
+
+def glTexParameter(target, pname, param):
+    """glTexParameterfv for a sequence, glTexParameteri for an integer, glTexParameterf
+    otherwise."""
+    if isinstance(param, (Sequence, np.ndarray)) and not isinstance(param, (str, bytes)):
+        return textures.glTexParameterfv(target, pname, param)
+    if isinstance(param, (int, np.integer)):
+        return textures.glTexParameteri(target, pname, param)
+    return textures.glTexParameterf(target, pname, param)
+
+
+glNormal = geometry.glNormal3d
+glTexCoord = vars(geometry)["glTexCoord2d"]
+glRotate = matrices.glRotated
+glScale = matrices.glScaled
+glTranslate = matrices.glTranslated
+glLight = lighting.glLightfv
