@@ -171,9 +171,70 @@ def quadrics_program():
     return setup, frame
 
 
+def lines_program(n=500):
+    """A plot as classic programs draw one: 500 glBegin(GL_LINE_STRIP) curves of 20 points
+    with a glColor each, a GL_LINES grid, and 200 glPointSize(3) points."""
+    import math
+
+    def setup(g):
+        g.glClearColor(0.0, 0.0, 0.0, 1.0)
+        g.glMatrixMode(g.GL_PROJECTION)
+        g.glLoadIdentity()
+        g.glOrtho(0.0, 1.0, -1.0, 1.0, -1.0, 1.0)
+        g.glMatrixMode(g.GL_MODELVIEW)
+        g.glLoadIdentity()
+
+    def frame(g):
+        g.glClear(g.GL_COLOR_BUFFER_BIT)
+        g.glColor3f(0.3, 0.3, 0.3)
+        g.glBegin(g.GL_LINES)
+        for k in range(21):
+            g.glVertex2f(k / 20.0, -1.0)
+            g.glVertex2f(k / 20.0, 1.0)
+            g.glVertex2f(0.0, k / 10.0 - 1.0)
+            g.glVertex2f(1.0, k / 10.0 - 1.0)
+        g.glEnd()
+        for i in range(n):
+            g.glColor3f(i / n, 1.0 - i / n, 0.5)
+            g.glBegin(g.GL_LINE_STRIP)
+            for j in range(20):
+                x = j / 19.0
+                g.glVertex2f(x, 0.9 * math.sin(6.0 * x + i * 0.05) * (i / n))
+            g.glEnd()
+        g.glPointSize(3.0)
+        g.glBegin(g.GL_POINTS)
+        for k in range(200):
+            g.glVertex2f(k / 200.0, math.cos(k * 0.1) * 0.5)
+        g.glEnd()
+        g.glFinish()
+
+    return setup, frame
+
+
+def wire_program():
+    """Ten GLUT wire solids a frame (teapot, spheres, tori, cubes), lit, width-2 lines."""
+    def setup(g):
+        lit_view(g, 640, 480)
+        g.glLineWidth(2.0)
+
+    def frame(g):
+        g.glClear(g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT)
+        for i in range(10):
+            g.glPushMatrix()
+            g.glTranslatef((i % 5) - 2.0, (i // 5) * 2.0 - 1.0, 0.0)
+            [lambda: g.glutWireTeapot(0.5), lambda: g.glutWireSphere(0.5, 16, 12),
+             lambda: g.glutWireTorus(0.15, 0.4, 10, 20), lambda: g.glutWireCube(0.7)][i % 4]()
+            g.glPopMatrix()
+        g.glFinish()
+
+    return setup, frame
+
+
 CLASSICS = [("height field: 63 strips + 2 quadrics", height_field_program),
             ("10k immediate calls, colour material", colour_material_program),
-            ("20 quadrics, a material each", quadrics_program)]
+            ("20 quadrics, a material each", quadrics_program),
+            ("500 line strips + grid + 200 points", lines_program),
+            ("10 GLUT wire solids, width 2", wire_program)]
 
 
 def median_ms(frame, g, repeats):

@@ -175,6 +175,35 @@ def test_polygon_mode_draws_edges_not_diagonals_and_points_at_vertices():
     assert not pixels(run_phong_frame()[0])
 
 
+def test_primitives_queued_together_draw_as_drawn_one_by_one():
+    """Points and segments are made into quadrilaterals when the batch draws, many
+    primitives at once: the picture is the one of drawing (flushing) each alone."""
+    def scene(flush_each: bool):
+        gl.Context(W, H)
+        _ortho(gl)
+        gl.glShadeModel(gl.GL_FLAT)
+        for k in range(6):
+            gl.glColor3f(k / 6.0, 1.0 - k / 6.0, 0.5)
+            gl.glBegin(gl.GL_LINE_STRIP if k % 2 else gl.GL_LINES)
+            for j in range(5):
+                gl.glVertex2f(10.5 + 25 * j, 10.0 + 15 * k + (j % 2) * 7.3)
+            gl.glEnd()
+            if k == 3:
+                gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE)
+                gl.glRectf(100.0, 60.0, 150.0, 110.0)
+                gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_POINT)
+                gl.glPointSize(3.0)
+                gl.glRectf(20.0, 80.0, 60.0, 110.0)
+                gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_FILL)
+            if flush_each:
+                gl.glFlush()
+        return run_phong_frame()[0]
+
+    together = scene(False)
+    assert (together != together[0, 0]).any(axis=2).sum() > 300
+    assert np.array_equal(together, scene(True))
+
+
 def test_line_state_is_kept_queried_and_saved_by_the_attribute_stack():
     gl.Context(8, 8)
     assert float(gl.glGetFloatv(gl.GL_LINE_WIDTH)) == 1.0

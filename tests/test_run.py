@@ -221,6 +221,23 @@ def test_sys_exit_and_leave_main_loop_end_the_run(tmp_path):
     assert run_program(path, frames=5, events=parse_keys("q")).ended == "left"
 
 
+def test_a_program_running_its_own_loop_ends_with_its_frames(tmp_path):
+    body = """
+    def display():
+        glClear(GL_COLOR_BUFFER_BIT)
+        glutSwapBuffers()
+        glutPostRedisplay()
+    glutInit()
+    glutInitDisplayMode(GLUT_DOUBLE)
+    glutCreateWindow("own loop")
+    glutDisplayFunc(display)
+    while True:  # as programs that drive freeglut themselves do
+        glutMainLoopEvent()
+    """
+    result = run_program(program(tmp_path, body), frames=5, timeout=120)
+    assert len(result.frames) == 5 and result.ended == "frames"
+
+
 def test_the_openGL_modules_are_phong_gl_and_are_put_back(tmp_path):
     body = """
     import OpenGL, OpenGL.GL as gl_module

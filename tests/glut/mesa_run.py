@@ -116,7 +116,7 @@ def main(program: str, out: str, frames: int, script_json: str) -> int:
         "glutInitDisplayMode": init_display_mode, "glutInitWindowSize": init_window_size,
         "glutCreateWindow": create_window, "glutSetWindow": set_window,
         "glutDestroyWindow": destroy_window, "glutSwapBuffers": swap_buffers, "glutGet": get,
-        "glutMainLoop": main_loop, "glutMainLoopEvent": loop.step, "glutCheckLoop": loop.step,
+        "glutMainLoop": main_loop, "glutMainLoopEvent": loop.event, "glutCheckLoop": loop.event,
         "glutLeaveMainLoop": loop.leave, "glutTimerFunc": W.glutTimerFunc,
         "glutPostRedisplay": W.glutPostRedisplay,
         "glutPostWindowRedisplay": W.glutPostWindowRedisplay,

@@ -145,6 +145,7 @@ class Context:
         self.compiling: tuple[int, int] | None = None  # (list, mode)
         self.list_depth = 0
         self._batch: list = []
+        self._pending: list = []  # points and segments not yet made quadrilaterals (_pend)
         self._batch_key: tuple | None = None
         self._batch_vertices = 0
         self.make_current()
@@ -252,11 +253,67 @@ class Context:
         if self._batch_vertices > BATCH_VERTICES:  # bounded memory; drawing order is kept
             self.flush()
 
-    def _queue_primitives(self, quads: tuple, texture) -> None:
-        """Queue `phong.gl.lines`' quadrilaterals (clip, colours, faces, provoking, uv)."""
-        clip, lit, faces, provoking, uv = quads
-        self._queue(draw.batch_key(self, primitive=True), clip, lit, faces, provoking, uv,
-                    texture)
+    def _pend(self, kind: str, clip, lit, uv, texture, index, provoking=None, side=None,
+              offset=None, colors_from=None) -> None:
+        """Queue points ("points": `index` the vertices) or segments ("lines": `index` the
+        (S, 2) pairs) of one primitive, made into `phong.gl.lines` quadrilaterals when the
+        batch draws, together with the primitives queued with them (one set of NumPy
+        operations for a frame's many small glBegin(GL_LINE_STRIP)s, not one per call)."""
+        key = draw.batch_key(self, primitive=True)
+        if key != self._batch_key:
+            self.flush()
+            self._batch_key = key
+        flat = self.shade_model == int(C.GL_FLAT)
+        size = self.point_size if kind == "points" else self.line_width
+        group = (kind, id(texture) if texture is not None else None, size, flat,
+                 self.viewport, self.height, self.depth_range, side is None, offset is None,
+                 colors_from is None)
+        self._pending.append((group, clip, lit, uv, texture, index, provoking, side, offset,
+                              colors_from))
+        self._batch_vertices += clip.shape[0]
+        if self._batch_vertices > BATCH_VERTICES:
+            self.flush()
+
+    def _resolve_pending(self) -> None:
+        """The pending points and segments (`_pend`) as quadrilaterals in the batch: each run
+        of primitives drawn alike made at once."""
+        pending, self._pending = self._pending, []
+        start = 0
+        while start < len(pending):
+            end = start + 1
+            while end < len(pending) and pending[end][0] == pending[start][0]:
+                end += 1
+            run = pending[start:end]
+            start = end
+            kind, _, size, flat, viewport, height, depth_range = run[0][0][:7]
+            texture = run[0][4]
+            base = np.cumsum([0] + [r[1].shape[0] for r in run])[:-1]
+            clip = np.concatenate([r[1] for r in run]) if len(run) > 1 else run[0][1]
+            lit = np.concatenate([r[2] for r in run]) if len(run) > 1 else run[0][2]
+            uv = None
+            if run[0][3] is not None:
+                uv = np.concatenate([r[3] for r in run]) if len(run) > 1 else run[0][3]
+            index = np.concatenate([r[5] + o for r, o in zip(run, base, strict=True)])
+
+            def joined(k: int, shift: bool, run=run, base=base):
+                if run[0][k] is None:
+                    return None
+                return np.concatenate([r[k] + o if shift else r[k]
+                                       for r, o in zip(run, base, strict=True)])
+
+            if kind == "points":
+                quads = lines.points(clip, lit, uv, index, size=size, viewport=viewport,
+                                     height=height, side=joined(7, False),
+                                     colors_from=joined(9, True), offset=joined(8, False),
+                                     depth_range=depth_range)
+            else:
+                quads = lines.lines(clip, lit, uv, index, joined(6, True), width=size,
+                                    flat=flat, viewport=viewport, height=height,
+                                    side=joined(7, False), offset=joined(8, False),
+                                    depth_range=depth_range)
+            if quads is not None:
+                qclip, qlit, faces, provoking, quv = quads
+                self._batch.append((qclip, qlit, faces, provoking, quv, texture))
 
     def _submit_lines(self, mode, positions, normals, colors, indices, materials,
                       texcoords) -> None:
@@ -278,14 +335,9 @@ class Context:
         clip, lit, uv, texture = draw.vertex_stage(self, positions, normals, colors, materials,
                                                    texcoords)
         if mode == int(C.GL_POINTS):
-            quads = lines.points(clip, lit, uv, order, size=self.point_size,
-                                 viewport=self.viewport, height=self.height)
+            self._pend("points", clip, lit, uv, texture, order)
         else:
-            quads = lines.lines(clip, lit, uv, pairs, pv, width=self.line_width,
-                                flat=self.shade_model == int(C.GL_FLAT),
-                                viewport=self.viewport, height=self.height)
-        if quads is not None:
-            self._queue_primitives(quads, texture)
+            self._pend("lines", clip, lit, uv, texture, pairs, pv)
 
     def _submit_unfilled(self, faces, provoking, flags, clip, lit, uv, texture) -> None:
         """glPolygonMode's GL_LINE and GL_POINT: each triangle's facing decides its mode
@@ -325,23 +377,16 @@ class Context:
                 use = fl[:, [2, 0, 1]]
                 pairs = ends[use]
                 count = use.sum(axis=1)
-                quads = lines.lines(
-                    clip, lit, uv, pairs.astype(np.int32), np.repeat(pv, count),
-                    width=self.line_width, flat=flat, viewport=self.viewport,
-                    height=self.height, side=np.repeat(sd, count),
-                    offset=None if offset is None else np.repeat(offset, count),
-                    depth_range=self.depth_range)
+                self._pend("lines", clip, lit, uv, texture, pairs.astype(np.int32),
+                           np.repeat(pv, count), np.repeat(sd, count),
+                           None if offset is None else np.repeat(offset, count))
             else:
                 order = f[fl]
                 count = fl.sum(axis=1)
-                quads = lines.points(
-                    clip, lit, uv, order.astype(np.int32), size=self.point_size,
-                    viewport=self.viewport, height=self.height, side=np.repeat(sd, count),
-                    colors_from=np.repeat(pv, count) if flat else None,
-                    offset=None if offset is None else np.repeat(offset, count),
-                    depth_range=self.depth_range)
-            if quads is not None:
-                self._queue_primitives(quads, texture)
+                self._pend("points", clip, lit, uv, texture, order.astype(np.int32),
+                           side=np.repeat(sd, count),
+                           offset=None if offset is None else np.repeat(offset, count),
+                           colors_from=np.repeat(pv, count) if flat else None)
 
     def track_color(self, color: np.ndarray) -> None:
         """glColor under GL_COLOR_MATERIAL also sets the tracked material (GL 2.1 §2.14.3)."""
@@ -363,6 +408,8 @@ class Context:
     # ------------------------------------------------------------------ raster
     def flush(self) -> None:
         """Rasterize the queued triangles into the framebuffer (GL's glFlush/glFinish)."""
+        if self._pending:
+            self._resolve_pending()
         if self._batch and self._batch_key is not None:
             parts, self._batch = self._batch, []
             self._batch_vertices = 0

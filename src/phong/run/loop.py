@@ -49,6 +49,7 @@ class Loop:
     buttons: set = field(default_factory=set)
     passes: int = 0
     fresh_frame: bool = False  # a frame was captured since the last scripted event
+    entered: bool = False  # a scripted mouse event has brought the pointer in
 
     def __post_init__(self) -> None:
         self.events = deque(self.events)
@@ -68,6 +69,13 @@ class Loop:
         while not self._done():
             self.step()
         raise LoopEnded
+
+    def event(self) -> None:
+        """glutMainLoopEvent, called by a program that runs its own loop: one pass, then
+        the end of the program once the loop is done (its `while True:` would not stop)."""
+        self.step()
+        if self._done():
+            raise LoopEnded
 
     def step(self) -> None:
         """One pass of the loop (glutMainLoopEvent, and glutMainLoop's idle call)."""
@@ -170,6 +178,11 @@ class Loop:
             moved = False
         x, y = self.mouse
         cb = w.callbacks.get
+        if e.kind not in ("key", "special") and not self.entered:
+            self.entered = True  # the pointer comes into the window: GLUT_ENTERED
+            f = cb("glutEntryFunc")
+            if f is not None:
+                f(1)
         W.STATE.modifiers = e.modifiers
         try:
             if e.kind in ("key", "special"):

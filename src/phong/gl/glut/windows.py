@@ -252,7 +252,7 @@ def glutMainLoop():
 @_glut("run one pass of GLUT's event loop (freeglut)")
 def glutMainLoopEvent():
     if STATE.loop is not None:
-        STATE.loop.step()
+        STATE.loop.event()
     else:
         _main_loop("glutMainLoopEvent")
 
