@@ -1,15 +1,18 @@
-"""Points, lines and glPolygonMode in phong.gl (phong.gl.lines), against GL's rules and
-against Mesa's llvmpipe (through PyOpenGL and OSMesa) pixel by pixel.
+"""Points, lines, stipples, bitmaps and glPolygonMode in phong.gl (phong.gl.lines,
+phong.gl.api.pixels), against GL's rules and against Mesa's llvmpipe (through PyOpenGL and
+OSMesa) pixel by pixel.
 
-Lines and points have no interior, so the conformance suite's bar (pixels away from
-edges) would not see them: here the covered pixels themselves are compared. The bar: at most
-3 pixels of a program (plus 0.1% of its pixels) covered by one side and not the other, and on
+Lines and points have no interior, so the conformance suite's bar (pixels away from edges)
+would not see them: here the covered pixels themselves are compared. The bar: at most 3
+pixels of a program (plus 0.1% of its pixels) covered by one side and not the other, and on
 the pixels both cover, every channel within 2/255 but on at most 0.5% of them. Those few are
 where lines cross or overlap at equal depth (a wide strip's joints, a wire teapot's
 crossings), whose winner llvmpipe's float rounding in its line set-up decides, and steep
 colour ramps along perspective lines (4/255 at most, measured). Lines of different colours
 drawn over one another exactly (a lit wire cube's shared edges) are left out: there the whole
-edge is such a tie.
+edge is such a tie. Stippled strips are checked where they stay in view: one that leaves it
+differs on about 1% of its pixels, where a clipped end's length rounds across a whole pixel
+(the stipple counter advances by whole pixels).
 """
 
 from __future__ import annotations
@@ -422,6 +425,31 @@ def bitmaps(g):
     g.glBitmap(20, 10, 0, 0, 0, 0, pattern)
 
 
+def _stippled(mode, factor, pattern, lo, hi, seed=5):
+    """glLineStipple on a strip or pairs of random points from lo to hi (window pixels)."""
+    def program(g):
+        _ortho(g)
+        g.glEnable(g.GL_LINE_STIPPLE)
+        g.glLineStipple(factor, pattern)
+        rng = np.random.default_rng(seed)
+        g.glBegin(getattr(g, mode))
+        for _ in range(30):
+            g.glColor3f(*rng.uniform(0.2, 1.0, 3))
+            g.glVertex2f(rng.uniform(lo, hi), rng.uniform(lo, hi * 0.75))
+        g.glEnd()
+    return program
+
+
+def stippled_perspective(g):
+    """A stippled strip in perspective: the runs' ends in place, their colours linear in
+    screen space as Mesa's stipple stage makes them."""
+    _random_lines("GL_LINE_STRIP", ortho=False)(g)  # the same points, first without...
+    g.glClear(g.GL_COLOR_BUFFER_BIT | g.GL_DEPTH_BUFFER_BIT)
+    g.glEnable(g.GL_LINE_STIPPLE)
+    g.glLineStipple(4, 0x0101)
+    _random_lines("GL_LINE_STRIP", ortho=False)(g)
+
+
 MESA_PROGRAMS = {
     "lines": _random_lines("GL_LINES"),
     "lines_width_2": _random_lines("GL_LINES", width=2),
@@ -444,6 +472,10 @@ MESA_PROGRAMS = {
     "glu_draw_styles": glu_draw_styles,
     "flat_polygon_edges": flat_polygon_edges,
     "bitmaps": bitmaps,
+    "stipple_strip": _stippled("GL_LINE_STRIP", 1, 0x0F0F, 5, 155),
+    "stipple_strip_factor_3": _stippled("GL_LINE_STRIP", 3, 0xAAAA, 5, 155),
+    "stipple_pairs_clipped": _stippled("GL_LINES", 2, 0x33FF, -40, 200),
+    "stipple_perspective": stippled_perspective,
 }
 
 

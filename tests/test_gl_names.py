@@ -83,7 +83,7 @@ UNDRAWN = [("glFogf", ("GL_FOG_DENSITY", 0.5), "fog is not drawn"),
            ("glDrawPixels", (1, 1, "GL_RGB", "GL_UNSIGNED_BYTE", b"\0\0\0"), "pixel"),
            ("glMap1f", ("GL_MAP1_VERTEX_3", 0.0, 1.0, 3, 2, [0.0] * 6), "evaluators"),
            ("glSelectBuffer", (64,), "selection"),
-           ("glLineStipple", (1, 0xF0F0), "stippling")]
+           ("glPolygonStipple", (b"\xff" * 128,), "stippling")]
 
 
 @pytest.mark.parametrize("name,args,lost", UNDRAWN)

@@ -49,6 +49,7 @@ PROGRAMS = {
     "redbook_movelight": ("redbook/movelight.py", 3, [["mouse", "left,100,100 left,100,100"]]),
     "redbook_double": ("redbook/double.py", 4, [["mouse", "left,10,10"]]),
     "redbook_drawf": ("redbook/drawf.py", 1, []),
+    "redbook_lines": ("redbook/lines.py", 1, []),
     "glut_gears": ("GLUT/gears.py", 3, [["keys", "z Up"]]),
     "nehe_lesson2": ("NeHe/lesson2.py", 1, []),
     "nehe_lesson4": ("NeHe/lesson4.py", 3, []),

@@ -114,6 +114,7 @@ class Context:
         self.polygon_mode = _FILLED  # glPolygonMode's front, back
         self.line_width = 1.0  # glLineWidth's (drawn clamped to llvmpipe's [1, 255])
         self.point_size = 1.0  # glPointSize's (likewise)
+        self.line_stipple = (1, 0xFFFF)  # glLineStipple's factor (1..256), pattern
         self.other: dict = {}  # state kept for queries and stacks only (glClipPlane, names)
         self.warned: set[str] = set()  # the commands that warned in this context (once each)
         self.matrix_mode = int(C.GL_MODELVIEW)
@@ -254,22 +255,25 @@ class Context:
             self.flush()
 
     def _pend(self, kind: str, clip, lit, uv, texture, index, provoking=None, side=None,
-              offset=None, colors_from=None) -> None:
+              offset=None, colors_from=None, reset=None) -> None:
         """Queue points ("points": `index` the vertices) or segments ("lines": `index` the
         (S, 2) pairs) of one primitive, made into `phong.gl.lines` quadrilaterals when the
         batch draws, together with the primitives queued with them (one set of NumPy
-        operations for a frame's many small glBegin(GL_LINE_STRIP)s, not one per call)."""
+        operations for a frame's many small glBegin(GL_LINE_STRIP)s, not one per call).
+        reset : (S,) where glLineStipple's counter starts again."""
         key = draw.batch_key(self, primitive=True)
         if key != self._batch_key:
             self.flush()
             self._batch_key = key
         flat = self.shade_model == int(C.GL_FLAT)
         size = self.point_size if kind == "points" else self.line_width
+        stipple = (self.line_stipple if kind == "lines" and self.is_enabled(C.GL_LINE_STIPPLE)
+                   else None)
         group = (kind, id(texture) if texture is not None else None, size, flat,
                  self.viewport, self.height, self.depth_range, side is None, offset is None,
-                 colors_from is None)
+                 colors_from is None, stipple)
         self._pending.append((group, clip, lit, uv, texture, index, provoking, side, offset,
-                              colors_from))
+                              colors_from, reset))
         self._batch_vertices += clip.shape[0]
         if self._batch_vertices > BATCH_VERTICES:
             self.flush()
@@ -310,7 +314,8 @@ class Context:
                 quads = lines.lines(clip, lit, uv, index, joined(6, True), width=size,
                                     flat=flat, viewport=viewport, height=height,
                                     side=joined(7, False), offset=joined(8, False),
-                                    depth_range=depth_range)
+                                    depth_range=depth_range, stipple=run[0][0][10],
+                                    reset=joined(10, False))
             if quads is not None:
                 qclip, qlit, faces, provoking, quv = quads
                 self._batch.append((qclip, qlit, faces, provoking, quv, texture))
@@ -336,8 +341,10 @@ class Context:
                                                    texcoords)
         if mode == int(C.GL_POINTS):
             self._pend("points", clip, lit, uv, texture, order)
-        else:
-            self._pend("lines", clip, lit, uv, texture, pairs, pv)
+        else:  # the stipple counter starts again with the primitive, and each GL_LINES pair
+            reset = np.full(pairs.shape[0], mode == int(C.GL_LINES))
+            reset[0] = True
+            self._pend("lines", clip, lit, uv, texture, pairs, pv, reset=reset)
 
     def _submit_unfilled(self, faces, provoking, flags, clip, lit, uv, texture) -> None:
         """glPolygonMode's GL_LINE and GL_POINT: each triangle's facing decides its mode
@@ -377,9 +384,11 @@ class Context:
                 use = fl[:, [2, 0, 1]]
                 pairs = ends[use]
                 count = use.sum(axis=1)
+                reset = np.zeros(pairs.shape[0], bool)  # again with each triangle's edges
+                reset[(np.cumsum(count) - count)[count > 0]] = True
                 self._pend("lines", clip, lit, uv, texture, pairs.astype(np.int32),
                            np.repeat(pv, count), np.repeat(sd, count),
-                           None if offset is None else np.repeat(offset, count))
+                           None if offset is None else np.repeat(offset, count), reset=reset)
             else:
                 order = f[fl]
                 count = fl.sum(axis=1)

@@ -195,6 +195,43 @@ def line_corners(x1, y1, x2, y2, width: float) -> tuple[np.ndarray, ...]:
     return X, Y, s, swap
 
 
+def stippled(x1, y1, x2, y2, reset: np.ndarray, stipple: tuple[int, int]
+             ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(segment, s0, s1) of each "on" run of glLineStipple's pattern along segments in
+    window coordinates, as Mesa's draw module cuts them (draw_pipe_stipple.c): a segment's
+    length is max(|dx|, |dy|) pixels; pixel i of it is on where bit ((counter + i) / factor)
+    mod 16 of the pattern is set, counter the length drawn since the last reset (a
+    primitive's first segment, each segment of GL_LINES), counted in whole pixels; a run is
+    the part [s0, s1] of its segment (fractions of its length), drawn as a line of its own."""
+    factor, pattern = stipple
+    f32 = np.float32
+    length = np.maximum(np.abs(x2 - x1), np.abs(y2 - y1)).astype(f32)
+    length = np.where(np.isfinite(length), length, f32(0))
+    n = np.ceil(length).astype(np.int64)
+    # the counter advances by each segment's whole pixels, ceil(length): measured on
+    # Mesa 22.3 (a strip's second segment continues the pattern at ceil(first length))
+    group = np.cumsum(reset.astype(np.int64))
+    total = np.cumsum(n)
+    first = np.flatnonzero(np.r_[True, group[1:] != group[:-1]])
+    before = np.repeat(total[first] - n[first], np.diff(np.r_[first, group.size]))
+    counter = total - n - before  # the pixels drawn before it since the last reset
+    from phong.raster.request import SMALL_BYTES, require_memory
+
+    require_memory(int(n.sum()) * 48, "line stipple", floor=SMALL_BYTES)
+    seg = np.repeat(np.arange(n.size), n)
+    i = np.arange(seg.size) - np.repeat(np.cumsum(n) - n, n)
+    on = (pattern >> (((counter[seg] + i) // factor) & 15)) & 1 == 1
+    last = i == n[seg] - 1
+    starts = on & ((i == 0) | ~np.r_[False, on[:-1]])
+    ends = on & (last | ~np.r_[on[1:], False])
+    s_seg = seg[starts]
+    length64 = length.astype(np.float64)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s0 = i[starts] / length64[s_seg]
+        s1 = np.where(last[ends], 1.0, (i[ends] + 1) / length64[seg[ends]])
+    return s_seg, s0, np.minimum(s1, 1.0)
+
+
 def _between(v, closed_low: bool):
     """0 < v < 1 (0 <= v < 1 with closed_low): the diamond's intersection test."""
     return ((v >= 0) if closed_low else (v > 0)) & (v < 1)
@@ -243,69 +280,95 @@ def quad_faces(count: int) -> np.ndarray:
 def lines(clip: np.ndarray, colors: np.ndarray, uv: np.ndarray | None, pairs: np.ndarray,
           provoking: np.ndarray, *, width: float, flat: bool, viewport, height: int,
           side: np.ndarray | None = None, offset: np.ndarray | None = None,
-          depth_range=(0.0, 1.0)) -> tuple | None:
+          depth_range=(0.0, 1.0), stipple: tuple[int, int] | None = None,
+          reset: np.ndarray | None = None) -> tuple | None:
     """Segments `pairs` (S, 2) of vertices (clip (n, 4), colours (n, 2, 8), uv (n, k) or
     None) as quads: (clip (4Q, 4), colours (4Q, 2, 8), faces (2Q, 3), provoking (2Q,), uv
     or None), `Context._queue`'s order, or None when nothing is left after clipping.
     side : (S,) 1 where a segment takes its vertices' back colours (the edges of back-facing
     polygons); lines themselves always take the front ones (GL 2.1 §2.14.1).
     offset : (S,) window-depth offsets (a polygon's, glPolygonOffset with
-    GL_POLYGON_OFFSET_LINE) added to each segment's depth."""
+    GL_POLYGON_OFFSET_LINE) added to each segment's depth.
+    stipple : glLineStipple's (factor, pattern) when GL_LINE_STIPPLE is on; reset : (S,)
+        where the stipple counter starts again (`stippled`)."""
     a, b = clip[pairs[:, 0]], clip[pairs[:, 1]]
     t0, t1, kept = clip_segments(a, b)
     if not kept.any():
         return None
-    pairs, provoking, t0, t1 = pairs[kept], provoking[kept], t0[kept], t1[kept]
+    sel = np.flatnonzero(kept)
+    t0, t1 = t0[kept], t1[kept]
     a, b = a[kept], b[kept]
     ca = a + t0[:, None] * (b - a)
     cb = a + t1[:, None] * (b - a)
+    # each segment's end attributes: the clipped ends' interpolate in clip space (GL 2.1
+    # §2.12), the colours of the segment's side
+    ss = np.zeros(sel.size, np.int64) if side is None else side[sel]
+    va, vb = colors[pairs[sel, 0], ss], colors[pairs[sel, 1], ss]
+    f32 = np.float32
+    col_a = va + t0[:, None].astype(f32) * (vb - va)
+    col_b = va + t1[:, None].astype(f32) * (vb - va)
+    uv_a = uv_b = None
+    if uv is not None:
+        ua, ub = uv[pairs[sel, 0]], uv[pairs[sel, 1]]
+        uv_a = ua + t0[:, None].astype(f32) * (ub - ua)
+        uv_b = ua + t1[:, None].astype(f32) * (ub - ua)
     x1, y1 = window(ca, viewport, height)
     x2, y2 = window(cb, viewport, height)
+    if stipple is not None:
+        rs = np.ones(sel.size, bool) if reset is None else reset[sel]
+        seg, s0, s1 = stippled(x1, y1, x2, y2, rs, stipple)
+        # the on-runs as segments of their own: their ends in place (the screen fraction's
+        # clip parameter), their attributes linear in screen space, as draw_pipe_stipple's
+        # screen_interp makes them
+        wa, wb = ca[seg, 3], cb[seg, 3]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u0 = np.nan_to_num(s0 * wa / (s0 * wa + (1.0 - s0) * wb))[:, None]
+            u1 = np.nan_to_num(s1 * wa / (s1 * wa + (1.0 - s1) * wb))[:, None]
+        pa, pb = ca[seg], cb[seg]
+        ca, cb = pa + u0 * (pb - pa), pa + u1 * (pb - pa)
+        qa, qb = col_a[seg], col_b[seg]
+        col_a = qa + s0[:, None].astype(f32) * (qb - qa)
+        col_b = qa + s1[:, None].astype(f32) * (qb - qa)
+        if uv_a is not None and uv_b is not None:
+            qa, qb = uv_a[seg], uv_b[seg]
+            uv_a = qa + s0[:, None].astype(f32) * (qb - qa)
+            uv_b = qa + s1[:, None].astype(f32) * (qb - qa)
+        sel, ss = sel[seg], ss[seg]
+        x1, y1 = window(ca, viewport, height)
+        x2, y2 = window(cb, viewport, height)
     drawn = ((x1 != x2) | (y1 != y2)) & np.isfinite(x1) & np.isfinite(y1) & \
         np.isfinite(x2) & np.isfinite(y2)
     if not drawn.any():
         return None
     X, Y, s, swap = line_corners(x1[drawn], y1[drawn], x2[drawn], y2[drawn], width)
-    sel = np.flatnonzero(kept)[drawn]
-    pairs, provoking = pairs[drawn], provoking[drawn]
-    t0, t1, ca, cb = t0[drawn], t1[drawn], ca[drawn], cb[drawn]
+    sel, ss = sel[drawn], ss[drawn]
+    ca, cb, col_a, col_b = ca[drawn], cb[drawn], col_a[drawn], col_b[drawn]
     # llvmpipe's order of the ends (`line_corners`' swap): end a is the first corner's
-    pairs = np.where(swap[:, None], pairs[:, ::-1], pairs)
-    t0, t1 = np.where(swap, 1.0 - t1, t0), np.where(swap, 1.0 - t0, t1)
-    ca, cb = np.where(swap[:, None], cb, ca), np.where(swap[:, None], ca, cb)
-    # the clip-space parameter of each corner's place on the clipped segment (perspective)
+    w = swap[:, None]
+    ca, cb = np.where(w, cb, ca), np.where(w, ca, cb)
+    col_a, col_b = np.where(w, col_b, col_a), np.where(w, col_a, col_b)
+    # the clip-space parameter of each corner's place on the segment (perspective)
     wa, wb = ca[:, 3:4], cb[:, 3:4]
     with np.errstate(divide="ignore", invalid="ignore"):
-        t = s * wa / (s * wa + (1.0 - s) * wb)
-    t = np.nan_to_num(t)
-    T = t0[:, None] + t * (t1 - t0)[:, None]  # along the unclipped segment
-    A, B = clip[pairs[:, 0]][:, None, :], clip[pairs[:, 1]][:, None, :]
-    corners = to_clip(X, Y, A + T[..., None] * (B - A), viewport, height)
+        t = np.nan_to_num(s * wa / (s * wa + (1.0 - s) * wb))
+    tt = t[..., None]
+    corners = to_clip(X, Y, ca[:, None, :] + tt * (cb - ca)[:, None, :], viewport, height)
     if offset is not None:
         _add_depth(corners, offset[sel], depth_range)
     q = corners.shape[0]
-    if side is None:
-        ends = colors[:, 0]
-        colors_a, colors_b = ends[pairs[:, 0]], ends[pairs[:, 1]]
-        colors_p = ends[provoking]
-    else:
-        ss = side[sel]
-        colors_a = colors[pairs[:, 0], ss]
-        colors_b = colors[pairs[:, 1], ss]
-        colors_p = colors[provoking, ss]
     if flat:
-        col = np.repeat(colors_p[:, None, :], 4, axis=1)
+        col = np.repeat(colors[provoking[sel], ss][:, None, :], 4, axis=1)
     else:
-        tt = T[..., None].astype(np.float32)
-        col = colors_a[:, None, :] + tt * (colors_b - colors_a)[:, None, :]
+        col = col_a[:, None, :] + tt.astype(f32) * (col_b - col_a)[:, None, :]
     lit = np.zeros((q * 4, 2, colors.shape[2]), np.float32)
     lit[:, 0] = col.reshape(-1, colors.shape[2])
     lit[:, 1] = lit[:, 0]
     out_uv = None
-    if uv is not None:
-        ua, ub = uv[pairs[:, 0]][:, None, :], uv[pairs[:, 1]][:, None, :]
-        out_uv = (ua + T[..., None].astype(np.float32) * (ub - ua)).reshape(-1, uv.shape[1])
-        out_uv = np.ascontiguousarray(out_uv, dtype=np.float32)
+    if uv is not None and uv_a is not None and uv_b is not None:
+        ua, ub = uv_a[drawn], uv_b[drawn]
+        ua, ub = np.where(w, ub, ua), np.where(w, ua, ub)
+        out_uv = (ua[:, None, :] + tt.astype(f32) * (ub - ua)[:, None, :])
+        out_uv = np.ascontiguousarray(out_uv.reshape(-1, uv.shape[1]), dtype=np.float32)
     faces = quad_faces(q)
     return corners.reshape(-1, 4), lit, faces, faces[:, 0].copy(), out_uv
 

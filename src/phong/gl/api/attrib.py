@@ -24,7 +24,7 @@ GROUPS = {
     int(C.GL_LIGHTING_BIT): ("lights", "material", "light_model", "shade_model",
                              "color_material_face", "color_material_mode"),
     int(C.GL_POLYGON_BIT): ("cull_face_mode", "front_face", "polygon_offset", "polygon_mode"),
-    int(C.GL_LINE_BIT): ("line_width",),
+    int(C.GL_LINE_BIT): ("line_width", "line_stipple"),
     int(C.GL_POINT_BIT): ("point_size",),
     int(C.GL_DEPTH_BUFFER_BIT): ("depth_func", "depth_mask", "clear_depth"),
     int(C.GL_COLOR_BUFFER_BIT): ("clear_color",),

@@ -68,6 +68,8 @@ DOCS: dict[str, str] = {
     "glHint": "give an implementation hint (accepted) (GL 2.1 §5.6)",
     "glLineWidth": "set the width of lines, in whole pixels when drawn (GL 2.1 §3.4)",
     "glPointSize": "set the size of points, in whole pixels when drawn (GL 2.1 §3.3)",
+    "glLineStipple": "set the line stipple: factor and 16-bit pattern, drawn with "
+                     "GL_LINE_STIPPLE (GL 2.1 §3.4.2)",
     "glBlendFunc": "set the blend factors (blending itself warns when enabled) "
                    "(GL 2.1 §4.1.8)",
     "glColorMask": "enable or disable writes of each colour channel (GL 2.1 §4.2.2)",

@@ -94,6 +94,8 @@ def _get(ctx: Context, pname: int, call: str):
         int(C.GL_CURRENT_RASTER_POSITION_VALID): (int(raster(ctx).valid),),
         int(C.GL_CURRENT_RASTER_COLOR): raster(ctx).color,
         int(C.GL_LINE_WIDTH): (ctx.line_width,),
+        int(C.GL_LINE_STIPPLE_REPEAT): (ctx.line_stipple[0],),
+        int(C.GL_LINE_STIPPLE_PATTERN): (ctx.line_stipple[1],),
         int(C.GL_POINT_SIZE): (ctx.point_size,),
         int(C.GL_ALIASED_LINE_WIDTH_RANGE): (1.0, MAX_WIDTH),
         int(C.GL_ALIASED_POINT_SIZE_RANGE): (1.0, MAX_WIDTH),

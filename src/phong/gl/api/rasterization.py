@@ -1,6 +1,6 @@
 """How points, lines and polygons are rasterized (GL 2.1 §3.3-3.5): glPointSize,
-glLineWidth, glPolygonMode. Points and lines are drawn by `phong.gl.lines`, polygons drawn
-as lines or points by `Context._submit_unfilled`."""
+glLineWidth, glLineStipple, glPolygonMode. Points and lines are drawn by `phong.gl.lines`,
+polygons drawn as lines or points by `Context._submit_unfilled`."""
 
 from __future__ import annotations
 
@@ -41,3 +41,10 @@ def glPolygonMode(ctx, face, mode):
     face = int(face)
     ctx.polygon_mode = (int(mode) if face != int(C.GL_BACK) else front,
                         int(mode) if face != int(C.GL_FRONT) else back)
+
+
+@command
+def glLineStipple(ctx, factor, pattern):
+    """The line stipple (GL 2.1 §3.4.2): the factor clamped to [1, 256], the pattern's low
+    16 bits; drawn where GL_LINE_STIPPLE is enabled (`phong.gl.lines.stippled`)."""
+    ctx.line_stipple = (min(max(int(factor), 1), 256), int(pattern) & 0xFFFF)

@@ -59,8 +59,6 @@ GROUPS: list[tuple[str, str, str | None, bool]] = [
      False),
     (r"glGetClipPlane", "the equation of user clip plane GL_CLIP_PLANEi, in eye "
      "coordinates (GL 2.1 §6.1.11)", None, False),
-    (r"glLineStipple", "set the line stipple pattern (GL 2.1 §3.4.2)",
-     "line stippling is not implemented by phong.gl; lines are solid", False),
     (r"gl(Get)?PolygonStipple", "set or read the polygon stipple pattern (GL 2.1 §3.5.6)",
      "polygon stippling is not implemented by phong.gl; polygons are solid", False),
     (r"glPointParameter", "set a point parameter (GL 2.1 §3.3)",
