@@ -178,6 +178,23 @@ def test_polygon_mode_draws_edges_not_diagonals_and_points_at_vertices():
     assert not pixels(run_phong_frame()[0])
 
 
+def test_a_line_under_a_later_polygon_is_covered_by_it():
+    """Points and lines wait to be made quadrilaterals; what is drawn after them still
+    lands over them, in drawing order (culling off: the batches share their key)."""
+    gl.Context(20, 20)
+    _ortho(gl, 20, 20)
+    gl.glColor3f(1.0, 0.0, 0.0)
+    gl.glLineWidth(3.0)
+    gl.glBegin(gl.GL_LINES)
+    gl.glVertex2f(0.0, 10.0)
+    gl.glVertex2f(20.0, 10.0)
+    gl.glEnd()
+    gl.glColor3f(0.0, 0.0, 1.0)
+    gl.glRectf(5.0, 5.0, 15.0, 15.0)
+    gl.glFinish()
+    assert tuple(gl.current().color[10, 10, :3]) == (0, 0, 255)
+
+
 def test_primitives_queued_together_draw_as_drawn_one_by_one():
     """Points and segments are made into quadrilaterals when the batch draws, many
     primitives at once: the picture is the one of drawing (flushing) each alone."""

@@ -195,7 +195,7 @@ def test_keys_and_mouse_are_delivered_between_frames(tmp_path):
     got = builtins._got  # type: ignore[attr-defined]
     del builtins._got  # type: ignore[attr-defined]
     assert got == [("mouse", 0, 0, 10, 20), ("motion", 12, 22), ("mouse", 0, 1, 12, 22),
-                   ("key", b"a", 12, 22, 0), ("key", b"b", 12, 22, 2), ("special", 101)]
+                   ("key", b"a", 12, 22, 0), ("key", b"\x02", 12, 22, 2), ("special", 101)]
     # a frame, then one event per gap: the drag posts no redisplay, so it shares a gap
     assert len(result.frames) == 6 and result.ended == "waiting"
 
@@ -365,3 +365,128 @@ def test_the_command_reports_bad_input_in_one_line(tmp_path, args, match):
     assert run.returncode == 2
     assert match in run.stderr and len(run.stderr.strip().splitlines()) == 1
     assert "Traceback" not in run.stderr
+
+
+# -------------------------------------------------------------------- what a review found
+def test_bad_arguments_leave_the_process_as_it_was(tmp_path):
+    import phong.gl.glut.windows as W
+
+    state, argv, path = W.STATE, list(sys.argv), list(sys.path)
+    for kwargs in ({"timeout": -1.0}, {"seed": -3}, {"keep": 0}, {"fps": 1e9}):
+        with pytest.raises(InputError):
+            run_program(program(tmp_path, ANIMATED), **kwargs)
+    assert W.STATE is state and sys.argv == argv and sys.path == path
+
+
+def test_the_timeout_stops_a_program_that_keeps_its_own_handlers(tmp_path):
+    body = """
+    import signal
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    def display():
+        glClear(GL_COLOR_BUFFER_BIT)  # never swaps: no frame
+    def idle():
+        try:
+            glutPostRedisplay()
+        except:  # noqa: E722 - the program swallows everything
+            pass
+    glutInit()
+    glutInitDisplayMode(GLUT_DOUBLE)
+    glutCreateWindow("stubborn")
+    glutDisplayFunc(display)
+    glutIdleFunc(idle)
+    try:
+        glutMainLoop()
+    except KeyboardInterrupt:
+        sys.exit(0)
+    """
+    start = time.perf_counter()
+    with pytest.raises(ProgramError, match="stopped after 2 s"):
+        run_program(program(tmp_path, body), timeout=2.0)
+    assert time.perf_counter() - start < 60
+
+
+def test_a_programs_own_modules_do_not_outlive_its_run(tmp_path):
+    for name, colour in (("a", "1.0, 0.0, 0.0"), ("b", "0.0, 0.0, 1.0")):
+        folder = tmp_path / name
+        folder.mkdir()
+        (folder / "common.py").write_text(f"COLOUR = ({colour})\n")
+        program(folder, """
+        import common
+        def display():
+            glClearColor(*common.COLOUR, 1.0)
+            glClear(GL_COLOR_BUFFER_BIT)
+            glFlush()
+        glutInit()
+        glutCreateWindow("sibling")
+        glutDisplayFunc(display)
+        glutMainLoop()
+        """)
+    red = run_program(tmp_path / "a" / "prog.py").frames[0][0, 0]
+    blue = run_program(tmp_path / "b" / "prog.py").frames[0][0, 0]
+    assert tuple(red) == (255, 0, 0) and tuple(blue) == (0, 0, 255)
+    assert "common" not in sys.modules
+
+
+def test_a_name_phong_gl_lacks_is_an_import_error_not_a_module(tmp_path):
+    body = """
+    try:
+        from OpenGL.GL import glCreateShader
+        got = "imported"
+    except ImportError as e:
+        got = str(e)
+    import builtins; builtins._got = got
+    """
+    run_program(program(tmp_path, body))
+    import builtins
+
+    got = builtins._got  # type: ignore[attr-defined]
+    del builtins._got  # type: ignore[attr-defined]
+    assert "cannot import name 'glCreateShader'" in got
+
+
+def test_a_program_that_draws_between_its_own_loop_events(tmp_path):
+    body = """
+    glutInit()
+    glutInitDisplayMode(GLUT_DOUBLE)
+    glutCreateWindow("own loop")
+    glutDisplayFunc(lambda: None)
+    k = 0
+    while True:
+        glutMainLoopEvent()
+        k += 1
+        glClearColor(k / 10.0, 0.0, 0.0, 1.0)
+        glClear(GL_COLOR_BUFFER_BIT)
+        glutSwapBuffers()
+    """
+    result = run_program(program(tmp_path, body), frames=4, timeout=120)
+    assert result.drawn == 4 and len({int(f[0, 0, 0]) for f in result.frames}) == 4
+
+
+def test_the_command_passes_arguments_and_exit_status_and_scripted_frames(tmp_path):
+    path = program(tmp_path, """
+    def display():
+        glClearColor(float(sys.argv[1]), 0.0, 0.0, 1.0)
+        glClear(GL_COLOR_BUFFER_BIT)
+        glFlush()
+    def keyboard(key, x, y):
+        if key == b"q":
+            sys.exit(3)
+        glClearColor(0.0, 1.0, 0.0, 1.0)
+        glutPostRedisplay()
+    glutInit(sys.argv)
+    glutCreateWindow("args")
+    glutDisplayFunc(display)
+    glutKeyboardFunc(keyboard)
+    glutMainLoop()
+    """)
+    cmd = [sys.executable, "-m", "phong", "run", str(path), "-o", str(tmp_path / "o.png")]
+    run = subprocess.run([*cmd, "--", "1.0"], capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stderr
+    assert tuple(np.asarray(Image.open(tmp_path / "o.png"))[0, 0]) == (255, 0, 0)
+    # --keys without --frames: a frame after each key
+    run = subprocess.run([*cmd, "--keys", "x", "--", "1.0"], capture_output=True, text=True,
+                         timeout=600)
+    assert run.returncode == 0 and "2 frame(s)" in run.stderr, run.stderr
+    run = subprocess.run([*cmd, "--keys", "q", "--", "0.0"], capture_output=True, text=True,
+                         timeout=600)
+    assert run.returncode == 3, run.stderr

@@ -318,7 +318,14 @@ def _show_warning(message, category, filename, lineno, file=None, line=None) -> 
 
 
 def main(argv: list[str] | None = None) -> int:
+    argv = list(sys.argv[1:] if argv is None else argv)
+    program_args: list[str] = []
+    if argv[:1] == ["run"] and "--" in argv:  # `phong run PROG -o OUT -- ARGS`: the program's
+        cut = argv.index("--")
+        argv, program_args = argv[:cut], argv[cut + 1:]
     args = _parser().parse_args(argv)
+    if args.command == "run":
+        args.args = program_args
     warnings.showwarning = _show_warning
     previous = ({s: signal.signal(s, _stop) for s in STOP_SIGNALS}
                 if threading.current_thread() is threading.main_thread() else {})

@@ -245,7 +245,10 @@ class Context:
 
     def _queue(self, key: tuple, clip, lit, faces, provoking, uv, texture) -> None:
         """Queue triangles drawn under batch key `key`, flushing the batch before when the
-        key changes and after when it is big."""
+        key changes and after when it is big. Points and lines queued before them are
+        made quadrilaterals first: the batch keeps the drawing order."""
+        if self._pending:
+            self._resolve_pending()
         if key != self._batch_key:
             self.flush()
             self._batch_key = key

@@ -31,8 +31,12 @@ def virtual_time(now_ms: Callable[[], float], advance_ms: Callable[[float], None
 
     def sleep(s) -> None:
         s = float(s)
+        if s != s:
+            raise ValueError("Invalid value NaN (not a number)")
         if s < 0:
             raise ValueError("sleep length must be non-negative")
+        if s == float("inf"):
+            raise OverflowError("sleep length is too large")
         advance_ms(s * 1000.0)
 
     patched = {

@@ -3,7 +3,8 @@
 `--keys "m m Up ctrl+s Esc"`: each token one key, pressed and released: one character
 (glutKeyboardFunc gets it as bytes, as PyOpenGL passes it), a name (Esc, Enter, Space, Tab,
 Backspace, Delete: keyboard keys; Up, Down, Left, Right, PageUp, PageDown, Home, End,
-Insert, F1-F12: glutSpecialFunc's), with shift+, ctrl+ and alt+ prefixes (glutGetModifiers).
+Insert, F1-F12: glutSpecialFunc's), with shift+, ctrl+ and alt+ prefixes (glutGetModifiers;
+shift+a types b"A", ctrl+c b"\x03", as freeglut passes them).
 
 `--mouse "left,200,150 right,10,10,down drag,40,30 move,5,5 wheelup,100,100"`: each token
 `button,x,y` (a press and a release there), `button,x,y,down|up`, `drag,x,y` (glutMotionFunc,
@@ -68,7 +69,10 @@ def parse_keys(text: str, where: str = "--keys") -> list[Event]:
                                  "or alt", where=where)
             bits |= MODIFIERS[m.lower()]
         if len(name) == 1:
-            events.append(Event("key", name.encode("latin-1", "replace"), modifiers=bits))
+            ch = name.upper() if bits & 1 else name  # shift+a types "A", as freeglut passes it
+            if bits & 2 and ch.upper() in "@ABCDEFGHIJKLMNOPQRSTUVWXYZ[\\]^_":
+                ch = chr(ord(ch.upper()) - 64)  # ctrl+c is "\x03", as X's keymap makes it
+            events.append(Event("key", ch.encode("latin-1", "replace"), modifiers=bits))
         elif name.lower() in KEY_NAMES:
             events.append(Event("key", KEY_NAMES[name.lower()], modifiers=bits))
         elif name.lower() in SPECIAL:

@@ -22,6 +22,7 @@ from __future__ import annotations
 import heapq
 from collections import deque
 from dataclasses import dataclass, field
+from time import monotonic as wall  # the real clock: `phong.run.clock` patches time's
 from typing import Any
 
 from phong.gl.glut import windows as W
@@ -33,6 +34,12 @@ class LoopEnded(BaseException):  # noqa: N818 - a control-flow signal, not an er
     the program's code after it does not run."""
 
 
+class TimedOut(BaseException):  # noqa: N818 - a control-flow signal, not an error
+    """Raised at the loop's next pass once `phong run --timeout` has passed: a
+    BaseException, so that the program's `except Exception` or `except KeyboardInterrupt`
+    does not keep it running."""
+
+
 @dataclass
 class Loop:
     """The loop's state. frames : the number of frames to capture; fps : the virtual
@@ -42,12 +49,16 @@ class Loop:
     fps: float = 30.0
     events: Any = field(default_factory=deque)  # a sequence of Event, kept as a deque
     captured: list = field(default_factory=list)  # (H, W, 3) uint8 per frame, top row first
+    keep: str | int = "all"  # "all" frames, the "last" only, or frame K only
+    count: int = 0  # frames drawn (captured holds those `keep` keeps)
+    deadline: float | None = None  # `wall()` time after which the run stops (TimedOut)
     ended: bool = False
     left: bool = False  # glutLeaveMainLoop
     window: int = 0  # the window frames come from (the first created)
     mouse: tuple[int, int] = (0, 0)
     buttons: set = field(default_factory=set)
     passes: int = 0
+    seen: int = 0  # frames at the program's last glutMainLoopEvent
     fresh_frame: bool = False  # a frame was captured since the last scripted event
     entered: bool = False  # a scripted mouse event has brought the pointer in
 
@@ -71,17 +82,24 @@ class Loop:
         raise LoopEnded
 
     def event(self) -> None:
-        """glutMainLoopEvent, called by a program that runs its own loop: one pass, then
-        the end of the program once the loop is done (its `while True:` would not stop)."""
-        self.step()
+        """glutMainLoopEvent, called by a program that runs its own loop: one pass (frames it
+        drew since the last call count as progress), then the end of the program once the
+        loop is done (its `while True:` would not stop)."""
+        if self.count > self.seen:
+            self.fresh_frame = True
+        self.step(outside=self.count > self.seen)
+        self.seen = self.count
         if self._done():
             raise LoopEnded
 
-    def step(self) -> None:
-        """One pass of the loop (glutMainLoopEvent, and glutMainLoop's idle call)."""
+    def step(self, outside: bool = False) -> None:
+        """One pass of the loop (glutMainLoopEvent, and glutMainLoop's idle call); outside:
+        the program drew a frame of its own since the last pass."""
+        if self.deadline is not None and wall() > self.deadline:
+            raise TimedOut
         self.passes += 1
-        before = len(self.captured)
-        progressed = self._map_windows()
+        before = self.count
+        progressed = self._map_windows() or outside
         if self.events and self.fresh_frame and not self._done():
             self._deliver(self.events.popleft())
             self.fresh_frame = False
@@ -93,7 +111,7 @@ class Loop:
         if W.STATE.idle is not None and not self._done():
             W.STATE.idle()
             progressed = True
-        W.STATE.clock_ms += 1000.0 / self.fps if len(self.captured) > before else 1.0
+        W.STATE.clock_ms += 1000.0 / self.fps if self.count > before else 1.0
         if not progressed and not self._done():
             if W.STATE.timers:
                 W.STATE.clock_ms = max(W.STATE.clock_ms, W.STATE.timers[0][0])
@@ -104,7 +122,7 @@ class Loop:
 
     # ------------------------------------------------------------------ the pass
     def _done(self) -> bool:
-        return (self.ended or len(self.captured) >= self.frames
+        return (self.ended or self.count >= self.frames
                 or not any(not w.parent for w in W.STATE.windows.values()))
 
     def _map_windows(self) -> bool:
@@ -157,12 +175,28 @@ class Loop:
         return fired
 
     def _capture(self, wid: int) -> None:
-        if wid != self.window or len(self.captured) >= self.frames:
+        if wid != self.window or self.count >= self.frames:
             return
+        self.capture_window(wid)
+
+    def capture_window(self, wid: int) -> None:
+        """Window wid's framebuffer as the next frame (kept as `keep` says)."""
+        from phong.raster.request import SMALL_BYTES, require_memory
+
         ctx = W.STATE.windows[wid].ctx
         ctx.flush()  # type: ignore[attr-defined]
-        self.captured.append(ctx.color[::-1, :, :3].copy())  # type: ignore[attr-defined]
+        self.count += 1
         self.fresh_frame = True
+        wanted = self.keep == "all" or self.keep == "last" or self.keep == self.count
+        if not wanted:
+            return
+        rgb = ctx.color[::-1, :, :3]  # type: ignore[attr-defined]
+        if self.keep == "all":
+            require_memory(rgb.nbytes, f"frame {self.count} of the run (--frames; keep "
+                           "fewer, or write a single PNG)", floor=SMALL_BYTES)
+        else:
+            self.captured.clear()
+        self.captured.append(rgb.copy())
 
     # ------------------------------------------------------------------ input
     def _deliver(self, e: Event) -> None:

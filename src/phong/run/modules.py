@@ -18,6 +18,7 @@ import contextlib
 import ctypes
 import importlib.abc
 import importlib.machinery
+import re
 import sys
 import types
 from collections.abc import Iterator
@@ -135,6 +136,11 @@ class _Finder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
                                   "and OpenGL.GLUT from phong.gl)", name=name)
         if name in self.served:
             return self.served[name]
+        parent, _, last = name.rpartition(".")
+        if re.match(r"(gl|GL_|glu|GLU_|glut|GLUT_)", last) and not re.match(
+                r"GL_\d", last):  # `from OpenGL.GL import glNothing`: a name, not a module
+            raise ImportError(f"cannot import name {last!r} from {parent!r}: phong.gl has no "
+                              f"{last} (it serves GL 1.x, GLU and GLUT)", name=name)
         family = _family(name)
         if family is None:
             raise ImportError(f"{name} is not served by phong run (it serves OpenGL.GL, "
@@ -155,11 +161,11 @@ def _alias(name: str, of: types.ModuleType) -> types.ModuleType:
 def served() -> Iterator[dict[str, types.ModuleType]]:
     """While active, `import OpenGL...` gives phong.gl's modules; then sys.modules and
     sys.meta_path are as they were."""
+    made = modules()
+    finder = _Finder(made)
     saved = {k: v for k, v in sys.modules.items() if k == "OpenGL" or k.startswith("OpenGL.")}
     for k in saved:
         del sys.modules[k]
-    made = modules()
-    finder = _Finder(made)
     sys.meta_path.insert(0, finder)
     try:
         yield made

@@ -218,7 +218,7 @@ DOCS: dict[str, str] = {
     "glutStrokeWidth": "a stroke font character's advance in model units",
     "glutStrokeLength": "a string's width in model units in a stroke font (its longest line)",
     "glutStrokeHeight": "a stroke font's height in model units: 152.38 (GLUT's Roman)",
-    "glLight": "PyOpenGL's glLight: glLightfv(light, pname, params)",
+    "glLight": "PyOpenGL's glLight: glLightfv for an array, glLightf for one number",
     "glRotate": "PyOpenGL's glRotate: glRotated(angle, x, y, z)",
     "glScale": "PyOpenGL's glScale: glScaled(x, y, z)",
     "glTranslate": "PyOpenGL's glTranslate: glTranslated(x, y, z)",

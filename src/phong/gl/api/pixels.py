@@ -70,6 +70,9 @@ def _raster_pos(ctx, x, y, z=0.0, w=1.0) -> None:
 
 
 def _window_pos(ctx, x, y, z=0.0) -> None:
+    if not all(math.isfinite(float(v)) and abs(float(v)) < 2.0**31 for v in (x, y, z)):
+        _set(ctx, RasterPos(valid=False))  # no window position: nothing draws from it
+        return
     near, far = ctx.depth_range
     zc = min(max(float(z), 0.0), 1.0)
     _set(ctx, RasterPos(float(x), float(y), near + zc * (far - near), True,
@@ -130,19 +133,23 @@ def draw_bitmap(ctx, width: int, height: int, xorig: float, yorig: float, xmove:
     pos = raster(ctx)
     if not pos.valid:
         return
-    if mask is not None and mask.any():
-        ctx.flush()  # what was drawn before is under it
-        x0 = math.floor(pos.x - xorig)
-        y0 = math.floor(pos.y - yorig)
-        ys, xs = np.nonzero(mask)
-        xs, ys = xs + x0, ys + y0
+    ox, oy = pos.x - float(xorig), pos.y - float(yorig)
+    if mask is not None and math.isfinite(ox) and math.isfinite(oy) and \
+            abs(ox) < 2.0**31 and abs(oy) < 2.0**31:
+        x0, y0 = math.floor(ox), math.floor(oy)
         x_lo, y_lo, x_hi, y_hi = 0, 0, ctx.width, ctx.height
         if ctx.is_enabled(C.GL_SCISSOR_TEST):
             sx, sy, sw, sh = ctx.scissor
             x_lo, y_lo = max(x_lo, sx), max(y_lo, sy)
             x_hi, y_hi = min(x_hi, sx + sw), min(y_hi, sy + sh)
-        keep = (xs >= x_lo) & (xs < x_hi) & (ys >= y_lo) & (ys < y_hi)
-        xs, ys = xs[keep], ys[keep]
+        # only the part of the bitmap over the framebuffer is looked at
+        i0, i1 = max(x_lo - x0, 0), min(x_hi - x0, width)
+        j0, j1 = max(y_lo - y0, 0), min(y_hi - y0, height)
+        seen = mask[j0:max(j1, j0), i0:max(i1, i0)]
+        ys, xs = np.nonzero(seen)
+        if xs.size:
+            ctx.flush()  # what was drawn before is under it
+        xs, ys = xs + x0 + i0, ys + y0 + j0
         z = np.float32(min(max(pos.z, 0.0), 1.0))
         if ctx.is_enabled(C.GL_DEPTH_TEST):
             d = ctx.depth[ys, xs]
@@ -152,7 +159,9 @@ def draw_bitmap(ctx, width: int, height: int, xorig: float, yorig: float, xmove:
                 ctx.depth[ys, xs] = z
         rgba = np.clip(np.rint(np.array(pos.color) * 255.0), 0, 255).astype(np.uint8)
         ctx.color[ys, xs] = rgba
-    _set(ctx, RasterPos(pos.x + float(xmove), pos.y + float(ymove), pos.z, True, pos.color))
+    nx, ny = pos.x + float(xmove), pos.y + float(ymove)
+    ok = math.isfinite(nx) and math.isfinite(ny) and abs(nx) < 2.0**31 and abs(ny) < 2.0**31
+    _set(ctx, RasterPos(nx, ny, pos.z, True, pos.color) if ok else RasterPos(valid=False))
 
 
 _DEPTH_TESTS: dict[int, Any] = {
@@ -171,7 +180,8 @@ def _bitmap_first(cmd):
         if len(args) == 7 and _is_integer(args[0]) and _is_integer(args[1]):
             w, h = int(args[0]), int(args[1])
             if w > 0 and h > 0 and args[6] is not None:
-                require_memory(3 * w * h + row_bytes(w, 8) * h, f"glBitmap({w}, {h})",
+                # the packed rows, their bits unpacked (a byte each), the mask
+                require_memory(3 * row_bytes(w, 8) * 8 * h, f"glBitmap({w}, {h})",
                                floor=SMALL_BYTES)
                 client_memory(args[6], np.uint8, "glBitmap", "bitmap", row_bytes(w, 8) * h)
         return cmd(*args)

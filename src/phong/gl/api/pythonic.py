@@ -32,34 +32,49 @@ def _numbers(name: str, args: tuple, sizes: tuple[int, ...]) -> tuple:
 
 
 def glVertex(*args):
-    """glVertex(x, y[, z[, w]]) or glVertex(sequence): glVertex2d/3d/4d by the count."""
+    """glVertex(x, y[, z[, w]]) or glVertex(sequence): glVertex2d/3d/4d by the count (the
+    values go on as given: the command checks them)."""
     v = _numbers("glVertex", args, (2, 3, 4))
-    return vars(geometry)[f"glVertex{len(v)}d"](*(float(x) for x in v))
+    return vars(geometry)[f"glVertex{len(v)}d"](*v)
 
 
 def glColor(*args):
     """glColor(r, g, b[, a]) or glColor(sequence): glColor3d or glColor4d by the count."""
     v = _numbers("glColor", args, (3, 4))
-    return vars(geometry)[f"glColor{len(v)}d"](*(float(x) for x in v))
+    return vars(geometry)[f"glColor{len(v)}d"](*v)
 
 
 def glRasterPos(*args):
     """glRasterPos(x, y[, z[, w]]) or glRasterPos(sequence): glRasterPos2d/3d/4d."""
     v = _numbers("glRasterPos", args, (2, 3, 4))
-    return vars(pixels)[f"glRasterPos{len(v)}d"](*(float(x) for x in v))
+    return vars(pixels)[f"glRasterPos{len(v)}d"](*v)
+
+
+def _vector(param) -> bool:
+    """Whether a parameter is an array (sequence, NumPy or ctypes array), not one number."""
+    return not isinstance(param, (str, bytes)) and (
+        isinstance(param, (Sequence, np.ndarray)) or hasattr(param, "__len__"))
 
 
 def glMaterial(face, pname, param):
-    """glMaterialfv for a sequence, glMaterialf for one number."""
-    if isinstance(param, (Sequence, np.ndarray)) and not isinstance(param, (str, bytes)):
+    """glMaterialfv for an array (as PyOpenGL, a ctypes one too), glMaterialf for one
+    number."""
+    if _vector(param):
         return lighting.glMaterialfv(face, pname, param)
     return lighting.glMaterialf(face, pname, param)
+
+
+def glLight(light, pname, param):
+    """glLightfv for an array, glLightf for one number (GL_SPOT_CUTOFF, 45.0)."""
+    if _vector(param):
+        return lighting.glLightfv(light, pname, param)
+    return lighting.glLightf(light, pname, param)
 
 
 def glTexParameter(target, pname, param):
     """glTexParameterfv for a sequence, glTexParameteri for an integer, glTexParameterf
     otherwise."""
-    if isinstance(param, (Sequence, np.ndarray)) and not isinstance(param, (str, bytes)):
+    if _vector(param):
         return textures.glTexParameterfv(target, pname, param)
     if isinstance(param, (int, np.integer)):
         return textures.glTexParameteri(target, pname, param)
@@ -71,4 +86,3 @@ glTexCoord = vars(geometry)["glTexCoord2d"]
 glRotate = matrices.glRotated
 glScale = matrices.glScaled
 glTranslate = matrices.glTranslated
-glLight = lighting.glLightfv

@@ -65,6 +65,7 @@ class _Glut:
     timers: list = field(default_factory=list)  # heap of (due ms, order, function, value)
     timer_count: int = 0
     clock_ms: float = 0.0  # the virtual clock of `phong run`'s loop
+    last_window: int = 0  # the last window id given
     modifiers: int = 0  # GLUT_ACTIVE_* of the input event being delivered
     size: tuple[int, int] | None = None  # `phong run --size`: every window's size
     loop: Any = None  # `phong run`'s running loop (`phong.run.loop.Loop`), or None
@@ -134,7 +135,8 @@ def _create_window(title, size: tuple[int, int], parent: int = 0) -> int:
     if STATE.size is not None and not parent:
         size = STATE.size
     ctx = context.Context(max(size[0], 1), max(size[1], 1))
-    wid = max(STATE.windows, default=0) + 1
+    STATE.last_window += 1  # freeglut's ids only grow: a destroyed window's is not reused
+    wid = STATE.last_window
     STATE.windows[wid] = Window(ctx, title.decode() if isinstance(title, bytes) else str(title),
                                 parent=parent,
                                 double=bool(STATE.display_mode & int(C.GLUT_DOUBLE)))
@@ -334,6 +336,7 @@ def glutTimerFunc(milliseconds, function, value):
     if STATE.loop is None:
         _warn("glutTimerFunc", "phong.gl has no event loop outside `phong run`; timers "
               "never fire")
+        return
     STATE.timer_count += 1
     heapq.heappush(STATE.timers, (STATE.clock_ms + max(int(milliseconds), 0),
                                   STATE.timer_count, function, value))
