@@ -442,6 +442,45 @@ def bitmaps(g):
     g.glBitmap(20, 10, 0, 0, 0, 0, pattern)
 
 
+def draw_pixels(g):
+    """glDrawPixels: RGB bytes under alignment 1, RGBA floats with a row length and skips,
+    LUMINANCE, zoomed (2, 3) and mirrored (-1, 1), behind and in front of a quad (the depth
+    test), and at an invalid raster position (nothing)."""
+    _ortho(g)
+    g.glEnable(g.GL_DEPTH_TEST)
+    g.glColor3f(0.2, 0.3, 0.9)
+    g.glBegin(g.GL_QUADS)
+    for x, y in [(60, 60), (150, 60), (150, 110), (60, 110)]:
+        g.glVertex3f(x, y, 0.0)
+    g.glEnd()
+    rng = np.random.default_rng(7)
+    rgb = rng.integers(0, 256, (9, 13, 3), dtype=np.uint8)
+    g.glPixelStorei(g.GL_UNPACK_ALIGNMENT, 1)
+    g.glRasterPos2f(10.3, 12.7)
+    g.glDrawPixels(13, 9, g.GL_RGB, g.GL_UNSIGNED_BYTE, rgb.tobytes())
+    rgba = rng.uniform(-0.2, 1.2, (10, 16, 4)).astype(np.float32)
+    g.glPixelStorei(g.GL_UNPACK_ROW_LENGTH, 16)
+    g.glPixelStorei(g.GL_UNPACK_SKIP_PIXELS, 3)
+    g.glPixelStorei(g.GL_UNPACK_SKIP_ROWS, 2)
+    g.glRasterPos3f(40.0, 10.0, -0.5)  # in front of the quad (depth 0.25 < 0.5)
+    g.glDrawPixels(11, 7, g.GL_RGBA, g.GL_FLOAT, rgba.tobytes())
+    g.glPixelStorei(g.GL_UNPACK_ROW_LENGTH, 0)
+    g.glPixelStorei(g.GL_UNPACK_SKIP_PIXELS, 0)
+    g.glPixelStorei(g.GL_UNPACK_SKIP_ROWS, 0)
+    lum = rng.integers(0, 256, (6, 8), dtype=np.uint8)
+    g.glPixelZoom(2.0, 3.0)
+    g.glRasterPos3f(70.5, 70.2, 0.5)  # behind the quad: hidden
+    g.glDrawPixels(8, 6, g.GL_LUMINANCE, g.GL_UNSIGNED_BYTE, lum.tobytes())
+    g.glRasterPos3f(100.5, 20.2, -0.5)
+    g.glDrawPixels(8, 6, g.GL_LUMINANCE, g.GL_UNSIGNED_BYTE, lum.tobytes())
+    g.glPixelZoom(-1.0, 1.0)
+    g.glRasterPos2f(150.0, 40.0)
+    g.glDrawPixels(8, 6, g.GL_LUMINANCE, g.GL_UNSIGNED_BYTE, lum.tobytes())
+    g.glPixelZoom(1.0, 1.0)
+    g.glRasterPos3f(10.0, 100.0, 3.0)  # invalid
+    g.glDrawPixels(13, 9, g.GL_RGB, g.GL_UNSIGNED_BYTE, rgb.tobytes())
+
+
 def _stippled(mode, factor, pattern, lo, hi, seed=5):
     """glLineStipple on a strip or pairs of random points from lo to hi (window pixels)."""
     def program(g):
@@ -493,6 +532,7 @@ MESA_PROGRAMS = {
     "stipple_strip_factor_3": _stippled("GL_LINE_STRIP", 3, 0xAAAA, 5, 155),
     "stipple_pairs_clipped": _stippled("GL_LINES", 2, 0x33FF, -40, 200),
     "stipple_perspective": stippled_perspective,
+    "draw_pixels": draw_pixels,
 }
 
 

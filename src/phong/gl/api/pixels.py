@@ -1,5 +1,6 @@
-"""The current raster position and bitmaps (GL 2.1 §2.13, §3.7.7): glRasterPos, glWindowPos,
-glBitmap. GLUT's bitmap characters are glBitmap calls (`phong.gl.glut.fonts`).
+"""The current raster position, bitmaps and pixel rectangles (GL 2.1 §2.13, §3.6, §3.7.7):
+glRasterPos, glWindowPos, glBitmap, glDrawPixels, glPixelZoom. GLUT's bitmap characters are
+glBitmap calls (`phong.gl.glut.fonts`).
 
 glRasterPos transforms its point as a vertex (modelview, projection, the view-volume test,
 viewport and depth range) and takes the colour a vertex there would get (lit when lighting
@@ -206,3 +207,92 @@ def glBitmap(ctx, width, height, xorig, yorig, xmove, ymove, bitmap):
 
 
 glBitmap = _bitmap_first(glBitmap)
+
+
+def _fragments(ctx, xs: np.ndarray, ys: np.ndarray, rgba: np.ndarray, z: float) -> None:
+    """Write fragments at window pixels (xs, ys) of colours rgba (N, 4) uint8 at depth z,
+    through the scissor and depth tests (the queued triangles drawn first)."""
+    x_lo, y_lo, x_hi, y_hi = 0, 0, ctx.width, ctx.height
+    if ctx.is_enabled(C.GL_SCISSOR_TEST):
+        sx, sy, sw, sh = ctx.scissor
+        x_lo, y_lo = max(x_lo, sx), max(y_lo, sy)
+        x_hi, y_hi = min(x_hi, sx + sw), min(y_hi, sy + sh)
+    keep = (xs >= x_lo) & (xs < x_hi) & (ys >= y_lo) & (ys < y_hi)
+    xs, ys, rgba = xs[keep], ys[keep], rgba[keep]
+    if not xs.size:
+        return
+    ctx.flush()
+    zz = np.float32(min(max(z, 0.0), 1.0))
+    if ctx.is_enabled(C.GL_DEPTH_TEST):
+        d = ctx.depth[ys, xs]
+        passes = _DEPTH_TESTS[ctx.depth_func](np.full_like(d, zz), d)
+        xs, ys, rgba = xs[passes], ys[passes], rgba[passes]
+        if ctx.depth_mask:
+            ctx.depth[ys, xs] = zz
+    ctx.color[ys, xs] = rgba
+
+
+def _iround(v: float) -> int:
+    """Mesa's IROUND: to the nearest whole number, halves away from zero."""
+    return int(math.floor(v + 0.5)) if v >= 0 else -int(math.floor(-v + 0.5))
+
+
+def _zoomed(origin: float, zoom: float, n: int, limit: int) -> tuple[np.ndarray, np.ndarray]:
+    """(window pixels, source indices) along one axis: pixel i of n covers the window from
+    origin + zoom i to origin + zoom (i + 1) (GL 2.1 §3.6.5); a window pixel takes it when
+    its centre is inside, within [0, limit)."""
+    a, b = origin, origin + zoom * n
+    lo, hi = min(a, b), max(a, b)
+    first = max(int(math.ceil(lo - 0.5)), 0)
+    last = min(int(math.ceil(hi - 0.5)), limit)  # centres k + 0.5 in [lo, hi)
+    k = np.arange(first, max(last, first))
+    i = np.floor((k + 0.5 - origin) / zoom).astype(np.int64)
+    ok = (i >= 0) & (i < n)
+    return k[ok], i[ok]
+
+
+@command
+def glPixelZoom(ctx, xfactor, yfactor):
+    """The zoom of glDrawPixels (GL 2.1 §3.6.5)."""
+    ctx.other["pixel zoom"] = (float(xfactor), float(yfactor))
+
+
+@command
+def glDrawPixels(ctx, width, height, format, type, pixels):
+    """Draw a rectangle of pixels at the raster position, zoomed by glPixelZoom, through the
+    scissor and depth tests (GL 2.1 §3.6.4-§3.6.5; colour formats; unpacked as
+    glTexImage2D's, `textures.unpack`)."""
+    from phong.gl.api.command import _bad_enum
+    from phong.gl.api.textures import FORMATS, PIXEL_TYPES, unpack
+
+    w, h = int(width), int(height)
+    if w < 0 or h < 0:
+        return ctx.error(C.GL_INVALID_VALUE, "glDrawPixels", f"size {w}x{h}: negative")
+    if int(format) not in FORMATS:
+        if int(format) in (int(C.GL_DEPTH_COMPONENT), int(C.GL_STENCIL_INDEX),
+                           int(C.GL_COLOR_INDEX)):
+            from phong.gl.api.command import warn_once
+
+            return warn_once(ctx, "glDrawPixels", f"{C.name_of(format)} pixels are not drawn "
+                             "by phong.gl (colour formats are)")
+        return _bad_enum(ctx, "glDrawPixels", "format", format)
+    if int(type) not in PIXEL_TYPES:
+        return _bad_enum(ctx, "glDrawPixels", "type", type)
+    pos = raster(ctx)
+    if not pos.valid or not w or not h:
+        return None
+    rgba = unpack(ctx, "glDrawPixels", w, h, int(format), int(type), pixels)
+    if rgba is None:
+        return None
+    zx, zy = ctx.other.get("pixel zoom", (1.0, 1.0))
+    if not (zx and zy and math.isfinite(zx) and math.isfinite(zy)):
+        return None
+    # Mesa rounds the raster position to whole pixels first (IROUND), measured
+    cols, si = _zoomed(float(_iround(pos.x)), zx, w, ctx.width)
+    rows, sj = _zoomed(float(_iround(pos.y)), zy, h, ctx.height)
+    if not cols.size or not rows.size:
+        return None
+    quant = np.rint(np.clip(np.nan_to_num(rgba), 0.0, 1.0) * 255.0).astype(np.uint8)
+    yy, xx = np.meshgrid(rows, cols, indexing="ij")
+    jj, ii = np.meshgrid(sj, si, indexing="ij")
+    _fragments(ctx, xx.reshape(-1), yy.reshape(-1), quant[jj, ii].reshape(-1, 4), pos.z)

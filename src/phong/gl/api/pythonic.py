@@ -18,11 +18,15 @@ def _numbers(name: str, args: tuple, sizes: tuple[int, ...]) -> tuple:
     """The arguments, or the one sequence given, as a tuple whose length is in `sizes`."""
     if len(args) == 1 and not np.isscalar(args[0]):
         try:
+            n = len(args[0])
+            if n > 4:  # only 2 to 4 are ever read: no need to look at more
+                raise GLArgumentError(f"{name} takes {' or '.join(map(str, sizes))} numbers "
+                                      f"(or one sequence of them), a sequence of {n} given")
             a = np.asarray(args[0])
             if a.dtype.kind not in "biuf":
                 raise TypeError(a.dtype)
             args = tuple(a.astype(np.float64).reshape(-1))
-        except (TypeError, ValueError):
+        except (TypeError, ValueError, OverflowError, MemoryError):
             raise GLArgumentError(f"{name}: {args[0]!r:.40} is not a sequence of numbers") \
                 from None
     if len(args) not in sizes:
