@@ -481,6 +481,21 @@ def draw_pixels(g):
     g.glDrawPixels(13, 9, g.GL_RGB, g.GL_UNSIGNED_BYTE, rgb.tobytes())
 
 
+def copy_pixels(g):
+    """glCopyPixels: rectangles of a drawn scene copied, zoomed and flipped, through the
+    depth test."""
+    draw_pixels(g)
+    g.glPixelZoom(1.0, 1.0)
+    g.glRasterPos3f(60.0, 5.0, -0.9)
+    g.glCopyPixels(8, 10, 30, 20, g.GL_COLOR)
+    g.glPixelZoom(2.0, -1.0)
+    g.glRasterPos3f(100.0, 118.0, -0.9)
+    g.glCopyPixels(5, 5, 20, 12, g.GL_COLOR)
+    g.glPixelZoom(1.0, 1.0)
+    g.glRasterPos3f(5.0, 60.0, 0.9)  # behind the quad where they meet
+    g.glCopyPixels(30, 0, 40, 40, g.GL_COLOR)
+
+
 def _stippled(mode, factor, pattern, lo, hi, seed=5):
     """glLineStipple on a strip or pairs of random points from lo to hi (window pixels)."""
     def program(g):
@@ -533,6 +548,7 @@ MESA_PROGRAMS = {
     "stipple_pairs_clipped": _stippled("GL_LINES", 2, 0x33FF, -40, 200),
     "stipple_perspective": stippled_perspective,
     "draw_pixels": draw_pixels,
+    "copy_pixels": copy_pixels,
 }
 
 

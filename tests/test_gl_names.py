@@ -80,7 +80,7 @@ UNDRAWN = [("glFogf", ("GL_FOG_DENSITY", 0.5), "fog is not drawn"),
            ("glTexImage1D", ("GL_TEXTURE_1D", 0, 3, 1, 0, "GL_RGB", "GL_UNSIGNED_BYTE",
                              b"\0\0\0"), "GL_TEXTURE_2D"),
            ("glAccum", ("GL_ACCUM", 0.5), "accumulation"),
-           ("glCopyPixels", (0, 0, 1, 1, "GL_COLOR"), "glCopyPixels"),
+           ("glPixelTransferf", ("GL_RED_SCALE", 2.0), "pixel transfer"),
            ("glMap1f", ("GL_MAP1_VERTEX_3", 0.0, 1.0, 3, 2, [0.0] * 6), "evaluators"),
            ("glSelectBuffer", (64,), "selection"),
            ("glPolygonStipple", (b"\xff" * 128,), "stippling")]

@@ -1,6 +1,6 @@
-"""The current raster position, bitmaps and pixel rectangles (GL 2.1 §2.13, §3.6, §3.7.7):
-glRasterPos, glWindowPos, glBitmap, glDrawPixels, glPixelZoom. GLUT's bitmap characters are
-glBitmap calls (`phong.gl.glut.fonts`).
+"""The current raster position, bitmaps and pixel rectangles (GL 2.1 §2.13, §3.6, §3.7.7,
+§4.3.3): glRasterPos, glWindowPos, glBitmap, glDrawPixels, glCopyPixels, glPixelZoom. GLUT's
+bitmap characters are glBitmap calls (`phong.gl.glut.fonts`).
 
 glRasterPos transforms its point as a vertex (modelview, projection, the view-volume test,
 viewport and depth range) and takes the colour a vertex there would get (lit when lighting
@@ -249,6 +249,44 @@ def _zoomed(origin: float, zoom: float, n: int, limit: int) -> tuple[np.ndarray,
     i = np.floor((k + 0.5 - origin) / zoom).astype(np.int64)
     ok = (i >= 0) & (i < n)
     return k[ok], i[ok]
+
+
+@command
+def glCopyPixels(ctx, x, y, width, height, type):
+    """Copy a rectangle of the framebuffer's colours to the raster position, zoomed by
+    glPixelZoom, through the scissor and depth tests (GL 2.1 §4.3.3); pixels outside the
+    framebuffer read as undefined in GL, here as black."""
+    from phong.gl.api.command import _bad_enum, warn_once
+
+    w, h = int(width), int(height)
+    if w < 0 or h < 0:
+        return ctx.error(C.GL_INVALID_VALUE, "glCopyPixels", f"size {w}x{h}: negative")
+    kind = int(type)
+    if kind in (int(C.GL_DEPTH), int(C.GL_STENCIL)):
+        return warn_once(ctx, "glCopyPixels", f"{C.name_of(type)} copies are not drawn by "
+                         "phong.gl (GL_COLOR ones are)")
+    if kind != int(C.GL_COLOR):
+        return _bad_enum(ctx, "glCopyPixels", "type", type)
+    pos = raster(ctx)
+    if not pos.valid or not w or not h:
+        return None
+    ctx.flush()
+    x0, y0 = int(x), int(y)
+    src = np.zeros((h, w, 4), np.uint8)
+    i0, i1 = max(-x0, 0), min(ctx.width - x0, w)
+    j0, j1 = max(-y0, 0), min(ctx.height - y0, h)
+    if i1 > i0 and j1 > j0:
+        src[j0:j1, i0:i1] = ctx.color[y0 + j0:y0 + j1, x0 + i0:x0 + i1]
+    zx, zy = ctx.other.get("pixel zoom", (1.0, 1.0))
+    if not (zx and zy and math.isfinite(zx) and math.isfinite(zy)):
+        return None
+    cols, si = _zoomed(float(_iround(pos.x)), zx, w, ctx.width)
+    rows, sj = _zoomed(float(_iround(pos.y)), zy, h, ctx.height)
+    if not cols.size or not rows.size:
+        return None
+    yy, xx = np.meshgrid(rows, cols, indexing="ij")
+    jj, ii = np.meshgrid(sj, si, indexing="ij")
+    _fragments(ctx, xx.reshape(-1), yy.reshape(-1), src[jj, ii].reshape(-1, 4), pos.z)
 
 
 @command

@@ -29,8 +29,8 @@ from phong.raster.request import SMALL_BYTES, require_memory
 _TEX = ("phong.gl applies only GL_TEXTURE_2D and GL_TEXTURE_CUBE_MAP images of texture unit 0 "
         "given by glTexImage2D, glTexSubImage2D or gluBuild2DMipmaps; this call changes nothing "
         "drawn")
-_PIXELS = ("glCopyPixels, pixel transfer and pixel maps are not implemented by phong.gl; the "
-           "framebuffer is unchanged")
+_PIXELS = ("pixel transfer and pixel maps are not implemented by phong.gl; pixels are drawn "
+           "as they are")
 _IMAGING = "the imaging subset is not implemented by phong.gl; pixel transfers are unchanged"
 _SELECT = ("selection and feedback are not implemented by phong.gl; glRenderMode reports "
            "no hits")
@@ -81,8 +81,6 @@ GROUPS: list[tuple[str, str, str | None, bool]] = [
      False),
     (r"glEval(Coord|Point|Mesh)", "evaluate the enabled maps (GL 2.1 §5.1)",
      "evaluators are not drawn by phong.gl; the curve or surface is missing", True),
-    (r"glCopyPixels", "copy a pixel rectangle to the raster position (GL 2.1 §4.3.3)",
-     _PIXELS, False),
     (r"glPixel(Transfer|Map)|glGetPixelMap", "set or read pixel transfer or maps "
      "(GL 2.1 §3.6.3)", _PIXELS, False),
     (r"gl(Get)?(ColorTable|ColorSubTable|CopyColorTable|CopyColorSubTable|Convolution"
