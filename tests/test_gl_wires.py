@@ -23,6 +23,7 @@ import sys
 
 import numpy as np
 import pytest
+from gl.feedback import osmesa_setup
 
 from phong.errors import InputError
 from phong.gl.glut import wires as W
@@ -345,34 +346,7 @@ def draw(glut, case):
 '''
 
 REFERENCE = PRELUDE + r'''
-try:
-    import numpy as np
-    from OpenGL import GL, osmesa
-    from OpenGL.raw.GL.VERSION import GL_1_0 as R
-    W = H = 64
-    ctx = osmesa.OSMesaCreateContextAttribs(
-        [osmesa.OSMESA_FORMAT, GL.GL_RGBA, osmesa.OSMESA_DEPTH_BITS, 24,
-         osmesa.OSMESA_PROFILE, osmesa.OSMESA_COMPAT_PROFILE, 0], None)
-    buf = (GL.GLubyte * (W * H * 4))()
-    if not ctx or not osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, W, H):
-        raise RuntimeError("no OSMesa context")
-except Exception as exc:
-    print("unavailable:", type(exc).__name__, exc)
-    sys.exit(3)
-
-GL.glMatrixMode(GL.GL_PROJECTION)
-GL.glLoadIdentity()
-GL.glOrtho(-8, 8, -8, 8, -8, 8)
-GL.glMatrixMode(GL.GL_MODELVIEW)
-GL.glLoadIdentity()
-GL.glBindTexture(GL.GL_TEXTURE_2D, GL.glGenTextures(1))
-GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 1, 1, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
-                b"\xff\xff\xff\xff")
-GL.glTexGenfv(GL.GL_S, GL.GL_OBJECT_PLANE, (1, 0, 0, 0))
-GL.glTexGenfv(GL.GL_T, GL.GL_OBJECT_PLANE, (0, 1, 0, 0))
-GL.glTexGenfv(GL.GL_R, GL.GL_OBJECT_PLANE, (0, 0, 1, 0))
-NBUF = 1 << 22
-fb = (ctypes.c_float * NBUF)()
+''' + osmesa_setup(64, "1 << 22") + r'''
 glut, glut_why = load_glut()
 
 

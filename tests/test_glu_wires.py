@@ -24,6 +24,7 @@ import sys
 
 import numpy as np
 import pytest
+from gl.feedback import osmesa_setup
 
 from phong.gl import constants as C
 from phong.gl.glu import wires as W
@@ -376,34 +377,7 @@ def test_big_disk_is_quick():
 REFERENCE = r'''
 import ctypes, json, os, sys
 os.environ["PYOPENGL_PLATFORM"] = "osmesa"
-try:
-    import numpy as np
-    from OpenGL import GL, GLU, osmesa
-    from OpenGL.raw.GL.VERSION import GL_1_0 as R
-    W = H = 64
-    ctx = osmesa.OSMesaCreateContextAttribs(
-        [osmesa.OSMESA_FORMAT, GL.GL_RGBA, osmesa.OSMESA_DEPTH_BITS, 24,
-         osmesa.OSMESA_PROFILE, osmesa.OSMESA_COMPAT_PROFILE, 0], None)
-    buf = (GL.GLubyte * (W * H * 4))()
-    if not ctx or not osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, W, H):
-        raise RuntimeError("no OSMesa context")
-except Exception as exc:
-    print("unavailable:", type(exc).__name__, exc)
-    sys.exit(3)
-
-GL.glMatrixMode(GL.GL_PROJECTION)
-GL.glLoadIdentity()
-GL.glOrtho(-8, 8, -8, 8, -8, 8)
-GL.glMatrixMode(GL.GL_MODELVIEW)
-GL.glLoadIdentity()
-GL.glBindTexture(GL.GL_TEXTURE_2D, GL.glGenTextures(1))
-GL.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA, 1, 1, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
-                b"\xff\xff\xff\xff")
-GL.glTexGenfv(GL.GL_S, GL.GL_OBJECT_PLANE, (1, 0, 0, 0))
-GL.glTexGenfv(GL.GL_T, GL.GL_OBJECT_PLANE, (0, 1, 0, 0))
-GL.glTexGenfv(GL.GL_R, GL.GL_OBJECT_PLANE, (0, 0, 1, 0))
-NBUF = 1 << 23
-fb = (ctypes.c_float * NBUF)()
+''' + osmesa_setup(64, "1 << 23") + r'''
 GEN = (GL.GL_TEXTURE_GEN_S, GL.GL_TEXTURE_GEN_T, GL.GL_TEXTURE_GEN_R)
 STYLE = {"line": GLU.GLU_LINE, "silhouette": GLU.GLU_SILHOUETTE, "point": GLU.GLU_POINT}
 NORMALS = {"smooth": GLU.GLU_SMOOTH, "flat": GLU.GLU_FLAT, "none": GLU.GLU_NONE}

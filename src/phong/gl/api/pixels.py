@@ -71,7 +71,7 @@ def _raster_pos(ctx, x, y, z=0.0, w=1.0) -> None:
 
 
 def _window_pos(ctx, x, y, z=0.0) -> None:
-    if not all(math.isfinite(float(v)) and abs(float(v)) < 2.0**31 for v in (x, y, z)):
+    if not all(_whole(float(v)) for v in (x, y, z)):
         _set(ctx, RasterPos(valid=False))  # no window position: nothing draws from it
         return
     near, far = ctx.depth_range
@@ -135,34 +135,35 @@ def draw_bitmap(ctx, width: int, height: int, xorig: float, yorig: float, xmove:
     if not pos.valid:
         return
     ox, oy = pos.x - float(xorig), pos.y - float(yorig)
-    if mask is not None and math.isfinite(ox) and math.isfinite(oy) and \
-            abs(ox) < 2.0**31 and abs(oy) < 2.0**31:
+    if mask is not None and _whole(ox) and _whole(oy):
         x0, y0 = math.floor(ox), math.floor(oy)
-        x_lo, y_lo, x_hi, y_hi = 0, 0, ctx.width, ctx.height
-        if ctx.is_enabled(C.GL_SCISSOR_TEST):
-            sx, sy, sw, sh = ctx.scissor
-            x_lo, y_lo = max(x_lo, sx), max(y_lo, sy)
-            x_hi, y_hi = min(x_hi, sx + sw), min(y_hi, sy + sh)
+        x_lo, y_lo, x_hi, y_hi = _box(ctx)
         # only the part of the bitmap over the framebuffer is looked at
         i0, i1 = max(x_lo - x0, 0), min(x_hi - x0, width)
         j0, j1 = max(y_lo - y0, 0), min(y_hi - y0, height)
-        seen = mask[j0:max(j1, j0), i0:max(i1, i0)]
-        ys, xs = np.nonzero(seen)
-        if xs.size:
-            ctx.flush()  # what was drawn before is under it
-        xs, ys = xs + x0 + i0, ys + y0 + j0
-        z = np.float32(min(max(pos.z, 0.0), 1.0))
-        if ctx.is_enabled(C.GL_DEPTH_TEST):
-            d = ctx.depth[ys, xs]
-            passes = _DEPTH_TESTS[ctx.depth_func](np.full_like(d, z), d)
-            xs, ys = xs[passes], ys[passes]
-            if ctx.depth_mask:
-                ctx.depth[ys, xs] = z
+        ys, xs = np.nonzero(mask[j0:max(j1, j0), i0:max(i1, i0)])
         rgba = np.clip(np.rint(np.array(pos.color) * 255.0), 0, 255).astype(np.uint8)
-        ctx.color[ys, xs] = rgba
+        _fragments(ctx, xs + x0 + i0, ys + y0 + j0, np.broadcast_to(rgba, (xs.size, 4)),
+                   pos.z)
     nx, ny = pos.x + float(xmove), pos.y + float(ymove)
-    ok = math.isfinite(nx) and math.isfinite(ny) and abs(nx) < 2.0**31 and abs(ny) < 2.0**31
+    ok = _whole(nx) and _whole(ny)
     _set(ctx, RasterPos(nx, ny, pos.z, True, pos.color) if ok else RasterPos(valid=False))
+
+
+def _whole(v: float) -> bool:
+    """Whether a window coordinate is finite and within int32, as GL's fixed point needs."""
+    return math.isfinite(v) and abs(v) < 2.0**31
+
+
+def _box(ctx) -> tuple[int, int, int, int]:
+    """(x_lo, y_lo, x_hi, y_hi): the framebuffer's pixels inside the scissor box when its
+    test is on."""
+    x_lo, y_lo, x_hi, y_hi = 0, 0, ctx.width, ctx.height
+    if ctx.is_enabled(C.GL_SCISSOR_TEST):
+        sx, sy, sw, sh = ctx.scissor
+        x_lo, y_lo = max(x_lo, sx), max(y_lo, sy)
+        x_hi, y_hi = min(x_hi, sx + sw), min(y_hi, sy + sh)
+    return x_lo, y_lo, x_hi, y_hi
 
 
 _DEPTH_TESTS: dict[int, Any] = {
@@ -212,11 +213,7 @@ glBitmap = _bitmap_first(glBitmap)
 def _fragments(ctx, xs: np.ndarray, ys: np.ndarray, rgba: np.ndarray, z: float) -> None:
     """Write fragments at window pixels (xs, ys) of colours rgba (N, 4) uint8 at depth z,
     through the scissor and depth tests (the queued triangles drawn first)."""
-    x_lo, y_lo, x_hi, y_hi = 0, 0, ctx.width, ctx.height
-    if ctx.is_enabled(C.GL_SCISSOR_TEST):
-        sx, sy, sw, sh = ctx.scissor
-        x_lo, y_lo = max(x_lo, sx), max(y_lo, sy)
-        x_hi, y_hi = min(x_hi, sx + sw), min(y_hi, sy + sh)
+    x_lo, y_lo, x_hi, y_hi = _box(ctx)
     keep = (xs >= x_lo) & (xs < x_hi) & (ys >= y_lo) & (ys < y_hi)
     xs, ys, rgba = xs[keep], ys[keep], rgba[keep]
     if not xs.size:
@@ -251,6 +248,23 @@ def _zoomed(origin: float, zoom: float, n: int, limit: int) -> tuple[np.ndarray,
     return k[ok], i[ok]
 
 
+def _rectangle(ctx, pos: RasterPos, src: np.ndarray) -> None:
+    """Draw pixels src (h, w, 4) uint8, bottom row first, at raster position pos, zoomed by
+    glPixelZoom (glDrawPixels, glCopyPixels); Mesa rounds the position to whole pixels first
+    (IROUND), measured."""
+    h, w = src.shape[:2]
+    zx, zy = ctx.other.get("pixel zoom", (1.0, 1.0))
+    if not (zx and zy and math.isfinite(zx) and math.isfinite(zy)):
+        return
+    cols, si = _zoomed(float(_iround(pos.x)), zx, w, ctx.width)
+    rows, sj = _zoomed(float(_iround(pos.y)), zy, h, ctx.height)
+    if not cols.size or not rows.size:
+        return
+    yy, xx = np.meshgrid(rows, cols, indexing="ij")
+    jj, ii = np.meshgrid(sj, si, indexing="ij")
+    _fragments(ctx, xx.reshape(-1), yy.reshape(-1), src[jj, ii].reshape(-1, 4), pos.z)
+
+
 @command
 def glCopyPixels(ctx, x, y, width, height, type):
     """Copy a rectangle of the framebuffer's colours to the raster position, zoomed by
@@ -277,16 +291,7 @@ def glCopyPixels(ctx, x, y, width, height, type):
     j0, j1 = max(-y0, 0), min(ctx.height - y0, h)
     if i1 > i0 and j1 > j0:
         src[j0:j1, i0:i1] = ctx.color[y0 + j0:y0 + j1, x0 + i0:x0 + i1]
-    zx, zy = ctx.other.get("pixel zoom", (1.0, 1.0))
-    if not (zx and zy and math.isfinite(zx) and math.isfinite(zy)):
-        return None
-    cols, si = _zoomed(float(_iround(pos.x)), zx, w, ctx.width)
-    rows, sj = _zoomed(float(_iround(pos.y)), zy, h, ctx.height)
-    if not cols.size or not rows.size:
-        return None
-    yy, xx = np.meshgrid(rows, cols, indexing="ij")
-    jj, ii = np.meshgrid(sj, si, indexing="ij")
-    _fragments(ctx, xx.reshape(-1), yy.reshape(-1), src[jj, ii].reshape(-1, 4), pos.z)
+    _rectangle(ctx, pos, src)
 
 
 @command
@@ -322,15 +327,5 @@ def glDrawPixels(ctx, width, height, format, type, pixels):
     rgba = unpack(ctx, "glDrawPixels", w, h, int(format), int(type), pixels)
     if rgba is None:
         return None
-    zx, zy = ctx.other.get("pixel zoom", (1.0, 1.0))
-    if not (zx and zy and math.isfinite(zx) and math.isfinite(zy)):
-        return None
-    # Mesa rounds the raster position to whole pixels first (IROUND), measured
-    cols, si = _zoomed(float(_iround(pos.x)), zx, w, ctx.width)
-    rows, sj = _zoomed(float(_iround(pos.y)), zy, h, ctx.height)
-    if not cols.size or not rows.size:
-        return None
-    quant = np.rint(np.clip(np.nan_to_num(rgba), 0.0, 1.0) * 255.0).astype(np.uint8)
-    yy, xx = np.meshgrid(rows, cols, indexing="ij")
-    jj, ii = np.meshgrid(sj, si, indexing="ij")
-    _fragments(ctx, xx.reshape(-1), yy.reshape(-1), quant[jj, ii].reshape(-1, 4), pos.z)
+    _rectangle(ctx, pos, np.rint(np.clip(np.nan_to_num(rgba), 0.0, 1.0) * 255.0).astype(
+        np.uint8))

@@ -83,20 +83,17 @@ def glut_solid_sphere(radius, slices, stacks) -> list[DrawCall]:
     return _strips(verts, norms, np.concatenate([a.reshape(-1) for a in idx]), stacks)
 
 
-def glut_solid_cone(base, height, slices, stacks) -> list[DrawCall]:
-    """``glutSolidCone``: the base disk (z = 0, normal -z) as one ``GL_TRIANGLE_STRIP`` around
-    the centre, then ``stacks`` side strips up to the apex at z = ``height`` (the apex ring is
-    ``slices`` coincident vertices with the side normals). Port of ``fghGenerateCone`` /
-    ``fghCone``."""
-    slices, stacks = int(slices), int(stacks)
-    if slices == 0 or stacks < 1:
-        return []
+def cone_arrays(base, height, slices: int, stacks: int) -> tuple[np.ndarray, np.ndarray]:
+    """``fghGenerateCone``'s vertex and normal arrays, shared by the solid and the wire cone:
+    the base centre, the base ring (normal -z), then ``stacks + 1`` side rings from z = 0 to
+    the apex (the side normals)."""
     base, height = _F(base), _F(height)
     zstep = height / _F(stacks)
     rstep = base / _F(stacks)
-    hyp = math.sqrt(float(height * height + base * base))
-    cosn = _F(float(height) / hyp)
-    sinn = _F(float(base) / hyp)
+    hyp = np.float64(math.sqrt(float(height * height + base * base)))   # in double
+    with np.errstate(all="ignore"):  # x / 0 as C computes it: inf or nan
+        cosn = _F(np.float64(height) / hyp)
+        sinn = _F(np.float64(base) / hyp)
     sint, cost = _circle_table(-slices, False)
     sint, cost = sint[:slices], cost[:slices]
     z, r = _F(0.0), base
@@ -108,9 +105,20 @@ def glut_solid_cone(base, height, slices, stacks) -> list[DrawCall]:
         norms.append(side_n)
         z = _F(z + zstep)
         r = _F(r - rstep)
+    return np.concatenate(verts), np.concatenate(norms)
+
+
+def glut_solid_cone(base, height, slices, stacks) -> list[DrawCall]:
+    """``glutSolidCone``: the base disk (z = 0, normal -z) as one ``GL_TRIANGLE_STRIP`` around
+    the centre, then ``stacks`` side strips up to the apex at z = ``height`` (the apex ring is
+    ``slices`` coincident vertices with the side normals). Port of ``fghGenerateCone`` /
+    ``fghCone``."""
+    slices, stacks = int(slices), int(stacks)
+    if slices == 0 or stacks < 1:
+        return []
+    verts, norms = cone_arrays(base, height, slices, stacks)
     idx = _base_and_side_strips(slices, stacks)
-    return _strips(np.concatenate(verts), np.concatenate(norms),
-                   np.concatenate([a.reshape(-1) for a in idx]), stacks + 1)
+    return _strips(verts, norms, np.concatenate([a.reshape(-1) for a in idx]), stacks + 1)
 
 
 def _base_and_side_strips(slices: int, stacks: int) -> list[np.ndarray]:
@@ -125,18 +133,15 @@ def _base_and_side_strips(slices: int, stacks: int) -> list[np.ndarray]:
     return idx
 
 
-def glut_solid_cylinder(radius, height, slices, stacks) -> list[DrawCall]:
-    """``glutSolidCylinder`` (freeglut extension): the z = 0 cap, ``stacks`` side strips and the
-    z = ``height`` cap, each one ``GL_TRIANGLE_STRIP``. Port of ``fghGenerateCylinder`` /
-    ``fghCylinder``."""
-    slices, stacks = int(slices), int(stacks)
-    if slices == 0 or stacks < 1:
-        return []
+def cylinder_arrays(radius, height, slices: int, stacks: int
+                    ) -> tuple[np.ndarray, np.ndarray]:
+    """``fghGenerateCylinder``'s vertex and normal arrays, shared by the solid and the wire
+    cylinder: the z = 0 centre and ring (normal -z), ``stacks + 1`` side rings (radial
+    normals), the top ring (normal +z) and the top centre."""
     radf, height = _F(radius), _F(height)
     zstep = height / _F(stacks)
     sint, cost = _circle_table(-slices, False)
     sint, cost = sint[:slices], cost[:slices]
-    nvert = slices * (stacks + 3) + 2
     z = _F(0.0)
     verts = [_xyz(0, 0, 0), _xyz(cost * radf, sint * radf, z)]
     norms = [_xyz(0, 0, -1), np.tile(_xyz(0, 0, -1), (slices, 1))]
@@ -148,12 +153,23 @@ def glut_solid_cylinder(radius, height, slices, stacks) -> list[DrawCall]:
     z = _F(z - zstep)
     verts += [_xyz(cost * radf, sint * radf, z), _xyz(0, 0, height)]
     norms += [np.tile(_xyz(0, 0, 1), (slices, 1)), _xyz(0, 0, 1)]
+    return np.concatenate(verts), np.concatenate(norms)
+
+
+def glut_solid_cylinder(radius, height, slices, stacks) -> list[DrawCall]:
+    """``glutSolidCylinder`` (freeglut extension): the z = 0 cap, ``stacks`` side strips and the
+    z = ``height`` cap, each one ``GL_TRIANGLE_STRIP``. Port of ``fghGenerateCylinder`` /
+    ``fghCylinder``."""
+    slices, stacks = int(slices), int(stacks)
+    if slices == 0 or stacks < 1:
+        return []
+    verts, norms = cylinder_arrays(radius, height, slices, stacks)
+    nvert = slices * (stacks + 3) + 2
     j = np.arange(slices)
     idx = _base_and_side_strips(slices, stacks)
     off = 1 + (stacks + 2) * slices
     idx.append(np.stack([np.append(off + j, off), np.full(slices + 1, nvert - 1)], 1))
-    return _strips(np.concatenate(verts), np.concatenate(norms),
-                   np.concatenate([a.reshape(-1) for a in idx]), stacks + 2)
+    return _strips(verts, norms, np.concatenate([a.reshape(-1) for a in idx]), stacks + 2)
 
 
 def glut_solid_torus(inner_radius, outer_radius, sides, rings) -> list[DrawCall]:

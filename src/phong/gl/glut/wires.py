@@ -28,7 +28,6 @@ Each draw call becomes one :class:`~phong.gl.shapes.DrawCall` with its indices e
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 
 import numpy as np
@@ -128,30 +127,6 @@ def glut_wire_sphere(radius: float, slices: int, stacks: int) -> list[DrawCall]:
     return _wire(verts, norms, GL_LINE_STRIP, meridians, parallels)
 
 
-def _cone_verts(base, height, slices: int, stacks: int):
-    """``fghGenerateCone``'s arrays: the base centre, the base ring (normal -z), then
-    ``stacks + 1`` side rings from z = 0 to the apex (the side normals)."""
-    base, height = _F(base), _F(height)
-    zstep = height / _F(stacks)
-    rstep = base / _F(stacks)
-    hyp = np.float64(math.sqrt(float(height * height + base * base)))   # in double
-    with np.errstate(all="ignore"):  # x / 0 as C computes it: inf or nan
-        cosn = _F(np.float64(height) / hyp)
-        sinn = _F(np.float64(base) / hyp)
-    sint, cost = _S._circle_table(-slices, False)
-    sint, cost = sint[:slices], cost[:slices]
-    z, r = _F(0.0), base
-    verts = [_xyz(0, 0, z), _xyz(cost * r, sint * r, z)]
-    norms = [_xyz(0, 0, -1), np.tile(_xyz(0, 0, -1), (slices, 1))]
-    side_n = _xyz(cost * cosn, sint * cosn, sinn)
-    for _ in range(stacks + 1):
-        verts.append(_xyz(cost * r, sint * r, z))
-        norms.append(side_n)
-        z = _F(z + zstep)
-        r = _F(r - rstep)
-    return np.concatenate(verts), np.concatenate(norms)
-
-
 def _slice_lines(slices: int, stacks: int) -> np.ndarray:
     """The cone's and cylinder's slice lines: (1, 2 slices) indices, for each slice the side
     vertex at z = 0 and the one ``stacks`` rings up."""
@@ -175,30 +150,9 @@ def glut_wire_cone(base: float, height: float, slices: int, stacks: int) -> list
         return []
     if slices < 0:
         raise _fatal("glutWireCone", slices)
-    verts, norms = _cone_verts(base, height, slices, stacks)
+    verts, norms = _S.cone_arrays(base, height, slices, stacks)
     return _wire(verts, norms, GL_LINES, _slice_lines(slices, stacks),
                  _side_rings(slices, stacks))
-
-
-def _cylinder_verts(radius, height, slices: int, stacks: int):
-    """``fghGenerateCylinder``'s arrays: the z = 0 centre and ring (normal -z), ``stacks + 1``
-    side rings (radial normals), the top ring (normal +z) and the top centre."""
-    radf, height = _F(radius), _F(height)
-    zstep = height / _F(stacks)
-    sint, cost = _S._circle_table(-slices, False)
-    sint, cost = sint[:slices], cost[:slices]
-    z = _F(0.0)
-    verts = [_xyz(0, 0, 0), _xyz(cost * radf, sint * radf, z)]
-    norms = [_xyz(0, 0, -1), np.tile(_xyz(0, 0, -1), (slices, 1))]
-    side_n = _xyz(cost, sint, 0)
-    for _ in range(stacks + 1):
-        verts.append(_xyz(cost * radf, sint * radf, z))
-        norms.append(side_n)
-        z = _F(z + zstep)
-    z = _F(z - zstep)
-    verts += [_xyz(cost * radf, sint * radf, z), _xyz(0, 0, height)]
-    norms += [np.tile(_xyz(0, 0, 1), (slices, 1)), _xyz(0, 0, 1)]
-    return np.concatenate(verts), np.concatenate(norms)
 
 
 def glut_wire_cylinder(radius: float, height: float, slices: int,
@@ -213,7 +167,7 @@ def glut_wire_cylinder(radius: float, height: float, slices: int,
         return []
     if slices < 0:
         raise _fatal("glutWireCylinder", slices)
-    verts, norms = _cylinder_verts(radius, height, slices, stacks)
+    verts, norms = _S.cylinder_arrays(radius, height, slices, stacks)
     return _wire(verts, norms, GL_LINES, _slice_lines(slices, stacks),
                  _side_rings(slices, stacks + 1))
 
