@@ -275,7 +275,8 @@ def test_a_program_that_never_draws_is_stopped_by_the_timeout(tmp_path):
 
 @pytest.mark.parametrize("kwargs,match", [
     ({"frames": 0}, "frames"), ({"fps": 0.0}, "fps"), ({"size": (0, 10)}, "size"),
-    ({"timeout": -1.0}, "timeout"), ({"seed": -2}, "seed")])
+    ({"timeout": -1.0}, "timeout"), ({"seed": -2}, "seed"), ({"events": ["a"]}, "events"),
+    ({"argv": [1]}, "argv"), ({"keep": "first"}, "keep"), ({"size": (10.5, 3)}, "size")])
 def test_bad_arguments_are_input_errors(tmp_path, kwargs, match):
     with pytest.raises(InputError, match=match):
         run_program(program(tmp_path, ANIMATED), **kwargs)

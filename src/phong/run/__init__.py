@@ -107,6 +107,18 @@ def run_program(program: str | os.PathLike, *, argv: Sequence[str] = (), frames:
         raise InputError(f"timeout is {timeout!r}; expected seconds > 0", where="phong run")
     if seed is not None and (not isinstance(seed, int) or isinstance(seed, bool) or seed < 0):
         raise InputError(f"seed is {seed!r}; expected a whole number >= 0", where="phong run")
+    try:
+        events, argv = list(events), list(argv)
+    except TypeError:
+        raise InputError("events and argv must be sequences (of Event values, of str)",
+                         where="phong run") from None
+    if not all(isinstance(e, Event) for e in events):
+        bad = next(e for e in events if not isinstance(e, Event))
+        raise InputError(f"events holds {bad!r:.40}; expected phong.run.Event values "
+                         "(parse_keys, parse_mouse)", where="phong run")
+    if not all(isinstance(a, str) for a in argv):
+        raise InputError("argv holds a value that is not a str; expected the program's "
+                         "arguments as strings", where="phong run")
     if keep not in ("all", "last") and not (isinstance(keep, int) and not isinstance(
             keep, bool) and keep >= 1):
         raise InputError(f"keep is {keep!r}; expected 'all', 'last' or a frame number >= 1",
