@@ -6,6 +6,8 @@ a triangle (strip, fan) or quad (strip), and the first vertex of a polygon.
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from phong.gl import constants as C
@@ -15,8 +17,30 @@ TRIANGLE_MODES = (C.GL_TRIANGLES, C.GL_TRIANGLE_STRIP, C.GL_TRIANGLE_FAN, C.GL_Q
 OTHER_MODES = (C.GL_POINTS, C.GL_LINES, C.GL_LINE_LOOP, C.GL_LINE_STRIP)
 
 
+# primitives of fewer vertices keep their triangulation (`triangulate`)
+CACHED_BELOW = 4096
+
+
 def triangulate(mode: int, n: int, split_13: bool = False) -> tuple[np.ndarray, np.ndarray]:
-    """(faces (F, 3) int32, provoking (F,) int32) for n vertices drawn as `mode`.
+    """(faces (F, 3) int32, provoking (F,) int32) for n vertices drawn as `mode`, new arrays
+    (the caller's to keep or change).
+
+    A program draws the same sizes again and again (a height field's rows, a sphere's
+    strips): small primitives' triangles are made once (`_triangles`) and copied.
+    """
+    if n < CACHED_BELOW:
+        faces, provoking = _triangles(int(mode), int(n), bool(split_13))
+        return faces.copy(), provoking.copy()
+    return _triangulate(mode, n, split_13)
+
+
+@functools.lru_cache(maxsize=256)
+def _triangles(mode: int, n: int, split_13: bool) -> tuple[np.ndarray, np.ndarray]:
+    return _triangulate(mode, n, split_13)
+
+
+def _triangulate(mode: int, n: int, split_13: bool) -> tuple[np.ndarray, np.ndarray]:
+    """`triangulate`'s arrays, made.
 
     Incomplete trailing primitives are dropped, as GL does. Strip triangles keep one
     winding (odd ones swap their first two vertices). Points and lines draw no triangles.

@@ -40,12 +40,48 @@ CONTEXT_BYTES_PER_PIXEL = 28
 # queued vertices that make a batch draw before the next glFlush: big enough that classic
 # programs draw in a few batches, small enough that queueing is not what runs out of memory
 BATCH_VERTICES = 1 << 20
+# draws of fewer vertices are lit with the draws beside them when their batch draws
+# (`Context._defer`); bigger ones fill the parallel kernels alone
+DEFER_BELOW = 4096
 
 # GL_COLOR_MATERIAL: glColorMaterial's face -> material sides, mode -> material colours
 _TRACKED_SIDES = {int(C.GL_FRONT): (0,), int(C.GL_BACK): (1,), int(C.GL_FRONT_AND_BACK): (0, 1)}
 _TRACKED_FIELDS = {int(C.GL_AMBIENT): ("ambient",), int(C.GL_DIFFUSE): ("diffuse",),
                    int(C.GL_AMBIENT_AND_DIFFUSE): ("ambient", "diffuse"),
                    int(C.GL_SPECULAR): ("specular",), int(C.GL_EMISSION): ("emission",)}
+
+
+def _light_pending(pending: list) -> None:
+    """Transform and light the pending primitives' deferred vertices (`Context._pend`'s
+    job), each run of them lit alike at once, and give each its clip and lit arrays."""
+    start = 0
+    while start < len(pending):
+        if pending[start][11] is None:
+            start += 1
+            continue
+        light = pending[start][11][0]
+        end = start + 1
+        while end < len(pending) and pending[end][11] is not None and \
+                pending[end][11][0] is light:
+            end += 1
+        run = pending[start:end]
+        clip, lit = draw.vertex_jobs(light, [r[11][1] for r in run])
+        base = 0
+        for r in run:
+            n = r[11][1].positions.shape[0]
+            r[1], r[2], r[11] = clip[base:base + n], lit[base:base + n], None
+            base += n
+        start = end
+
+
+class _Deferred:
+    """A place in a batch holding draws whose vertices are not yet transformed and lit
+    (`Context._defer`): [(VertexLighting, VertexJob, faces, provoking), ...]."""
+
+    __slots__ = ("draws",)
+
+    def __init__(self) -> None:
+        self.draws: list = []
 
 
 class GLError(PhongError):
@@ -95,7 +131,8 @@ class Context:
         self.error_flag = 0
         self.enabled: set[int] = {int(C.GL_DITHER), int(C.GL_MULTISAMPLE)}
         self.lights = [LightState.default(i) for i in range(MAX_LIGHTS)]
-        self.material = [MaterialState(), MaterialState()]  # front, back
+        self._material = [MaterialState(), MaterialState()]  # front, back (`material`)
+        self._tracked: tuple | None = None  # a glColor's tracking not yet applied
         self.light_model = LightModelState()
         self._lighting: tuple | None = None  # packed lights and light model, until changed
         self.color_material_face = int(C.GL_FRONT_AND_BACK)
@@ -149,6 +186,9 @@ class Context:
         self._pending: list = []  # points and segments not yet made quadrilaterals (_pend)
         self._batch_key: tuple | None = None
         self._batch_vertices = 0
+        self._deferred = False  # the batch holds `_Deferred` parts (`_defer`)
+        self._vertex_transform: tuple | None = None  # draw.vertex_transform's last
+        self._vertex_lighting: tuple | None = None  # draw.vertex_lighting's last
         self.make_current()
 
     # ------------------------------------------------------------------ basics
@@ -201,7 +241,9 @@ class Context:
                indexed: bool = False, materials: tuple | None = None,
                texcoords: np.ndarray | None = None,
                triangles: tuple[np.ndarray, np.ndarray] | None = None) -> None:
-        """Light, transform and queue one primitive of `mode`.
+        """Light, transform and queue one primitive of `mode`. Primitives of fewer than
+        DEFER_BELOW vertices keep the arrays until their batch draws (`_defer`): callers
+        pass arrays that nothing changes (copies of client memory).
 
         positions : (n, 2..4) object coordinates; normals : (n, 3) and colors : (n, 4)
             (the current colour, glColor) per vertex, or one row for all
@@ -237,11 +279,69 @@ class Context:
                 provoking = indices[provoking].astype(np.int32)
         if faces.shape[0] == 0:
             return
+        if flags is None and positions.shape[0] < DEFER_BELOW and draw.draw_state(self) is None:
+            return self._defer(positions, normals, colors, materials, faces, provoking)
         clip, lit, uv, texture = draw.vertex_stage(self, positions, normals, colors, materials,
                                                    texcoords)
         if flags is not None:
             return self._submit_unfilled(faces, provoking, flags, clip, lit, uv, texture)
         self._queue(draw.batch_key(self), clip, lit, faces, provoking, uv, texture)
+
+    def _defer(self, positions, normals, colors, materials, faces, provoking) -> None:
+        """Queue a small untextured draw's triangles with its vertices as they are and the
+        state they are lit with (`draw.VertexJob`): the batch's deferred draws go through
+        the vertex stage together when it draws (`_resolve_deferred`), one lighting call
+        for each run of draws lit alike (a frame's many small glDrawElements strips or
+        glBegin/glEnd blocks, whatever their materials and matrices), not one each. The
+        draw holds its place in the batch (a `_Deferred` part), so drawing order is kept."""
+        key = draw.batch_key(self)
+        if self._pending:
+            self._resolve_pending()
+        if key != self._batch_key:
+            self.flush()
+            self._batch_key = key
+        job = draw.vertex_job(self, positions, normals, colors, materials)
+        if not self._batch or not isinstance(self._batch[-1], _Deferred):
+            self._batch.append(_Deferred())
+        self._batch[-1].draws.append((draw.vertex_lighting(self), job, faces, provoking))
+        self._deferred = True
+        self._batch_vertices += positions.shape[0]
+        if self._batch_vertices > BATCH_VERTICES:
+            self.flush()
+
+    def _resolve_deferred(self) -> None:
+        """The batch's deferred draws (`_defer`) transformed and lit, each run of draws
+        with the same lighting state at once (`draw.vertex_jobs`); each `_Deferred` part
+        of the batch becomes the triangles of its draws."""
+        self._deferred = False
+        slots = [i for i, part in enumerate(self._batch) if isinstance(part, _Deferred)]
+        draws = [d for i in slots for d in self._batch[i].draws]
+        clips, lits = [], []
+        start = 0
+        while start < len(draws):
+            light = draws[start][0]
+            end = start + 1
+            while end < len(draws) and draws[end][0] is light:
+                end += 1
+            clip, lit = draw.vertex_jobs(light, [d[1] for d in draws[start:end]])
+            clips.append(clip)
+            lits.append(lit)
+            start = end
+        clip = clips[0] if len(clips) == 1 else np.concatenate(clips)
+        lit = lits[0] if len(lits) == 1 else np.concatenate(lits)
+        first = 0
+        for i in slots:
+            part = self._batch[i].draws
+            counts = [d[1].positions.shape[0] for d in part]
+            end = first + sum(counts)
+            if len(part) == 1:
+                faces, provoking = part[0][2], part[0][3]
+            else:
+                base = np.cumsum([0] + counts[:-1])
+                faces = np.concatenate([d[2] + b for d, b in zip(part, base, strict=True)])
+                provoking = np.concatenate([d[3] + b for d, b in zip(part, base, strict=True)])
+            self._batch[i] = (clip[first:end], lit[first:end], faces, provoking, None, None)
+            first = end
 
     def _queue(self, key: tuple, clip, lit, faces, provoking, uv, texture) -> None:
         """Queue triangles drawn under batch key `key`, flushing the batch before when the
@@ -258,12 +358,14 @@ class Context:
             self.flush()
 
     def _pend(self, kind: str, clip, lit, uv, texture, index, provoking=None, side=None,
-              offset=None, colors_from=None, reset=None) -> None:
+              offset=None, colors_from=None, reset=None, job=None) -> None:
         """Queue points ("points": `index` the vertices) or segments ("lines": `index` the
         (S, 2) pairs) of one primitive, made into `phong.gl.lines` quadrilaterals when the
         batch draws, together with the primitives queued with them (one set of NumPy
         operations for a frame's many small glBegin(GL_LINE_STRIP)s, not one per call).
-        reset : (S,) where glLineStipple's counter starts again."""
+        reset : (S,) where glLineStipple's counter starts again. job : (`VertexLighting`,
+        `VertexJob`) for vertices not yet transformed and lit (clip and lit None), lit
+        with the pending primitives beside them (one kernel call, not one per primitive)."""
         key = draw.batch_key(self, primitive=True)
         if key != self._batch_key:
             self.flush()
@@ -275,9 +377,9 @@ class Context:
         group = (kind, id(texture) if texture is not None else None, size, flat,
                  self.viewport, self.height, self.depth_range, side is None, offset is None,
                  colors_from is None, stipple)
-        self._pending.append((group, clip, lit, uv, texture, index, provoking, side, offset,
-                              colors_from, reset))
-        self._batch_vertices += clip.shape[0]
+        self._pending.append([group, clip, lit, uv, texture, index, provoking, side, offset,
+                              colors_from, reset, job])
+        self._batch_vertices += (clip if job is None else job[1].positions).shape[0]
         if self._batch_vertices > BATCH_VERTICES:
             self.flush()
 
@@ -285,6 +387,7 @@ class Context:
         """The pending points and segments (`_pend`) as quadrilaterals in the batch: each run
         of primitives drawn alike made at once."""
         pending, self._pending = self._pending, []
+        _light_pending(pending)
         start = 0
         while start < len(pending):
             end = start + 1
@@ -340,14 +443,21 @@ class Context:
                 return
             if indices is not None:
                 pairs, pv = indices[pairs].astype(np.int32), indices[pv].astype(np.int32)
-        clip, lit, uv, texture = draw.vertex_stage(self, positions, normals, colors, materials,
-                                                   texcoords)
+        job = None
+        if positions.shape[0] < DEFER_BELOW and draw.draw_state(self) is None:
+            # lit with the primitives pending beside it (`_resolve_pending`)
+            job = (draw.vertex_lighting(self),
+                   draw.vertex_job(self, positions, normals, colors, materials))
+            clip = lit = uv = texture = None
+        else:
+            clip, lit, uv, texture = draw.vertex_stage(self, positions, normals, colors,
+                                                       materials, texcoords)
         if mode == int(C.GL_POINTS):
-            self._pend("points", clip, lit, uv, texture, order)
+            self._pend("points", clip, lit, uv, texture, order, job=job)
         else:  # the stipple counter starts again with the primitive, and each GL_LINES pair
             reset = np.full(pairs.shape[0], mode == int(C.GL_LINES))
             reset[0] = True
-            self._pend("lines", clip, lit, uv, texture, pairs, pv, reset=reset)
+            self._pend("lines", clip, lit, uv, texture, pairs, pv, reset=reset, job=job)
 
     def _submit_unfilled(self, faces, provoking, flags, clip, lit, uv, texture) -> None:
         """glPolygonMode's GL_LINE and GL_POINT: each triangle's facing decides its mode
@@ -400,18 +510,45 @@ class Context:
                            offset=None if offset is None else np.repeat(offset, count),
                            colors_from=np.repeat(pv, count) if flat else None)
 
-    def track_color(self, color: np.ndarray) -> None:
-        """glColor under GL_COLOR_MATERIAL also sets the tracked material (GL 2.1 §2.14.3)."""
-        if not self.is_enabled(C.GL_COLOR_MATERIAL):
+    @property
+    def material(self) -> list[MaterialState]:
+        """The front and back `MaterialState`, with the last glColor's tracking applied."""
+        if self._tracked is not None:
+            self._apply_tracking()
+        return self._material
+
+    @material.setter
+    def material(self, value: list[MaterialState]) -> None:
+        self._tracked = None  # replaced whole: a tracking before it is gone with it
+        self._material = value
+
+    def track_color(self, color: tuple) -> None:
+        """glColor under GL_COLOR_MATERIAL also sets the tracked material (GL 2.1 §2.14.3).
+
+        Applied when the material is next read (`material`): a run of glColor calls
+        between glBegin and glEnd makes one new material, not one each (the vertices carry
+        their colours; the material tracks the last)."""
+        if int(C.GL_COLOR_MATERIAL) not in self.enabled:
             return
-        sides = _TRACKED_SIDES[self.color_material_face]
-        fields = _TRACKED_FIELDS[self.color_material_mode]
+        how = (self.color_material_face, self.color_material_mode)
+        if self._tracked is not None and self._tracked[1] != how:
+            self._apply_tracking()
+        self._tracked = (color, how)
+
+    def _apply_tracking(self) -> None:
+        tracked, self._tracked = self._tracked, None
+        if tracked is None:
+            return
+        color, (face, mode) = tracked
+        sides = _TRACKED_SIDES[face]
+        fields = _TRACKED_FIELDS[mode]
         value = np.array(color, dtype=np.float64)
+        material = self._material
         for s in sides:
-            m = self.material[s]
+            m = material[s]
             # a new state, sharing the untouched colours (materials change by a new state,
             # never in place: queued vertices keep the one they saw)
-            self.material[s] = MaterialState(
+            material[s] = MaterialState(
                 value if "ambient" in fields else m.ambient,
                 value if "diffuse" in fields else m.diffuse,
                 value if "specular" in fields else m.specular,
@@ -422,6 +559,8 @@ class Context:
         """Rasterize the queued triangles into the framebuffer (GL's glFlush/glFinish)."""
         if self._pending:
             self._resolve_pending()
+        if self._deferred:
+            self._resolve_deferred()
         if self._batch and self._batch_key is not None:
             parts, self._batch = self._batch, []
             self._batch_vertices = 0

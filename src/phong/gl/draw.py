@@ -14,6 +14,8 @@ ENV_CUBE_MAP, its six faces six texture entries, `_kernels/cube_texture.py`).
 
 from __future__ import annotations
 
+from typing import NamedTuple
+
 import numpy as np
 
 from phong._kernels.fragment import FaceColors, VertexColors
@@ -28,7 +30,13 @@ from phong.raster.bin import bin_stage
 from phong.raster.clip import clip_stage
 from phong.raster.state import DEPTH_BITS_24, raster_state
 from phong.raster.targets import FramebufferTarget, draw_stage
-from phong.raster.vertex import VertexTransform, inverse_upper3, transform
+from phong.raster.vertex import (
+    VertexOutput,
+    VertexTransform,
+    inverse_upper3,
+    transform,
+    transform_into,
+)
 from phong.texture.atlas import pack_textures
 
 TRACKING = {int(C.GL_AMBIENT): TRACK_AMBIENT, int(C.GL_DIFFUSE): TRACK_DIFFUSE,
@@ -46,6 +54,81 @@ def _floats(a) -> np.ndarray:
     return np.ascontiguousarray(a)
 
 
+class VertexLighting(NamedTuple):
+    """What GL's per-vertex lighting reads from the context at a draw (`vertex_lighting`):
+    the enabled lights and the light-model row (`Context.lighting_rows`), two-sided
+    lighting, and GL_COLOR_MATERIAL's (2, 1) TRACK_* bits per side."""
+
+    lights: np.ndarray
+    model: np.ndarray
+    two_side: bool
+    tracking: np.ndarray
+
+
+class VertexJob(NamedTuple):
+    """One draw's vertices with the state they are transformed and lit with, kept until its
+    batch draws (`vertex_jobs`): consecutive draws lit alike are lit by one kernel call.
+
+    positions : (n, 2..4), normals : (n or 1, 3), colors : (n or 1, 4), float32 or float64,
+        C-contiguous, the context's own (copies of client memory)
+    xf : `VertexTransform` (`vertex_transform`); front, back : the `MaterialState`s of the
+        draw; materials : per-vertex (front rows, back rows) (glMaterial between glBegin and
+        glEnd) or None
+    """
+
+    positions: np.ndarray
+    normals: np.ndarray
+    colors: np.ndarray
+    xf: VertexTransform
+    front: object
+    back: object
+    materials: tuple | None
+
+
+def vertex_transform(ctx) -> VertexTransform:
+    """The modelview and projection of a draw as a `VertexTransform` (normals by the inverse
+    transpose, GL_RESCALE_NORMAL's factor, GL_NORMALIZE), made again only when one of them
+    changed: matrices change by replacement, never in place (`phong.gl.api.matrices`)."""
+    mv, proj = ctx.modelview, ctx.projection
+    rescale = ctx.is_enabled(C.GL_RESCALE_NORMAL)
+    normalize = ctx.is_enabled(C.GL_NORMALIZE)
+    cached = ctx._vertex_transform
+    if cached is not None and cached[0] is mv and cached[1] is proj and \
+            cached[2] == (rescale, normalize):
+        return cached[3]
+    inv = inverse_upper3(mv)
+    scale = 1.0
+    if rescale and not normalize:
+        row = float(np.linalg.norm(inv[2, :]))  # GL 2.1 §2.11.3: row 3 of M^-1
+        scale = 1.0 / row if row > 0.0 else 1.0
+    xf = VertexTransform(view_from_object=mv, normal_matrix=np.ascontiguousarray(inv.T),
+                         clip_from_view=proj, normal_scale=scale, normalize=normalize)
+    ctx._vertex_transform = (mv, proj, (rescale, normalize), xf)
+    return xf
+
+
+def vertex_lighting(ctx) -> VertexLighting | None:
+    """The `VertexLighting` of a draw, None when GL_LIGHTING is off: the same object while
+    nothing it holds changed, which is what lets draws share one lighting call."""
+    if not ctx.is_enabled(C.GL_LIGHTING):
+        return None
+    rows = ctx.lighting_rows()
+    tracked = ctx.is_enabled(C.GL_COLOR_MATERIAL)
+    key = (ctx.light_model.two_side, tracked, ctx.color_material_mode, ctx.color_material_face)
+    cached = ctx._vertex_lighting
+    if cached is not None and cached[0] is rows and cached[1] == key:
+        return cached[2]
+    tracking = np.zeros((2, 1), dtype=np.int32)
+    if tracked:
+        bits = TRACKING[ctx.color_material_mode]
+        face = ctx.color_material_face
+        tracking[0, 0] = bits if face in (int(C.GL_FRONT), int(C.GL_FRONT_AND_BACK)) else 0
+        tracking[1, 0] = bits if face in (int(C.GL_BACK), int(C.GL_FRONT_AND_BACK)) else 0
+    light = VertexLighting(rows[0], rows[1], bool(ctx.light_model.two_side), tracking)
+    ctx._vertex_lighting = (rows, key, light)
+    return light
+
+
 def vertex_stage(ctx, positions: np.ndarray, normals: np.ndarray, colors: np.ndarray,
                  materials: tuple | None, texcoords: np.ndarray | None = None) -> tuple:
     """Clip coordinates (n, 4) float64, colours (n, 2, 8) float32 (front/back: primary
@@ -59,55 +142,103 @@ def vertex_stage(ctx, positions: np.ndarray, normals: np.ndarray, colors: np.nda
         between glBegin and glEnd; None: the context's current materials
     texcoords : (n, 4) or (1, 4) glTexCoord's (s, t, r, q); None: the current ones
     """
-    mv = ctx.modelview
-    inv = inverse_upper3(mv)
-    lighting = ctx.is_enabled(C.GL_LIGHTING)
-    scale = 1.0
-    if ctx.is_enabled(C.GL_RESCALE_NORMAL) and not ctx.is_enabled(C.GL_NORMALIZE):
-        row = float(np.linalg.norm(inv[2, :]))  # GL 2.1 §2.11.3: row 3 of M^-1
-        scale = 1.0 / row if row > 0.0 else 1.0
-    xf = VertexTransform(view_from_object=mv, normal_matrix=np.ascontiguousarray(inv.T),
-                         clip_from_view=ctx.projection, normal_scale=scale,
-                         normalize=ctx.is_enabled(C.GL_NORMALIZE))
-    colors = _floats(colors).reshape(-1, 4)
-    v = transform(_floats(positions), _floats(normals).reshape(-1, 3), xf)
-    n = positions.shape[0]
+    job = vertex_job(ctx, positions, normals, colors, materials)
+    v = transform(job.positions, job.normals, job.xf)
     tex = draw_state(ctx)
     uv = None
     if tex is not None:
         stqr = np.array([ctx.current_texcoord]) if texcoords is None else texcoords
-        uv = texture_coords(ctx, _floats(positions), v.view_nrm, stqr,
+        uv = texture_coords(ctx, job.positions, v.view_nrm, stqr,
                             cube=bool(tex[2] & ENV_CUBE_MAP))
-    if not lighting:  # the current colour, clamped, on both sides
-        lit = np.zeros((n, 2, 8), dtype=np.float32)
-        lit[:, :, :4] = np.clip(colors, 0.0, 1.0)[:, None, :]
-        return v.clip, lit, uv, tex
-    lm = ctx.light_model
-    lights, model = ctx.lighting_rows()
+    return v.clip, _light_jobs(vertex_lighting(ctx), [job], v), uv, tex
+
+
+def vertex_job(ctx, positions: np.ndarray, normals: np.ndarray, colors: np.ndarray,
+               materials: tuple | None) -> VertexJob:
+    """A draw's `VertexJob` with the context's transform and materials now."""
+    return VertexJob(_floats(positions), _floats(normals).reshape(-1, 3),
+                     _floats(colors).reshape(-1, 4), vertex_transform(ctx),
+                     ctx.material[0], ctx.material[1], materials)
+
+
+def vertex_jobs(light: VertexLighting | None, jobs: list) -> tuple[np.ndarray, np.ndarray]:
+    """(clip (N, 4) float64, colours (N, 2, 8) float32) of the jobs' vertices one after the
+    other, as `vertex_stage` gives them one draw at a time (bit for bit: each vertex is
+    transformed and lit alone): one transform call per job, into one output, and one
+    lighting call for all (the materials as rows of one table)."""
+    n = sum(j.positions.shape[0] for j in jobs)
+    out = VertexOutput(view_pos=np.empty((n, 3), dtype=np.float32),
+                       view_nrm=np.empty((n, 3), dtype=np.float32),
+                       clip=np.empty((n, 4), dtype=np.float64))
+    base = 0
+    with np.errstate(all="ignore"):  # as compiled: IEEE results, overflow to inf, no warning
+        for j in jobs:
+            transform_into(j.positions, j.normals, j.xf, out, base)
+            base += j.positions.shape[0]
+    return out.clip, _light_jobs(light, jobs, out)
+
+
+def _per_vertex(arrays: list, counts: list, width: int) -> np.ndarray:
+    """(N, width) float32: each job's rows, a single row repeated for its vertices."""
+    if len(arrays) == 1:
+        return np.ascontiguousarray(arrays[0], dtype=np.float32)
+    out = np.empty((sum(counts), width), dtype=np.float32)
+    base = 0
+    for a, k in zip(arrays, counts, strict=True):
+        out[base:base + k] = a
+        base += k
+    return out
+
+
+def _light_jobs(light: VertexLighting | None, jobs: list, v: VertexOutput) -> np.ndarray:
+    """The (N, 2, 8) colours of the jobs' transformed vertices `v`: GL's lighting with the
+    material and colour each draw had, or with lighting off the colour, clamped, on both
+    sides."""
+    counts = [j.positions.shape[0] for j in jobs]
+    if light is None:
+        lit = np.zeros((sum(counts), 2, 8), dtype=np.float32)
+        lit[:, :, :4] = np.clip(_per_vertex([j.colors for j in jobs], counts, 4),
+                                0.0, 1.0)[:, None, :]
+        return lit
     # one-sided lighting leaves the back colours unwritten: the batch key's two_side is off,
     # so the fragment stage never reads them
-    lit = light_points(v.view_pos, v.view_nrm, surfaces(ctx, colors, n, materials), lights,
-                       model, two_sided=lm.two_side, normalize=False, clamp=True)
-    return v.clip, lit, uv, tex
-
-
-def surfaces(ctx, colors: np.ndarray, n: int, materials: tuple | None) -> VertexSurfaces:
-    """Each vertex's material rows (front, back) and GL_COLOR_MATERIAL's tracking."""
-    if materials is None:
-        mats = np.stack([ctx.material[0].pack(), ctx.material[1].pack()])
+    colors = (_per_vertex([j.colors for j in jobs], counts, 4) if light.tracking.any() else
+              np.ones((1, 4), dtype=np.float32))  # read only where colour material tracks
+    first = jobs[0]
+    if first.materials is None and all(j.materials is None and j.front is first.front
+                                       and j.back is first.back for j in jobs):
+        mats = np.stack([first.front.pack(), first.back.pack()])
         rows = np.array([[0], [1]], dtype=np.int32)
-    else:
-        mats = np.concatenate(materials)
-        rows = np.stack([np.arange(n, dtype=np.int32), np.arange(n, 2 * n, dtype=np.int32)])
-    tracking = np.zeros((2, 1), dtype=np.int32)
-    if ctx.is_enabled(C.GL_COLOR_MATERIAL):
-        bits = TRACKING[ctx.color_material_mode]
-        face = ctx.color_material_face
-        tracking[0, 0] = bits if face in (int(C.GL_FRONT), int(C.GL_FRONT_AND_BACK)) else 0
-        tracking[1, 0] = bits if face in (int(C.GL_BACK), int(C.GL_FRONT_AND_BACK)) else 0
-    return VertexSurfaces(mats=np.ascontiguousarray(mats, dtype=np.float32), rows=rows,
-                          colors=np.ascontiguousarray(colors, dtype=np.float32),
-                          tracking=tracking)
+    else:  # a table of the jobs' materials, each vertex pointing at its own rows
+        chunks: list = []
+        index: dict = {}
+        size = 0
+        job_rows = np.empty((2, len(jobs)), dtype=np.int32)
+        own = []  # (first vertex, first row, count) of jobs with a material per vertex
+        vertex = 0
+        for i, (j, k) in enumerate(zip(jobs, counts, strict=True)):
+            if j.materials is None:
+                pair = (id(j.front), id(j.back))
+                at = index.get(pair)
+                if at is None:
+                    at = index[pair] = size
+                    chunks.append(np.stack([j.front.pack(), j.back.pack()]))
+                    size += 2
+                job_rows[:, i] = at, at + 1
+            else:
+                own.append((vertex, size, k))
+                chunks.extend(j.materials)
+                size += 2 * k
+            vertex += k
+        mats = np.concatenate(chunks)
+        rows = np.repeat(job_rows, counts, axis=1)
+        for first, at, k in own:
+            rows[0, first:first + k] = np.arange(at, at + k, dtype=np.int32)
+            rows[1, first:first + k] = np.arange(at + k, at + 2 * k, dtype=np.int32)
+    surf = VertexSurfaces(mats=np.ascontiguousarray(mats, dtype=np.float32), rows=rows,
+                          colors=colors, tracking=light.tracking)
+    return light_points(v.view_pos, v.view_nrm, surf, light.lights, light.model,
+                        two_sided=light.two_side, normalize=False, clamp=True)
 
 
 def batch_key(ctx, primitive: bool = False) -> tuple:

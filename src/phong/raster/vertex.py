@@ -19,7 +19,7 @@ from phong.scene.mesh import mesh_with_normals
 from phong.scene.scene import Scene
 
 __all__ = ["FrameGeometry", "VertexOutput", "VertexTransform", "inverse_upper3", "transform",
-           "vertex_stage"]
+           "transform_into", "vertex_stage"]
 
 
 @dataclass(frozen=True)
@@ -146,10 +146,19 @@ def transform(positions: np.ndarray, normals: np.ndarray, xf: VertexTransform) -
     out = VertexOutput(view_pos=np.empty((n, 3), dtype=np.float32),
                        view_nrm=np.empty((n, 3), dtype=np.float32),
                        clip=np.empty((n, 4), dtype=np.float64))
-    run = transform_vertices_serial if n < SERIAL_BELOW else transform_vertices
     with np.errstate(all="ignore"):  # as compiled: IEEE results, overflow to inf, no warning
-        run(positions, normals, xf, out, 0)
+        transform_into(positions, normals, xf, out, 0)
     return out
+
+
+def transform_into(positions: np.ndarray, normals: np.ndarray, xf: VertexTransform,
+                   out: VertexOutput, base: int) -> None:
+    """Rows base .. base + n of `out` for n vertices through `xf` (on one thread below
+    SERIAL_BELOW vertices); floating-point errors give IEEE values under the caller's
+    np.errstate."""
+    n = positions.shape[0]
+    run = transform_vertices_serial if n < SERIAL_BELOW else transform_vertices
+    run(positions, normals, xf, out, base)
 
 
 def _check_finite(obj, out: VertexOutput, base: int, n: int) -> None:

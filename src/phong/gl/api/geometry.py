@@ -16,7 +16,7 @@ from phong.gl import constants as C
 from phong.gl.api.command import _bad_enum, command, leading
 from phong.gl.api.signatures import checker
 from phong.gl.assembly import OTHER_MODES, TRIANGLE_MODES
-from phong.gl.context import GLArgumentError
+from phong.gl.context import DEFER_BELOW, GLArgumentError
 from phong.lighting.layout import MAT_SIZE
 
 ALL_MODES = {int(m) for m in TRIANGLE_MODES + OTHER_MODES}
@@ -480,9 +480,19 @@ def _draw_arrays(ctx, mode, count: int, indices, call: str, first: int = 0):
     if indices is not None and 2 * indices.size < n_vertices:
         # only the vertices the indices reach go through the vertex stage (a strip of a
         # height field reaches 128 of the array's thousands): each is lit as it would be
-        used, remap = np.unique(indices, return_inverse=True)
+        if n_vertices <= 1 << 16:  # a mask of the array: cheaper than sorting the indices
+            reached = np.zeros(n_vertices, dtype=bool)
+            reached[indices] = True
+            used = np.flatnonzero(reached)
+            remap = np.empty(n_vertices, dtype=np.int64)
+            remap[used] = np.arange(used.shape[0])
+            indices = remap[indices]
+        else:
+            used, remap = np.unique(indices, return_inverse=True)
+            indices = remap.reshape(-1).astype(np.int64)
         p, n, c, t = (a[used] if a.shape[0] > 1 else a for a in (p, n, c, t))
-        indices = remap.reshape(-1).astype(np.int64)
+    elif p.shape[0] < DEFER_BELOW:  # kept until the batch draws: client memory may change
+        p, n, c, t = (np.array(a) for a in (p, n, c, t))
     indexed = indices is not None  # glDrawElements: llvmpipe splits quads differently
     block = (int(mode), p, n, c, indices)
     if ctx.compiling is not None:  # arrays are dereferenced (copied) when the list is compiled
