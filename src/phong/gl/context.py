@@ -1,7 +1,9 @@
 """An offscreen OpenGL 1.x context: its state, its framebuffer, and the way to draw.
 
-Geometry is lit per vertex when it is submitted (GL's fixed-function lighting is per
-vertex), transformed to clip space, and queued; the queue goes to the compiled rasterizer
+Geometry is lit per vertex (GL's fixed-function lighting is per vertex) with the state of
+the moment it is submitted, transformed to clip space, and queued; a small untextured draw
+keeps its vertices and that state until the batch draws, so that a frame's many small draws
+are lit by a few kernel calls (`Context._defer`). The queue goes to the compiled rasterizer
 as one batch when something that affects rasterization changes (culling, the depth test,
 the viewport), when the framebuffer is cleared, or when pixels are read.
 """

@@ -1,8 +1,10 @@
 """phong.gl's way into the raster pipeline: a vertex stage per draw, the shared back end per
 batch.
 
-A primitive is transformed and lit when it is submitted (GL lights per vertex, with the
-state of that moment: `vertex_stage`) and queued; a batch of primitives drawn under the
+A primitive is transformed and lit with the state of the moment it is submitted (GL lights
+per vertex): at once (`vertex_stage`), or, for a small untextured draw, when its batch draws,
+together with the draws lit alike beside it (`VertexJob`, `vertex_jobs`: bit for bit the same
+colours, one kernel call for many draws); a batch of primitives drawn under the
 same raster state goes through the clip, bin and draw stages of `phong.render`
 (`phong.raster`) into the context's framebuffer (`draw_batch`): GL_SMOOTH as Gouraud's
 `VertexColors`, GL_FLAT as `FaceColors` keyed by each triangle's provoking vertex. A
@@ -210,11 +212,11 @@ def _light_jobs(light: VertexLighting | None, jobs: list, v: VertexOutput) -> np
         mats = np.stack([first.front.pack(), first.back.pack()])
         rows = np.array([[0], [1]], dtype=np.int32)
     else:  # a table of the jobs' materials, each vertex pointing at its own rows
-        chunks: list = []
         index: dict = {}
+        pairs: list = []  # (row, front, back) of each distinct pair of material states
+        own = []  # (first vertex, first row, rows (front, back)) of per-vertex materials
         size = 0
         job_rows = np.empty((2, len(jobs)), dtype=np.int32)
-        own = []  # (first vertex, first row, count) of jobs with a material per vertex
         vertex = 0
         for i, (j, k) in enumerate(zip(jobs, counts, strict=True)):
             if j.materials is None:
@@ -222,19 +224,25 @@ def _light_jobs(light: VertexLighting | None, jobs: list, v: VertexOutput) -> np
                 at = index.get(pair)
                 if at is None:
                     at = index[pair] = size
-                    chunks.append(np.stack([j.front.pack(), j.back.pack()]))
+                    pairs.append((at, j.front, j.back))
                     size += 2
-                job_rows[:, i] = at, at + 1
+                job_rows[0, i] = at
+                job_rows[1, i] = at + 1
             else:
-                own.append((vertex, size, k))
-                chunks.extend(j.materials)
+                own.append((vertex, size, j.materials))
                 size += 2 * k
             vertex += k
-        mats = np.concatenate(chunks)
+        mats = np.empty((size, first.front.pack().shape[0]), dtype=np.float32)
+        for at, front, back in pairs:
+            mats[at] = front.pack()
+            mats[at + 1] = back.pack()
         rows = np.repeat(job_rows, counts, axis=1)
-        for first, at, k in own:
-            rows[0, first:first + k] = np.arange(at, at + k, dtype=np.int32)
-            rows[1, first:first + k] = np.arange(at + k, at + 2 * k, dtype=np.int32)
+        for start, at, (front_rows, back_rows) in own:
+            k = front_rows.shape[0]
+            mats[at:at + k] = front_rows
+            mats[at + k:at + 2 * k] = back_rows
+            rows[0, start:start + k] = np.arange(at, at + k, dtype=np.int32)
+            rows[1, start:start + k] = np.arange(at + k, at + 2 * k, dtype=np.int32)
     surf = VertexSurfaces(mats=np.ascontiguousarray(mats, dtype=np.float32), rows=rows,
                           colors=colors, tracking=light.tracking)
     return light_points(v.view_pos, v.view_nrm, surf, light.lights, light.model,

@@ -257,19 +257,22 @@ def point_corners(x, y, size: float) -> tuple[np.ndarray, np.ndarray]:
     return np.stack([x0, x1, x1, x0], 1), np.stack([y0, y0, y1, y1], 1)
 
 
-def to_clip(X: np.ndarray, Y: np.ndarray, clip: np.ndarray, viewport, height: int) -> np.ndarray:
+def to_clip(X: np.ndarray, Y: np.ndarray, clip: np.ndarray, viewport, height: int,
+            in_place: bool = False) -> np.ndarray:
     """Clip coordinates (..., 4) whose window position is the grid corner (X, Y') and whose
-    z and w are `clip`'s (..., 4): the raster snaps them back to exactly (X, Y')."""
+    z and w are `clip`'s (..., 4): the raster snaps them back to exactly (X, Y'). in_place:
+    written into `clip` (the caller's own array)."""
     vx, vy, vw, vh = viewport
     xw = X / FIXED + 0.5
     yw = height - (Y / FIXED + 0.5)
-    out = clip.copy()
+    out = clip if in_place else clip.copy()
     out[..., 0] = ((xw - vx) / (0.5 * vw) - 1.0) * clip[..., 3]
     out[..., 1] = ((yw - vy) / (0.5 * vh) - 1.0) * clip[..., 3]
     return out
 
 
 QUAD = np.array([[0, 1, 2], [0, 2, 3]], dtype=np.int32)
+_CORNER_END = np.array([0, 1, 1, 0])  # the end (first, second) each corner of a line sits at
 
 
 def quad_faces(count: int) -> np.ndarray:
@@ -347,27 +350,32 @@ def lines(clip: np.ndarray, colors: np.ndarray, uv: np.ndarray | None, pairs: np
     w = swap[:, None]
     ca, cb = np.where(w, cb, ca), np.where(w, ca, cb)
     col_a, col_b = np.where(w, col_b, col_a), np.where(w, col_a, col_b)
-    # the clip-space parameter of each corner's place on the segment (perspective)
+    # the clip-space parameter of each corner's place on the segment (perspective): corners
+    # 0 and 3 sit at the first end's place, 1 and 2 at the second's (`line_corners`' s), so
+    # each value is made once per end and repeated
     wa, wb = ca[:, 3:4], cb[:, 3:4]
+    ends = s[:, :2]
     with np.errstate(divide="ignore", invalid="ignore"):
-        t = np.nan_to_num(s * wa / (s * wa + (1.0 - s) * wb))
+        t = np.nan_to_num(ends * wa / (ends * wa + (1.0 - ends) * wb))
     tt = t[..., None]
-    corners = to_clip(X, Y, ca[:, None, :] + tt * (cb - ca)[:, None, :], viewport, height)
+    corners = to_clip(X, Y, (ca[:, None, :] + tt * (cb - ca)[:, None, :])[:, _CORNER_END],
+                      viewport, height, in_place=True)
     if offset is not None:
         _add_depth(corners, offset[sel], depth_range)
     q = corners.shape[0]
     if flat:
         col = np.repeat(colors[provoking[sel], ss][:, None, :], 4, axis=1)
     else:
-        col = col_a[:, None, :] + tt.astype(f32) * (col_b - col_a)[:, None, :]
-    lit = np.zeros((q * 4, 2, colors.shape[2]), np.float32)
+        col = (col_a[:, None, :] + tt.astype(f32) * (col_b - col_a)[:, None, :])[:, _CORNER_END]
+    # side 1 is never read: points and lines draw under a one-sided batch key (their side's
+    # colours are chosen here), so only the front colours are written
+    lit = np.empty((q * 4, 2, colors.shape[2]), np.float32)
     lit[:, 0] = col.reshape(-1, colors.shape[2])
-    lit[:, 1] = lit[:, 0]
     out_uv = None
     if uv is not None and uv_a is not None and uv_b is not None:
         ua, ub = uv_a[drawn], uv_b[drawn]
         ua, ub = np.where(w, ub, ua), np.where(w, ua, ub)
-        out_uv = (ua[:, None, :] + tt.astype(f32) * (ub - ua)[:, None, :])
+        out_uv = (ua[:, None, :] + tt.astype(f32) * (ub - ua)[:, None, :])[:, _CORNER_END]
         out_uv = np.ascontiguousarray(out_uv.reshape(-1, uv.shape[1]), dtype=np.float32)
     faces = quad_faces(q)
     return corners.reshape(-1, 4), lit, faces, faces[:, 0].copy(), out_uv
@@ -399,9 +407,8 @@ def points(clip: np.ndarray, colors: np.ndarray, uv: np.ndarray | None, index: n
     ss = np.zeros(index.shape[0], np.int64) if side is None else side[sel]
     source = index if colors_from is None else colors_from[sel]
     col = colors[source, ss]
-    lit = np.zeros((index.shape[0] * 4, 2, colors.shape[2]), np.float32)
+    lit = np.empty((index.shape[0] * 4, 2, colors.shape[2]), np.float32)  # front only
     lit[:, 0] = np.repeat(col, 4, axis=0)
-    lit[:, 1] = lit[:, 0]
     out_uv = None if uv is None else np.ascontiguousarray(np.repeat(uv[index], 4, axis=0))
     faces = quad_faces(index.shape[0])
     return corners.reshape(-1, 4), lit, faces, faces[:, 0].copy(), out_uv

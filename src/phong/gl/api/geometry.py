@@ -492,7 +492,7 @@ def _draw_arrays(ctx, mode, count: int, indices, call: str, first: int = 0):
             indices = remap.reshape(-1).astype(np.int64)
         p, n, c, t = (a[used] if a.shape[0] > 1 else a for a in (p, n, c, t))
     elif p.shape[0] < DEFER_BELOW:  # kept until the batch draws: client memory may change
-        p, n, c, t = (np.array(a) for a in (p, n, c, t))
+        p, n, c, t = (a if a.flags.owndata else np.array(a) for a in (p, n, c, t))
     indexed = indices is not None  # glDrawElements: llvmpipe splits quads differently
     block = (int(mode), p, n, c, indices)
     if ctx.compiling is not None:  # arrays are dereferenced (copied) when the list is compiled

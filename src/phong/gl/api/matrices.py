@@ -92,7 +92,7 @@ def glPushMatrix(ctx):
         return ctx.error(C.GL_STACK_OVERFLOW, "glPushMatrix",
                          f"the {C.name_of(ctx.matrix_mode)} stack holds "
                          f"{ctx.stack_limits[ctx.matrix_mode]} matrices")
-    stack.append(stack[-1].copy())
+    stack.append(stack[-1])  # matrices change by replacement, never in place: no copy
 
 
 @command
