@@ -532,7 +532,7 @@ def glDrawElements(ctx, mode, count, type, indices):
         raise GLArgumentError(f"glDrawElements: indices are {raw.dtype} numbers; expected "
                               "integers")
     with np.errstate(all="ignore"):
-        idx = raw[:int(count)].astype(TYPES[int(type)]).astype(np.int64)
+        idx = raw[:int(count)].astype(TYPES[int(type)], copy=False).astype(np.int64)
     if idx.size < count:
         return ctx.error(C.GL_INVALID_OPERATION, "glDrawElements",
                          f"{idx.size} indices given, count is {count}")
