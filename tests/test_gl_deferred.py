@@ -189,3 +189,84 @@ def test_colour_material_tracking_is_saved_by_push_attrib():
     gl.glColor3f(1.0, 1.0, 1.0)
     gl.glPopAttrib()
     assert np.allclose(gl.glGetMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE), (0.2, 0.4, 0.6, 1))
+
+
+def _list_program(g, block_material: bool):
+    """Two lists of one glBegin/glEnd block each, with a glNormal, glColor and glTexCoord
+    per vertex (and, for block_material, a glMaterialfv between the vertices), called under
+    GL_COLOR_MATERIAL at three places; returns what is current after each call."""
+    setup_view(g)
+    g.glEnable(g.GL_LIGHTING)
+    g.glEnable(g.GL_LIGHT0)
+    g.glEnable(g.GL_COLOR_MATERIAL)
+    name = g.glGenLists(1)
+    g.glNewList(name, g.GL_COMPILE)
+    g.glNormal3f(0.0, 1.0, 0.0)  # before the block: replayed as it is
+    g.glBegin(g.GL_TRIANGLES)
+    for k, (x, y) in enumerate(((-0.5, -0.5), (0.5, -0.5), (0.0, 0.5))):
+        g.glColor3f(0.2 + 0.3 * k, 0.8 - 0.3 * k, 0.5)
+        g.glNormal3f(0.1 * k, 0.2, 1.0)
+        g.glTexCoord2f(0.5 * k, 1.0 - 0.5 * k)
+        if block_material and k == 1:
+            g.glMaterialfv(g.GL_FRONT, g.GL_SPECULAR, (0.6, 0.5, 0.4, 1.0))
+        g.glVertex3f(x, y, 0.0)
+    g.glEnd()
+    g.glEndList()
+    seen = []
+    for k in range(3):
+        g.glColor3f(0.9, 0.1, 0.1)
+        g.glNormal3f(0.0, 0.0, -1.0)
+        g.glPushMatrix()
+        g.glTranslatef(k - 1.0, 0.0, 0.0)
+        g.glCallList(name)
+        g.glPopMatrix()
+        seen.append([np.asarray(g.glGetFloatv(p), dtype=np.float64).reshape(-1)
+                     for p in (g.GL_CURRENT_COLOR, g.GL_CURRENT_NORMAL,
+                               g.GL_CURRENT_TEXTURE_COORDS)] +
+                    [np.asarray(g.glGetMaterialfv(g.GL_FRONT, p), dtype=np.float64)
+                     for p in (g.GL_DIFFUSE, g.GL_SPECULAR)])
+    return seen
+
+
+@pytest.mark.parametrize("block_material", [False, True])
+def test_a_called_lists_block_leaves_the_attributes_mesa_leaves(block_material):
+    """A compiled block's per-vertex glColor/glNormal/glTexCoord calls are replayed as one
+    setting of what they leave current (`geometry._collapse_attributes`): after each
+    glCallList the current colour, normal, texture coordinates and the tracked material are
+    Mesa's, and so is the image."""
+    ns, why = mesa_namespace()
+    if ns is None:
+        pytest.skip(why)
+    seen = {}
+
+    def record(key):
+        def program(g):
+            seen[key] = _list_program(g, block_material)
+        return program
+
+    expected, depth_e = run_mesa(record("mesa"), 160, 120)
+    actual, depth_a = run_phong(record("phong"), 160, 120)
+    for a, b in zip(seen["phong"], seen["mesa"], strict=True):
+        for x, y in zip(a, b, strict=True):
+            assert np.allclose(x, y, atol=1e-6), (x, y)
+    if not block_material:  # the image of that case: the xfail test below
+        _same_image(expected, depth_e, actual, depth_a)
+
+
+def _same_image(expected, depth_e, actual, depth_a) -> None:
+    diff = np.abs(expected.astype(np.int16) - actual.astype(np.int16)).max(axis=2)
+    assert (depth_e < 1.0).mean() > 0.05
+    assert diff[~edge_mask(depth_e, depth_a)].max() <= 2
+
+
+@pytest.mark.xfail(strict=True, reason="a glMaterial between the vertices of a block compiled "
+                   "into a display list draws otherwise than Mesa (220 pixels differ, by up "
+                   "to 118/255; a single call without colour material: 32/255); the same "
+                   "block in immediate mode agrees, and so do the queries after the call")
+def test_a_material_changed_inside_a_compiled_block_draws_as_mesa():
+    ns, why = mesa_namespace()
+    if ns is None:
+        pytest.skip(why)
+    expected, depth_e = run_mesa(lambda g: _list_program(g, True), 160, 120)
+    actual, depth_a = run_phong(lambda g: _list_program(g, True), 160, 120)
+    _same_image(expected, depth_e, actual, depth_a)

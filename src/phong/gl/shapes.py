@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from phong.gl.assembly import triangulate as _triangulate
 from phong.raster.request import SMALL_BYTES, require_memory
 
 __all__ = [
@@ -34,6 +35,8 @@ GL_TRIANGLE_FAN = 0x0006
 GL_QUADS = 0x0007
 GL_QUAD_STRIP = 0x0008
 GL_POLYGON = 0x0009
+_GL_FLAT = 0x1D00
+_GL_FILL = 0x1B02
 
 _F = np.float32
 _PI = 3.14159265358979323846          # quad.c's PI (== math.pi)
@@ -66,8 +69,6 @@ def triangulate(mode: int, n: int) -> np.ndarray:
     if mode not in (GL_TRIANGLES, GL_TRIANGLE_STRIP, GL_TRIANGLE_FAN, GL_QUADS, GL_QUAD_STRIP,
                     GL_POLYGON):
         raise ValueError(f"not a polygon mode: {mode:#06x}")
-    from phong.gl.assembly import triangulate as _triangulate
-
     faces, pv = _triangulate(mode, n, split_13=True)
     shift = np.argmax(faces == pv[:, None], axis=1)  # where the provoking vertex sits
     rows = np.arange(faces.shape[0])[:, None]
@@ -164,6 +165,7 @@ class _Group:
     calls: tuple
     single: bool
     triangles: dict = field(default_factory=dict)  # split_13 -> (faces, provoking), made once
+    last: dict = field(default_factory=dict)  # the current normal and texcoord it leaves
 
     @property
     def nbytes(self) -> int:
@@ -223,10 +225,8 @@ def _submit_groups(ctx, groups: tuple[_Group, ...]) -> None:
     segments in order, the normals they carry made current, as the C libraries' glNormal
     calls make them. Under a glPolygonMode other than GL_FILL, polygon calls go one by one:
     their edges are those of their own mode's polygons."""
-    from phong.gl import constants as C
-    from phong.gl.assembly import triangulate as _triangulate
-    split_13 = ctx.shade_model == int(C.GL_FLAT)  # `GLContext.submit`'s rule, not indexed
-    unfilled = ctx.polygon_mode != (int(C.GL_FILL), int(C.GL_FILL))
+    split_13 = ctx.shade_model == _GL_FLAT  # `GLContext.submit`'s rule, not indexed
+    unfilled = ctx.polygon_mode != (_GL_FILL, _GL_FILL)
     color = np.array([ctx.current_color])
     for g in groups:
         normals = g.normals if g.normals is not None else np.array([ctx.current_normal])
@@ -259,9 +259,13 @@ def _submit_groups(ctx, groups: tuple[_Group, ...]) -> None:
             ctx.submit(GL_TRIANGLES, g.positions, normals, color, texcoords=g.texcoords,
                        triangles=tri)
         if g.normals is not None:
-            ctx.current_normal = tuple(float(x) for x in g.normals[-1])
+            if "normal" not in g.last:
+                g.last["normal"] = tuple(float(x) for x in g.normals[-1])
+            ctx.current_normal = g.last["normal"]
         if g.texcoords is not None:
-            ctx.current_texcoord = (*(float(x) for x in g.texcoords[-1, :2]), 0.0, 1.0)
+            if "texcoord" not in g.last:
+                g.last["texcoord"] = (*(float(x) for x in g.texcoords[-1, :2]), 0.0, 1.0)
+            ctx.current_texcoord = g.last["texcoord"]
 
 
 def _line_pairs(calls: tuple) -> np.ndarray:
@@ -291,8 +295,9 @@ def check_size(call: str, *counts: int) -> None:
     n = 1
     for c in counts:
         n *= abs(int(c)) + 1
-    require_memory(n * SHAPE_BYTES_PER_VERTEX,
-                   f"{call}{tuple(int(c) for c in counts)} ({n} vertices)", floor=SMALL_BYTES)
+    if n * SHAPE_BYTES_PER_VERTEX > SMALL_BYTES:  # (the message made only where it may be said)
+        require_memory(n * SHAPE_BYTES_PER_VERTEX,
+                       f"{call}{tuple(int(c) for c in counts)} ({n} vertices)", floor=SMALL_BYTES)
 
 
 def draw(ctx, calls: list[DrawCall]) -> None:

@@ -61,6 +61,7 @@ def command(fn=None, *, listable: bool = True, in_begin: bool = False,
             return f(ctx, *args)
 
         call.gl_impl = f
+        f.gl_attribute = attribute  # what a list records is f: glEnd reads this there
         # help() and inspect show GL's signature: the context is implicit, as in C
         sig = inspect.signature(f)
         call.__signature__ = sig.replace(parameters=list(sig.parameters.values())[1:])

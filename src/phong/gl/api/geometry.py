@@ -49,6 +49,8 @@ def glBegin(ctx, mode):
         return _bad_enum(ctx, "glBegin", "mode", mode)
     ctx.begin_mode = int(mode)
     ctx.begin_data = []
+    ctx.begin_list_mark = (len(ctx.lists[ctx.compiling[0]]) if ctx.compiling is not None
+                           else None)
     ctx.begin_marks = [(0, ctx.material[0], ctx.material[1])]  # materials from vertex k on
     # the current attributes, put back by glEnd of a GL_COMPILE list (`command`'s attribute)
     ctx.begin_attributes = (ctx.current_color, ctx.current_normal, ctx.current_texcoord,
@@ -67,12 +69,50 @@ def glEnd(ctx):
     block = (mode, v[:, 0:4], v[:, 4:7], v[:, 7:11], None, "glEnd", False,
              _per_vertex_materials(marks, v.shape[0]), v[:, 11:15])
     if ctx.compiling is not None:
-        ctx.lists[ctx.compiling[0]].append((_replay_block, (block,)))
+        entries = ctx.lists[ctx.compiling[0]]
+        _collapse_attributes(ctx, entries)
+        entries.append((_replay_block, (block,)))
         if ctx.compiling[1] == int(C.GL_COMPILE):
             (ctx.current_color, ctx.current_normal, ctx.current_texcoord,
              ctx.material) = ctx.begin_attributes
             return
     _draw(ctx, *block)
+
+
+_ATTRIBUTE_KINDS = (("glNormal", "normal"), ("glColor", "color"), ("glTexCoord", "texcoord"))
+
+
+def _collapse_attributes(ctx, entries: list) -> None:
+    """A compiled glBegin/glEnd block's recorded glNormal, glColor and glTexCoord calls (one
+    per vertex, typically) as one entry that sets what they leave current: replaying them
+    only sets the current attributes (the block's vertices carry their own), so the last
+    value of each kind is their whole effect. Left as they are when anything else was
+    recorded in the block (a glMaterial, a glCallList): there the order matters."""
+    mark, ctx.begin_list_mark = ctx.begin_list_mark, None
+    if mark is None or len(entries) - mark < 2:
+        return
+    kinds = set()
+    for f, _ in entries[mark:]:
+        name = getattr(f, "__name__", "")
+        kind = next((k for prefix, k in _ATTRIBUTE_KINDS if name.startswith(prefix)), None)
+        if kind is None or not getattr(f, "gl_attribute", False):
+            return
+        kinds.add(kind)
+    entries[mark:] = [(_set_current, (
+        ctx.current_normal if "normal" in kinds else None,
+        ctx.current_color if "color" in kinds else None,
+        ctx.current_texcoord if "texcoord" in kinds else None))]
+
+
+def _set_current(ctx, normal, color, texcoord) -> None:
+    """What a compiled block's attribute calls left current (`_collapse_attributes`)."""
+    if normal is not None:
+        ctx.current_normal = normal
+    if texcoord is not None:
+        ctx.current_texcoord = texcoord
+    if color is not None:
+        ctx.current_color = color
+        ctx.track_color(color)
 
 
 def _replay_block(ctx, block) -> None:
