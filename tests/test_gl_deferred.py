@@ -259,14 +259,49 @@ def _same_image(expected, depth_e, actual, depth_a) -> None:
     assert diff[~edge_mask(depth_e, depth_a)].max() <= 2
 
 
-@pytest.mark.xfail(strict=True, reason="a glMaterial between the vertices of a block compiled "
-                   "into a display list draws otherwise than Mesa (220 pixels differ, by up "
-                   "to 118/255; a single call without colour material: 32/255); the same "
-                   "block in immediate mode agrees, and so do the queries after the call")
-def test_a_material_changed_inside_a_compiled_block_draws_as_mesa():
+def _material_block_program(order: int, colour_material: bool):
+    """A list of one lit triangle whose glMaterialfv(GL_SPECULAR) comes before vertex
+    `order`, called three times with another specular current each time."""
+    def program(g):
+        setup_view(g)
+        g.glEnable(g.GL_LIGHTING)
+        g.glEnable(g.GL_LIGHT0)
+        if colour_material:
+            g.glEnable(g.GL_COLOR_MATERIAL)
+        g.glMaterialf(g.GL_FRONT, g.GL_SHININESS, 5.0)
+        name = g.glGenLists(1)
+        g.glNewList(name, g.GL_COMPILE)
+        g.glBegin(g.GL_TRIANGLES)
+        for k, (x, y) in enumerate(((-1.5, -1.5), (1.5, -1.5), (0.0, 1.5))):
+            g.glNormal3f(0.0, 0.0, 1.0)
+            g.glColor3f(0.3 * k, 0.5, 0.2)
+            if k == order:
+                g.glMaterialfv(g.GL_FRONT, g.GL_SPECULAR, (1.0, 0.0, 0.0, 1.0))
+            g.glVertex3f(x, y, 0.0)
+        g.glEnd()
+        g.glEndList()
+        for i in range(3):
+            g.glMaterialfv(g.GL_FRONT, g.GL_SPECULAR, (0.0, 0.2 * i, 0.0, 1.0))
+            g.glPushMatrix()
+            g.glTranslatef(0.3 * i, 0.0, -0.5 * i)
+            g.glCallList(name)
+            g.glPopMatrix()
+    return program
+
+
+@pytest.mark.parametrize("colour_material", [False, True])
+@pytest.mark.parametrize("order", [0, 1, 2])
+def test_a_material_changed_inside_a_compiled_block_draws_as_mesa(order, colour_material):
+    """glMaterial between the vertices of a compiled block: the vertices before it take the
+    material current when the list is called, those from it on the new one (as immediate
+    mode and Mesa's replay do; it once applied to the whole block)."""
     ns, why = mesa_namespace()
     if ns is None:
         pytest.skip(why)
+    fn = _material_block_program(order, colour_material)
+    expected, depth_e = run_mesa(fn, 160, 120)
+    actual, depth_a = run_phong(fn, 160, 120)
+    _same_image(expected, depth_e, actual, depth_a)
     expected, depth_e = run_mesa(lambda g: _list_program(g, True), 160, 120)
     actual, depth_a = run_phong(lambda g: _list_program(g, True), 160, 120)
     _same_image(expected, depth_e, actual, depth_a)

@@ -175,6 +175,7 @@ class Context:
         self.begin_data: list | None = None  # one tuple per glVertex
         self.begin_marks: list = []  # (first vertex, front, back) material changes
         self.begin_list_mark: int | None = None  # the list's length at glBegin (compiling)
+        self.begin_list_materials: dict[int, int] = {}  # list entry -> vertex (lighting._mark)
         self.arrays = {int(C.GL_VERTEX_ARRAY): ClientArray(size=4),
                        int(C.GL_NORMAL_ARRAY): ClientArray(size=3),
                        int(C.GL_COLOR_ARRAY): ClientArray(size=4),

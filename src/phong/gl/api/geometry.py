@@ -51,6 +51,7 @@ def glBegin(ctx, mode):
     ctx.begin_data = []
     ctx.begin_list_mark = (len(ctx.lists[ctx.compiling[0]]) if ctx.compiling is not None
                            else None)
+    ctx.begin_list_materials = {}
     ctx.begin_marks = [(0, ctx.material[0], ctx.material[1])]  # materials from vertex k on
     # the current attributes, put back by glEnd of a GL_COMPILE list (`command`'s attribute)
     ctx.begin_attributes = (ctx.current_color, ctx.current_normal, ctx.current_texcoord,
@@ -70,8 +71,18 @@ def glEnd(ctx):
              _per_vertex_materials(marks, v.shape[0]), v[:, 11:15])
     if ctx.compiling is not None:
         entries = ctx.lists[ctx.compiling[0]]
-        _collapse_attributes(ctx, entries)
-        entries.append((_replay_block, (block,)))
+        mark = ctx.begin_list_mark
+        if ctx.begin_list_materials and mark is not None:
+            # a glMaterial between the vertices: the block's recorded calls replay inside it,
+            # in order, each material from the vertex it came before (`_replay_block`)
+            calls = [(ctx.begin_list_materials.get(i), *entries[i])
+                     for i in range(mark, len(entries))]
+            del entries[mark:]
+            entries.append((_replay_block, (block, tuple(calls))))
+        else:
+            _collapse_attributes(ctx, entries)
+            entries.append((_replay_block, (block,)))
+        ctx.begin_list_mark, ctx.begin_list_materials = None, {}
         if ctx.compiling[1] == int(C.GL_COMPILE):
             (ctx.current_color, ctx.current_normal, ctx.current_texcoord,
              ctx.material) = ctx.begin_attributes
@@ -115,8 +126,19 @@ def _set_current(ctx, normal, color, texcoord) -> None:
         ctx.track_color(color)
 
 
-def _replay_block(ctx, block) -> None:
+def _replay_block(ctx, block, calls: tuple = ()) -> None:
+    """A compiled glBegin/glEnd block. calls : its recorded calls (vertex or None, f, args)
+    when a glMaterial came between its vertices: run in order, before the draw, each
+    material call marking the vertices from its own on, so that the vertices before it take
+    the material current at the call, as Mesa replays such a list."""
     mode, p, n, c, _, call, _, materials, t = block
+    if calls:
+        marks = [(0, ctx.material[0], ctx.material[1])]
+        for first, f, args in calls:
+            f(ctx, *args)
+            if first is not None:
+                marks.append((first, ctx.material[0], ctx.material[1]))
+        materials = _per_vertex_materials(marks, p.shape[0])
     _draw(ctx, mode, p, n, c, None, call, True, materials, t)  # Mesa lists draw indexed
 
 
