@@ -16,12 +16,10 @@ from gl.programs import PROGRAMS, setup_view
 from phong import gl
 from phong.gl import context as gl_context
 from phong.gl import draw
-from phong.gl.api import geometry
 
 
 def _undeferred(monkeypatch) -> None:
     monkeypatch.setattr(gl_context, "DEFER_BELOW", 0)
-    monkeypatch.setattr(geometry, "DEFER_BELOW", 0)
 
 
 def mixed_small_draws(g):
@@ -305,3 +303,76 @@ def test_a_material_changed_inside_a_compiled_block_draws_as_mesa(order, colour_
     expected, depth_e = run_mesa(lambda g: _list_program(g, True), 160, 120)
     actual, depth_a = run_phong(lambda g: _list_program(g, True), 160, 120)
     _same_image(expected, depth_e, actual, depth_a)
+
+
+def _state_program(g):
+    """Compiled blocks with a glMaterial error, an empty block, a glCallList of a material
+    between vertices; returns the errors and the state queried on the way."""
+    setup_view(g, width=96, height=72)
+    g.glViewport(0, 0, 96, 72)
+    g.glEnable(g.GL_LIGHTING)
+    g.glEnable(g.GL_LIGHT0)
+    g.glLightfv(g.GL_LIGHT0, g.GL_POSITION, (1.0, 2.0, 3.0, 1.0))
+    seen = []
+    first = g.glGenLists(4)
+    g.glNewList(first, g.GL_COMPILE)  # an error in a block: reported at the call, not here
+    g.glBegin(g.GL_TRIANGLES)
+    g.glNormal3f(0.0, 0.0, 1.0)
+    g.glVertex3f(-0.5, -0.5, 0.0)
+    g.glMaterialf(g.GL_FRONT, g.GL_SHININESS, 500.0)
+    g.glVertex3f(0.5, -0.5, 0.0)
+    g.glVertex3f(0.0, 0.5, 0.0)
+    g.glEnd()
+    g.glEndList()
+    seen.append(g.glGetError())
+    g.glCallList(first)
+    seen.append(g.glGetError())
+    g.glNewList(first + 1, g.GL_COMPILE)  # an empty block changes nothing when compiled
+    g.glBegin(g.GL_TRIANGLES)
+    g.glMaterialfv(g.GL_FRONT, g.GL_DIFFUSE, (1.0, 0.0, 0.0, 1.0))
+    g.glColor3f(0.0, 1.0, 0.0)
+    g.glEnd()
+    g.glEndList()
+    seen.append(np.asarray(g.glGetMaterialfv(g.GL_FRONT, g.GL_DIFFUSE), np.float64))
+    seen.append(np.asarray(g.glGetFloatv(g.GL_CURRENT_COLOR), np.float64).reshape(-1))
+    g.glNewList(first + 2, g.GL_COMPILE)  # a material reached through a list, mid-block
+    g.glMaterialfv(g.GL_FRONT, g.GL_DIFFUSE, (0.9, 0.2, 0.2, 1.0))
+    g.glEndList()
+    g.glNewList(first + 3, g.GL_COMPILE)
+    g.glBegin(g.GL_TRIANGLES)
+    g.glNormal3f(0.0, 0.0, 1.0)
+    g.glVertex3f(-1.5, -1.0, 0.0)
+    g.glVertex3f(1.5, -1.0, 0.0)
+    g.glCallList(first + 2)
+    g.glVertex3f(0.0, 1.5, 0.0)
+    g.glEnd()
+    g.glEndList()
+    g.glMaterialfv(g.GL_FRONT, g.GL_DIFFUSE, (0.2, 0.2, 0.9, 1.0))
+    g.glCallList(first + 3)
+    seen.append(np.asarray(g.glGetMaterialfv(g.GL_FRONT, g.GL_DIFFUSE), np.float64))
+    return seen
+
+
+def test_compiled_blocks_errors_empty_blocks_and_nested_materials_as_mesa():
+    ns, why = mesa_namespace()
+    if ns is None:
+        pytest.skip(why)
+    seen = {}
+    expected, depth_e = run_mesa(lambda g: seen.setdefault("mesa", _state_program(g)), 96, 72)
+    actual, depth_a = run_phong(lambda g: seen.setdefault("phong", _state_program(g)), 96, 72)
+    for a, b in zip(seen["phong"], seen["mesa"], strict=True):
+        assert np.allclose(a, b, atol=1e-6), (seen["phong"], seen["mesa"])
+    _same_image(expected, depth_e, actual, depth_a)
+
+
+def test_a_glmaterial_error_in_a_compiled_block_raises_only_when_called():
+    gl.Context(8, 8, strict=True)
+    name = gl.glGenLists(1)
+    gl.glNewList(name, gl.GL_COMPILE)
+    gl.glBegin(gl.GL_TRIANGLES)
+    gl.glMaterialf(gl.GL_FRONT, gl.GL_SHININESS, 500.0)
+    gl.glVertex3f(0.0, 0.0, 0.0)
+    gl.glEnd()
+    gl.glEndList()
+    with pytest.raises(gl_context.GLError):
+        gl.glCallList(name)

@@ -175,7 +175,7 @@ class Context:
         self.begin_data: list | None = None  # one tuple per glVertex
         self.begin_marks: list = []  # (first vertex, front, back) material changes
         self.begin_list_mark: int | None = None  # the list's length at glBegin (compiling)
-        self.begin_list_materials: dict[int, int] = {}  # list entry -> vertex (lighting._mark)
+        self.begin_list_materials: dict[int, int] = {}  # list entry -> vertex (`command`)
         self.arrays = {int(C.GL_VERTEX_ARRAY): ClientArray(size=4),
                        int(C.GL_NORMAL_ARRAY): ClientArray(size=3),
                        int(C.GL_COLOR_ARRAY): ClientArray(size=4),
@@ -564,7 +564,11 @@ class Context:
         if self._pending:
             self._resolve_pending()
         if self._deferred:
-            self._resolve_deferred()
+            try:
+                self._resolve_deferred()
+            except BaseException:  # (a MemoryError, an interrupt) the batch cannot draw
+                self._batch, self._batch_vertices = [], 0
+                raise
         if self._batch and self._batch_key is not None:
             parts, self._batch = self._batch, []
             self._batch_vertices = 0

@@ -368,8 +368,9 @@ def lines(clip: np.ndarray, colors: np.ndarray, uv: np.ndarray | None, pairs: np
     else:
         col = (col_a[:, None, :] + tt.astype(f32) * (col_b - col_a)[:, None, :])[:, _CORNER_END]
     # side 1 is never read: points and lines draw under a one-sided batch key (their side's
-    # colours are chosen here), so only the front colours are written
-    lit = np.empty((q * 4, 2, colors.shape[2]), np.float32)
+    # colours are chosen here), so only the front colours are written (zeros beside them:
+    # fresh pages, as cheap as np.empty, and no stray values through the clip stage)
+    lit = np.zeros((q * 4, 2, colors.shape[2]), np.float32)
     lit[:, 0] = col.reshape(-1, colors.shape[2])
     out_uv = None
     if uv is not None and uv_a is not None and uv_b is not None:
@@ -407,7 +408,7 @@ def points(clip: np.ndarray, colors: np.ndarray, uv: np.ndarray | None, index: n
     ss = np.zeros(index.shape[0], np.int64) if side is None else side[sel]
     source = index if colors_from is None else colors_from[sel]
     col = colors[source, ss]
-    lit = np.empty((index.shape[0] * 4, 2, colors.shape[2]), np.float32)  # front only
+    lit = np.zeros((index.shape[0] * 4, 2, colors.shape[2]), np.float32)  # front only
     lit[:, 0] = np.repeat(col, 4, axis=0)
     out_uv = None if uv is None else np.ascontiguousarray(np.repeat(uv[index], 4, axis=0))
     faces = quad_faces(index.shape[0])

@@ -50,8 +50,13 @@ def command(fn=None, *, listable: bool = True, in_begin: bool = False,
             if listable and ctx.compiling is not None:
                 # GL reads a pointer when it compiles the call: later edits of the caller's
                 # array do not reach the list
-                ctx.lists[ctx.compiling[0]].append((f, _snapshot(args, copied) if copied
-                                                    else args))
+                entries = ctx.lists[ctx.compiling[0]]
+                entries.append((f, _snapshot(args, copied) if copied else args))
+                if not attribute and ctx.begin_data is not None and \
+                        ctx.begin_list_mark is not None:
+                    # a glMaterial or glCallList between a compiled block's vertices: the
+                    # block replays it before the vertex it came before (`_replay_block`)
+                    ctx.begin_list_materials[len(entries) - 1] = len(ctx.begin_data)
                 if ctx.compiling[1] == int(C.GL_COMPILE) and not (
                         attribute and ctx.begin_mode is not None):
                     return None

@@ -13,10 +13,11 @@ from typing import Any
 import numpy as np
 
 from phong.gl import constants as C
+from phong.gl import context as gl_context
 from phong.gl.api.command import _bad_enum, command, leading
 from phong.gl.api.signatures import checker
 from phong.gl.assembly import OTHER_MODES, TRIANGLE_MODES
-from phong.gl.context import DEFER_BELOW, GLArgumentError
+from phong.gl.context import GLArgumentError
 from phong.lighting.layout import MAT_SIZE
 
 ALL_MODES = {int(m) for m in TRIANGLE_MODES + OTHER_MODES}
@@ -64,7 +65,11 @@ def glEnd(ctx):
         return ctx.error(C.GL_INVALID_OPERATION, "glEnd", "no glBegin before it")
     mode, data, marks = ctx.begin_mode, ctx.begin_data, ctx.begin_marks
     ctx.begin_mode, ctx.begin_data = None, None
-    if not data:
+    if not data:  # no vertex: nothing to draw; the calls recorded in the block stay as they are
+        ctx.begin_list_mark, ctx.begin_list_materials = None, {}
+        if ctx.compiling is not None and ctx.compiling[1] == int(C.GL_COMPILE):
+            (ctx.current_color, ctx.current_normal, ctx.current_texcoord,
+             ctx.material) = ctx.begin_attributes
         return
     v = np.array(data, dtype=np.float64)  # (n, 15): x y z w, nx ny nz, r g b a, s t r q
     block = (mode, v[:, 0:4], v[:, 4:7], v[:, 7:11], None, "glEnd", False,
@@ -128,9 +133,10 @@ def _set_current(ctx, normal, color, texcoord) -> None:
 
 def _replay_block(ctx, block, calls: tuple = ()) -> None:
     """A compiled glBegin/glEnd block. calls : its recorded calls (vertex or None, f, args)
-    when a glMaterial came between its vertices: run in order, before the draw, each
-    material call marking the vertices from its own on, so that the vertices before it take
-    the material current at the call, as Mesa replays such a list."""
+    when a glMaterial or a glCallList came between its vertices: run in order, before the
+    draw, each such call marking the vertices from its own on with the material it leaves,
+    so that the vertices before it take the material current at the call, as Mesa replays
+    such a list."""
     mode, p, n, c, _, call, _, materials, t = block
     if calls:
         marks = [(0, ctx.material[0], ctx.material[1])]
@@ -553,7 +559,8 @@ def _draw_arrays(ctx, mode, count: int, indices, call: str, first: int = 0):
             used, remap = np.unique(indices, return_inverse=True)
             indices = remap.reshape(-1).astype(np.int64)
         p, n, c, t = (a[used] if a.shape[0] > 1 else a for a in (p, n, c, t))
-    elif p.shape[0] < DEFER_BELOW:  # kept until the batch draws: client memory may change
+    elif p.shape[0] < gl_context.DEFER_BELOW:
+        # kept until the batch draws (`Context._defer`): client memory may change after
         p, n, c, t = (a if a.flags.owndata else np.array(a) for a in (p, n, c, t))
     indexed = indices is not None  # glDrawElements: llvmpipe splits quads differently
     block = (int(mode), p, n, c, indices)

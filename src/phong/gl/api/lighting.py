@@ -148,32 +148,28 @@ def _material(ctx, face, pname, values: np.ndarray, call: str, vector: bool) -> 
 
 
 def _mark(ctx) -> None:
-    """Between glBegin and glEnd, the vertices from here on take the new material. While a
-    list is compiled, the call just recorded is noted with the vertex it comes before: the
-    block replays it there (`geometry._replay_block`), with the material current then."""
+    """Between glBegin and glEnd, the vertices from here on take the new material (a
+    compiled block replays its glMaterial calls in place: `geometry._replay_block`)."""
     if ctx.begin_data is not None:
         ctx.begin_marks.append((len(ctx.begin_data), ctx.material[0], ctx.material[1]))
-        if ctx.compiling is not None and ctx.begin_list_mark is not None:
-            ctx.begin_list_materials[len(ctx.lists[ctx.compiling[0]]) - 1] = \
-                len(ctx.begin_data)
 
 
-@command(in_begin=True, attribute=True)
+@command(in_begin=True)
 def glMaterialf(ctx, face, pname, param):
     _material(ctx, face, pname, _floats([param]), "glMaterialf", False)
 
 
-@command(in_begin=True, attribute=True)
+@command(in_begin=True)
 def glMateriali(ctx, face, pname, param):
     _material(ctx, face, pname, _floats([param]), "glMateriali", False)
 
 
-@command(in_begin=True, attribute=True)
+@command(in_begin=True)
 def glMaterialfv(ctx, face, pname, params):
     _material(ctx, face, pname, _floats(params), "glMaterialfv", True)
 
 
-@command(in_begin=True, attribute=True)
+@command(in_begin=True)
 def glMaterialiv(ctx, face, pname, params):
     v = _floats(params)
     if int(pname) != int(C.GL_SHININESS):
