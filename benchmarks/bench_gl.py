@@ -26,7 +26,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tests"))
 
-from gl.mesa import mesa_namespace  # noqa: E402
+from gl.mesa import mesa_context, mesa_namespace  # noqa: E402
 
 from phong import gl  # noqa: E402
 from phong.scene.shapes import sphere  # noqa: E402
@@ -413,20 +413,11 @@ def time_phong(setup, frame, w, h, repeats):
 
 
 def time_mesa(setup, frame, w, h, repeats):
-    ns, why = mesa_namespace()
-    if ns is None:
+    if mesa_namespace()[0] is None:
         return None
-    GL, osmesa = ns._GL, ns._osmesa
-    ctx = osmesa.OSMesaCreateContextAttribs(
-        [osmesa.OSMESA_FORMAT, GL.GL_RGBA, osmesa.OSMESA_DEPTH_BITS, 24,
-         osmesa.OSMESA_PROFILE, osmesa.OSMESA_COMPAT_PROFILE, 0], None)
-    buf = (GL.GLubyte * (w * h * 4))()
-    osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, w, h)
-    try:
+    with mesa_context(w, h) as ns:
         setup(ns)
         return median_ms(frame, ns, repeats)
-    finally:
-        osmesa.OSMesaDestroyContext(ctx)
 
 
 def immediate_us(g, n=20000):
@@ -578,15 +569,9 @@ def per_call_table(ns) -> None:
         ours_us = min(per_call(gl) for _ in range(3))
         print(f"per {what}: phong.gl {ours_us:.2f} us", end="")
         if ns is not None:
-            GL, osmesa = ns._GL, ns._osmesa
-            ctx = osmesa.OSMesaCreateContextAttribs(
-                [osmesa.OSMESA_FORMAT, GL.GL_RGBA, osmesa.OSMESA_DEPTH_BITS, 24,
-                 osmesa.OSMESA_PROFILE, osmesa.OSMESA_COMPAT_PROFILE, 0], None)
-            buf = (GL.GLubyte * (64 * 64 * 4))()
-            osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, 64, 64)
-            theirs_us = min(per_call(ns) for _ in range(3))
+            with mesa_context(64, 64):
+                theirs_us = min(per_call(ns) for _ in range(3))
             print(f", PyOpenGL on Mesa {theirs_us:.2f} us, ratio {ours_us / theirs_us:.2f}")
-            osmesa.OSMesaDestroyContext(ctx)
         else:
             print()
 

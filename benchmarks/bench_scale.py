@@ -18,6 +18,7 @@ to 3840x2160. --quick stops the triangle sweep at 1M.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import resource
@@ -45,53 +46,44 @@ def sphere_arrays(n_triangles: int):
 def child(peer: str, n_triangles: int, w: int, h: int, repeats: int) -> dict:
     """One point, in this process: {"ms": median frame, "rss_gib": peak, "triangles": F}."""
     mesh = sphere_arrays(n_triangles)
-    if peer == "render":
-        import phong
-        from phong import Camera, Light, Material, Object, Scene
+    with contextlib.ExitStack() as stack:
+        if peer == "render":
+            import phong
+            from phong import Camera, Light, Material, Object, Scene
 
-        scene = Scene(camera=Camera(eye=(0.0, 0.0, 4.0), fov_y=40.0),
-                      lights=[Light(type="point", position=(3.0, 2.0, 0.0))],
-                      objects=[Object(mesh, Material(specular=(0.5, 0.5, 0.5),
-                                                     shininess=30.0))])
-
-        def frame():
-            phong.render(scene, w, h, shading="gouraud")
-        run = frame
-    else:
-        sys.path.insert(0, str(ROOT))
-        import bench_gl
-
-        arrays = (mesh.positions.astype(np.float32), mesh.normals.astype(np.float32),
-                  mesh.faces.astype(np.uint32).reshape(-1))
-        setup, draw = bench_gl.make_program(arrays, w, h, 1, "smooth")
-        if peer == "gl":
-            from phong import gl
-
-            gl.Context(w, h)
-            setup(gl)
+            scene = Scene(camera=Camera(eye=(0.0, 0.0, 4.0), fov_y=40.0),
+                          lights=[Light(type="point", position=(3.0, 2.0, 0.0))],
+                          objects=[Object(mesh, Material(specular=(0.5, 0.5, 0.5),
+                                                         shininess=30.0))])
 
             def run():
-                draw(gl)
+                phong.render(scene, w, h, shading="gouraud")
         else:
-            ns, why = bench_gl.mesa_namespace()
-            if ns is None:
-                return {"error": why}
-            GL, osmesa = ns._GL, ns._osmesa
-            ctx = osmesa.OSMesaCreateContextAttribs(
-                [osmesa.OSMESA_FORMAT, GL.GL_RGBA, osmesa.OSMESA_DEPTH_BITS, 24,
-                 osmesa.OSMESA_PROFILE, osmesa.OSMESA_COMPAT_PROFILE, 0], None)
-            buf = (GL.GLubyte * (w * h * 4))()
-            osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, w, h)
-            setup(ns)
+            sys.path.insert(0, str(ROOT))
+            import bench_gl
+
+            arrays = (mesh.positions.astype(np.float32), mesh.normals.astype(np.float32),
+                      mesh.faces.astype(np.uint32).reshape(-1))
+            setup, draw = bench_gl.make_program(arrays, w, h, 1, "smooth")
+            if peer == "gl":
+                from phong import gl as g
+
+                g.Context(w, h)
+            else:
+                ns, why = bench_gl.mesa_namespace()
+                if ns is None:
+                    return {"error": why}
+                g = stack.enter_context(bench_gl.mesa_context(w, h))
+            setup(g)
 
             def run():
-                draw(ns)
-    run()  # warm-up
-    ts = []
-    for _ in range(repeats):
-        t = time.perf_counter()
-        run()
-        ts.append(time.perf_counter() - t)
+                draw(g)
+        run()  # warm-up
+        ts = []
+        for _ in range(repeats):
+            t = time.perf_counter()
+            run()
+            ts.append(time.perf_counter() - t)
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 2**20  # KiB -> GiB
     return {"ms": 1000 * float(np.median(ts)), "rss_gib": peak,
             "triangles": int(mesh.faces.shape[0])}

@@ -6,6 +6,7 @@ for Mesa, `phong.gl` for phong), so the same code runs on both.
 
 from __future__ import annotations
 
+import contextlib
 import os
 import types
 
@@ -82,8 +83,10 @@ def mesa_namespace():
     return _namespace, _why
 
 
-def run_mesa(program, width: int, height: int):
-    """(rgb (H, W, 3) uint8, depth (H, W) float32), top row first, from Mesa."""
+@contextlib.contextmanager
+def mesa_context(width: int, height: int):
+    """A current width x height OSMesa context (RGBA8, 24-bit depth, compatibility
+    profile) for the block; yields the Mesa namespace (`mesa_namespace`)."""
     ns, why = mesa_namespace()
     if ns is None:
         raise RuntimeError(why)
@@ -92,14 +95,20 @@ def run_mesa(program, width: int, height: int):
         [osmesa.OSMESA_FORMAT, GL.GL_RGBA, osmesa.OSMESA_DEPTH_BITS, 24,
          osmesa.OSMESA_PROFILE, osmesa.OSMESA_COMPAT_PROFILE, 0], None)
     buf = (GL.GLubyte * (width * height * 4))()
-    if not osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, width, height):
-        raise RuntimeError("OSMesaMakeCurrent failed")
     try:
-        program(ns)
-        GL.glFinish()
-        return read_back(GL, width, height)
+        if not osmesa.OSMesaMakeCurrent(ctx, buf, GL.GL_UNSIGNED_BYTE, width, height):
+            raise RuntimeError("OSMesaMakeCurrent failed")
+        yield ns
     finally:
         osmesa.OSMesaDestroyContext(ctx)
+
+
+def run_mesa(program, width: int, height: int):
+    """(rgb (H, W, 3) uint8, depth (H, W) float32), top row first, from Mesa."""
+    with mesa_context(width, height) as ns:
+        program(ns)
+        ns._GL.glFinish()
+        return read_back(ns._GL, width, height)
 
 
 def read_back(g, width: int, height: int):

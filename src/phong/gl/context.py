@@ -56,24 +56,15 @@ _TRACKED_FIELDS = {int(C.GL_AMBIENT): ("ambient",), int(C.GL_DIFFUSE): ("diffuse
 def _light_pending(pending: list) -> None:
     """Transform and light the pending primitives' deferred vertices (`Context._pend`'s
     job), each run of them lit alike at once, and give each its clip and lit arrays."""
-    start = 0
-    while start < len(pending):
-        if pending[start][11] is None:
-            start += 1
-            continue
-        light = pending[start][11][0]
-        end = start + 1
-        while end < len(pending) and pending[end][11] is not None and \
-                pending[end][11][0] is light:
-            end += 1
-        run = pending[start:end]
-        clip, lit = draw.vertex_jobs(light, [r[11][1] for r in run])
-        base = 0
-        for r in run:
-            n = r[11][1].positions.shape[0]
-            r[1], r[2], r[11] = clip[base:base + n], lit[base:base + n], None
-            base += n
-        start = end
+    waiting = [r for r in pending if r[11] is not None]
+    if not waiting:
+        return
+    clip, lit = draw.vertex_job_runs([r[11] for r in waiting])
+    base = 0
+    for r in waiting:
+        n = r[11][1].positions.shape[0]
+        r[1], r[2], r[11] = clip[base:base + n], lit[base:base + n], None
+        base += n
 
 
 class _Deferred:
@@ -175,7 +166,7 @@ class Context:
         self.begin_data: list | None = None  # one tuple per glVertex
         self.begin_marks: list = []  # (first vertex, front, back) material changes
         self.begin_list_mark: int | None = None  # the list's length at glBegin (compiling)
-        self.begin_list_materials: dict[int, int] = {}  # list entry -> vertex (`command`)
+        self.begin_list_calls: dict[int, int] = {}  # list entry -> vertex (`command`)
         self.arrays = {int(C.GL_VERTEX_ARRAY): ClientArray(size=4),
                        int(C.GL_NORMAL_ARRAY): ClientArray(size=3),
                        int(C.GL_COLOR_ARRAY): ClientArray(size=4),
@@ -319,20 +310,7 @@ class Context:
         of the batch becomes the triangles of its draws."""
         self._deferred = False
         slots = [i for i, part in enumerate(self._batch) if isinstance(part, _Deferred)]
-        draws = [d for i in slots for d in self._batch[i].draws]
-        clips, lits = [], []
-        start = 0
-        while start < len(draws):
-            light = draws[start][0]
-            end = start + 1
-            while end < len(draws) and draws[end][0] is light:
-                end += 1
-            clip, lit = draw.vertex_jobs(light, [d[1] for d in draws[start:end]])
-            clips.append(clip)
-            lits.append(lit)
-            start = end
-        clip = clips[0] if len(clips) == 1 else np.concatenate(clips)
-        lit = lits[0] if len(lits) == 1 else np.concatenate(lits)
+        clip, lit = draw.vertex_job_runs([d[:2] for i in slots for d in self._batch[i].draws])
         first = 0
         for i in slots:
             part = self._batch[i].draws

@@ -180,6 +180,26 @@ def vertex_jobs(light: VertexLighting | None, jobs: list) -> tuple[np.ndarray, n
     return out.clip, _light_jobs(light, jobs, out)
 
 
+def vertex_job_runs(items: list) -> tuple[np.ndarray, np.ndarray]:
+    """`vertex_jobs` for [(VertexLighting or None, VertexJob), ...] in order: each run of
+    consecutive jobs with the same lighting state (the same object) lit by one call, the
+    outputs one after the other."""
+    clips, lits = [], []
+    start = 0
+    while start < len(items):
+        light = items[start][0]
+        end = start + 1
+        while end < len(items) and items[end][0] is light:
+            end += 1
+        clip, lit = vertex_jobs(light, [job for _, job in items[start:end]])
+        clips.append(clip)
+        lits.append(lit)
+        start = end
+    if len(clips) == 1:
+        return clips[0], lits[0]
+    return np.concatenate(clips), np.concatenate(lits)
+
+
 def _per_vertex(arrays: list, counts: list, width: int) -> np.ndarray:
     """(N, width) float32: each job's rows, a single row repeated for its vertices."""
     if len(arrays) == 1:

@@ -56,7 +56,7 @@ def command(fn=None, *, listable: bool = True, in_begin: bool = False,
                         ctx.begin_list_mark is not None:
                     # a glMaterial or glCallList between a compiled block's vertices: the
                     # block replays it before the vertex it came before (`_replay_block`)
-                    ctx.begin_list_materials[len(entries) - 1] = len(ctx.begin_data)
+                    ctx.begin_list_calls[len(entries) - 1] = len(ctx.begin_data)
                 if ctx.compiling[1] == int(C.GL_COMPILE) and not (
                         attribute and ctx.begin_mode is not None):
                     return None

@@ -52,7 +52,7 @@ def glBegin(ctx, mode):
     ctx.begin_data = []
     ctx.begin_list_mark = (len(ctx.lists[ctx.compiling[0]]) if ctx.compiling is not None
                            else None)
-    ctx.begin_list_materials = {}
+    ctx.begin_list_calls = {}
     ctx.begin_marks = [(0, ctx.material[0], ctx.material[1])]  # materials from vertex k on
     # the current attributes, put back by glEnd of a GL_COMPILE list (`command`'s attribute)
     ctx.begin_attributes = (ctx.current_color, ctx.current_normal, ctx.current_texcoord,
@@ -66,7 +66,7 @@ def glEnd(ctx):
     mode, data, marks = ctx.begin_mode, ctx.begin_data, ctx.begin_marks
     ctx.begin_mode, ctx.begin_data = None, None
     if not data:  # no vertex: nothing to draw; the calls recorded in the block stay as they are
-        ctx.begin_list_mark, ctx.begin_list_materials = None, {}
+        ctx.begin_list_mark, ctx.begin_list_calls = None, {}
         if ctx.compiling is not None and ctx.compiling[1] == int(C.GL_COMPILE):
             (ctx.current_color, ctx.current_normal, ctx.current_texcoord,
              ctx.material) = ctx.begin_attributes
@@ -77,17 +77,17 @@ def glEnd(ctx):
     if ctx.compiling is not None:
         entries = ctx.lists[ctx.compiling[0]]
         mark = ctx.begin_list_mark
-        if ctx.begin_list_materials and mark is not None:
-            # a glMaterial between the vertices: the block's recorded calls replay inside it,
+        if ctx.begin_list_calls and mark is not None:
+            # a glMaterial or glCallList between the vertices: the recorded calls replay inside,
             # in order, each material from the vertex it came before (`_replay_block`)
-            calls = [(ctx.begin_list_materials.get(i), *entries[i])
+            calls = [(ctx.begin_list_calls.get(i), *entries[i])
                      for i in range(mark, len(entries))]
             del entries[mark:]
             entries.append((_replay_block, (block, tuple(calls))))
         else:
-            _collapse_attributes(ctx, entries)
+            _collapse_attributes(ctx, entries, mark)
             entries.append((_replay_block, (block,)))
-        ctx.begin_list_mark, ctx.begin_list_materials = None, {}
+        ctx.begin_list_mark, ctx.begin_list_calls = None, {}
         if ctx.compiling[1] == int(C.GL_COMPILE):
             (ctx.current_color, ctx.current_normal, ctx.current_texcoord,
              ctx.material) = ctx.begin_attributes
@@ -98,13 +98,13 @@ def glEnd(ctx):
 _ATTRIBUTE_KINDS = (("glNormal", "normal"), ("glColor", "color"), ("glTexCoord", "texcoord"))
 
 
-def _collapse_attributes(ctx, entries: list) -> None:
+def _collapse_attributes(ctx, entries: list, mark: int | None) -> None:
     """A compiled glBegin/glEnd block's recorded glNormal, glColor and glTexCoord calls (one
     per vertex, typically) as one entry that sets what they leave current: replaying them
     only sets the current attributes (the block's vertices carry their own), so the last
     value of each kind is their whole effect. Left as they are when anything else was
-    recorded in the block (a glMaterial, a glCallList): there the order matters."""
-    mark, ctx.begin_list_mark = ctx.begin_list_mark, None
+    recorded in the block (a glMaterial, a glCallList): there the order matters. mark: the
+    block's first entry."""
     if mark is None or len(entries) - mark < 2:
         return
     kinds = set()
