@@ -9,9 +9,11 @@ import pkgutil
 import subprocess
 import sys
 import textwrap
+import threading
 from pathlib import Path
 
 import numba
+import numpy as np
 import pytest
 from numba.core.registry import CPUDispatcher
 
@@ -191,3 +193,32 @@ def test_the_first_compile_is_announced_once_from_the_api(monkeypatch, capsys):
     assert marked == [True]
     phong.render(scene, 8, 8)
     assert capsys.readouterr().err == "" and marked == [True]
+
+
+def test_run_parallel_gives_each_chunk_to_one_thread_and_raises_a_threads_error():
+    """`run_parallel`: every chunk done exactly once however the threads share them, and an
+    error in a helper thread reaches the caller."""
+    @_jit.kernel
+    def count_chunks(done, work):
+        while True:
+            c = _jit.claim(work)
+            if c >= done.shape[0]:
+                break
+            done[c] += 1
+
+    done = np.zeros(5000, np.int64)
+    _jit.run_parallel(count_chunks, done.shape[0], done)
+    assert (done == 1).all()
+
+    helper_ran = threading.Event()
+
+    def fails_on_a_helper(work):
+        if threading.current_thread() is threading.main_thread():
+            assert helper_ran.wait(30)  # else the helper might be cancelled before it starts
+        else:
+            helper_ran.set()
+            raise ValueError("in a helper")
+
+    if _jit.threads() > 1:
+        with pytest.raises(ValueError, match="in a helper"):
+            _jit.run_parallel(fails_on_a_helper, 4)

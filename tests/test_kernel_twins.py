@@ -40,7 +40,7 @@ def random_rotation(rng):
 @pytest.mark.parametrize("size", [2, 3, 4])
 def test_vertex_stage_matches_its_twin(seed, size):
     rng = np.random.default_rng(seed)
-    n = 50 if seed % 2 else 5000  # one thread, or the parallel loop (SERIAL_BELOW)
+    n = 50 if seed % 2 else 5000  # one thread, or chunks on every thread (CHUNK)
     m = np.eye(4)
     m[:3, :3] = random_rotation(rng) @ np.diag(rng.uniform(0.3, 3.0, 3))
     m[:3, 3] = rng.normal(size=3)
@@ -187,14 +187,15 @@ def test_framebuffer_writes_match_their_twin(seed, depth_func):
         assert (color != color0).any()
 
 
-def test_small_batches_on_one_thread_light_and_move_as_the_parallel_loop():
-    """light_vertices_serial and transform_vertices_serial (GL draw calls' few vertices) give
-    the parallel kernels' results bit for bit."""
-    from phong._kernels.lighting import light_vertices, light_vertices_serial
-    from phong._kernels.vertex import VertexOutput, transform_vertices, transform_vertices_serial
+def test_chunks_on_one_thread_light_and_move_as_on_every_thread():
+    """The lighting and vertex loops give the same bits whichever thread takes a chunk: all
+    chunks on the calling thread (a GL draw call's few vertices run so) against the chunks
+    shared by every thread (`phong._jit.run_parallel`)."""
+    from phong._kernels.lighting import _light_chunks, light_vertices
+    from phong._kernels.vertex import VertexOutput, _transform_chunks, transform_vertices
 
     rng = np.random.default_rng(5)
-    n = 700
+    n = 9000
     lights = random_lights(rng, 5)
     model = layout.model_row(rng.uniform(0, 0.3, 3), True, True, "phong")
     mats = np.array([layout.material_row(*(rng.uniform(0, 1, (4, 3))), shininess=30.0)],
@@ -205,7 +206,8 @@ def test_small_batches_on_one_thread_light_and_move_as_the_parallel_loop():
     normals = rng.normal(size=(n, 3)).astype(np.float32)
     a, b = (np.zeros((n, 2, 8), np.float32) for _ in range(2))
     light_vertices(points, normals, surf, lights, model, None, 2, True, False, a)
-    light_vertices_serial(points, normals, surf, lights, model, None, 2, True, False, b)
+    _light_chunks(points, normals, surf, lights, model, None, 2, True, False, b,
+                  np.zeros(1, np.int64))
     np.testing.assert_array_equal(a, b)
     m = np.eye(4)
     m[:3, :3] = random_rotation(rng)
@@ -215,6 +217,6 @@ def test_small_batches_on_one_thread_light_and_move_as_the_parallel_loop():
     outs = [VertexOutput(np.empty((n, 3), np.float32), np.empty((n, 3), np.float32),
                          np.empty((n, 4))) for _ in range(2)]
     transform_vertices(points.astype(np.float64), normals, xf, outs[0], 0)
-    transform_vertices_serial(points.astype(np.float64), normals, xf, outs[1], 0)
+    _transform_chunks(points.astype(np.float64), normals, xf, outs[1], 0, np.zeros(1, np.int64))
     for x, y in zip(outs[0], outs[1], strict=True):
         np.testing.assert_array_equal(x, y)

@@ -5,10 +5,13 @@ one fastmath setting. `by_type` picks a helper's implementation by its argument'
 compile time. Set ``NUMBA_DISABLE_JIT=1`` to run every kernel as plain Python (readable
 tracebacks, coverage).
 
-Parallel kernels run on numba's TBB threading layer (the `tbb` wheel, a dependency on x86-64):
-it is fork-safe and thread-safe, and measured as fast as OpenMP or faster (teapot 1080p:
-213 ms against 275 ms; workqueue 280 ms). Where TBB cannot load numba falls back to GNU
-OpenMP, whose fork()ed children hang: a warning then says so before the fork.
+Parallel kernels run on phong's own threads, not on a numba threading layer: a kernel that
+works in parallel is a plain (serial, nogil) kernel that claims chunks of its work from a
+shared counter (`claim`), and `run_parallel` calls it at once on the calling thread and on
+`threads() - 1` pool threads. numba's parallel=True costs 1-3 s of compile per kernel (its
+parfor passes and a second, outlined copy of the loop body; the first render: 26 s of
+compile with them, 16 s without, measured), and its fork-safe layer needed the tbb wheel;
+the pool is simply made again in a forked child.
 """
 
 from __future__ import annotations
@@ -17,13 +20,16 @@ import functools
 import hashlib
 import inspect
 import os
+import threading
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any
 
 import numba
 import numba.extending
 import numpy as np
+from numba import types
 from numba.core.caching import (
     CacheImpl,
     InTreeCacheLocator,
@@ -129,10 +135,12 @@ if STAMPED_CACHE and _InTree not in CacheImpl._locator_classes:
 FASTMATH = {"contract", "arcp", "reassoc", "afn", "nsz"}
 
 
-# Two rules for kernels that take NamedTuples of arrays (the stage contracts):
-# 1. Inside a prange loop body (inlined helpers included), never write to an array taken
-#    from a tuple: numba drops such writes without a word (numba issues #5872, #7135; still
-#    so in 0.68). Unpack output tuples before the loop, or write from a kernel the loop calls.
+# Three rules for kernels that take NamedTuples of arrays (the stage contracts):
+# 1. A loop writes to the arrays of a tuple it was handed as an argument (or unpacked into
+#    names before the loop), never through a tuple it built itself: numba 0.68 loses such
+#    writes without a word (a tile loop that made its buffers' tuple from per-thread rows
+#    drew wrong images; prange loop bodies likewise, numba issues #5872, #7135). Build the
+#    tuple in the caller and pass it (`targets._row`).
 # 2. In per-sample code, read arrays as ``inputs.colors[i, k]``; an array bound to a local
 #    name across a branch is reference-counted per sample, atomics that the threads contend
 #    on (a third slower, measured). Straight-line bindings are pruned by numba.
@@ -140,40 +148,121 @@ FASTMATH = {"contract", "arcp", "reassoc", "afn", "nsz"}
 #    `maps`, never a tuple built at the call, whose arrays each count a reference) and is
 #    compiled uncounted (``kernel(counted=False)``: no reference counting inside, so none
 #    of its arrays' counts change per call; it must not allocate). Textured Spot in
-#    phong.gl: 383 ms with two threads counting on the same arrays, 113 ms uncounted.
-# tests/test_jit_policy.py checks rule 1's numba behaviour and that phong keeps to it.
-THREADING_LAYERS = ["tbb", "omp", "workqueue"]  # tried in this order
-numba.config.THREADING_LAYER_PRIORITY = THREADING_LAYERS  # type: ignore[attr-defined]
+#    phong.gl: 383 ms with two threads counting on the same arrays, 113 ms uncounted. The
+#    loops that run on every thread (`run_parallel`) are uncounted for the same reason,
+#    their buffers made in Python (`per_thread`).
 
 
-def threading_layer() -> str | None:
-    """The threading layer numba loaded for the parallel kernels, None before the first."""
-    try:
-        return str(numba.threading_layer())
-    except ValueError:  # no parallel kernel has run yet
-        return None
+def _thread_count() -> int:
+    if numba.config.DISABLE_JIT:  # type: ignore[attr-defined]
+        return 1
+    n = int(numba.config.NUMBA_NUM_THREADS)  # type: ignore[attr-defined]
+    if hasattr(os, "sched_getaffinity"):
+        n = min(n, len(os.sched_getaffinity(0)))
+    return max(1, n)
 
 
-def _before_fork() -> None:
-    if threading_layer() == "omp":
-        import warnings
+_THREADS = _thread_count()
 
-        from phong.errors import PhongWarning
 
-        warnings.warn("fork() after a render on numba's OpenMP threading layer: the child "
-                      "hangs at its first render; install the tbb package (pip install tbb), "
-                      "or use multiprocessing's 'spawn' or 'forkserver' start method",
-                      PhongWarning, stacklevel=2)
+def threads() -> int:
+    """How many threads a parallel kernel runs on: NUMBA_NUM_THREADS (numba's default: the
+    machine's CPUs), at most the CPUs this process may use; 1 with NUMBA_DISABLE_JIT."""
+    return _THREADS
+
+
+_pool: ThreadPoolExecutor | None = None
+_pool_lock = threading.Lock()
+
+
+def _workers() -> ThreadPoolExecutor:
+    global _pool
+    with _pool_lock:
+        if _pool is None:
+            _pool = ThreadPoolExecutor(max_workers=max(1, threads() - 1),
+                                       thread_name_prefix="phong-kernel")
+        return _pool
+
+
+def _forget_pool() -> None:
+    """In a forked child the pool's threads are gone: the next parallel call makes a new one."""
+    global _pool, _pool_lock
+    _pool = None
+    _pool_lock = threading.Lock()
 
 
 if hasattr(os, "register_at_fork"):
-    os.register_at_fork(before=_before_fork)
+    os.register_at_fork(after_in_child=_forget_pool)
+
+
+def run_parallel(part: Callable, chunks: int, *args) -> None:
+    """Run ``part(*args, work)`` on min(threads(), chunks) threads, the caller's among them.
+
+    part : a kernel that takes chunk numbers from `work` with `claim` until they reach
+        `chunks` (it computes the same count itself) and does each chunk's share; the
+        threads share the chunks as they go (a thread that is slowed takes fewer), and a
+        chunk's result does not depend on the thread that did it. A kernel that needs
+        buffers of its own per thread takes them from arrays of `per_thread` rows, at the
+        row `thread_slot(work)` gives it (each thread a different one, below threads()).
+    Errors raised in any thread are raised here, after every thread has stopped.
+    """
+    work = np.zeros(2, dtype=np.int64)  # the next chunk, the next thread slot
+    n = min(threads(), chunks)
+    if n <= 1:
+        part(*args, work)
+        return
+    pool = _workers()
+    helpers = [pool.submit(part, *args, work) for _ in range(n - 1)]
+    try:
+        part(*args, work)
+    finally:
+        for h in helpers:  # one still queued would find every chunk taken: not started
+            h.cancel()
+        for h in helpers:
+            if not h.cancelled():
+                h.result()
+
+
+def per_thread(shape: tuple[int, ...], dtype) -> np.ndarray:
+    """An uninitialised array of shape (threads(), *shape): a row for each thread of a
+    `run_parallel` call (`thread_slot`)."""
+    return np.empty((threads(), *shape), dtype=dtype)
+
+
+def _fetch_add_python(work: np.ndarray, i: int) -> int:
+    k = int(work[i])
+    work[i] = k + 1
+    return k
+
+
+@numba.extending.intrinsic
+def _fetch_add(typingctx, work, i):
+    if not (isinstance(work, types.Array) and work.dtype == types.int64
+            and isinstance(i, types.Integer)):
+        return None
+    sig = types.int64(work, i)
+
+    def codegen(context, builder, signature, args):
+        array = context.make_array(signature.args[0])(context, builder, args[0])
+        index = context.cast(builder, args[1], signature.args[1], types.intp)
+        one = context.get_constant(types.int64, 1)
+        return builder.atomic_rmw("add", builder.gep(array.data, [index]), one, "monotonic")
+
+    return sig, codegen
+
+
+# Atomic fetch-and-adds on `run_parallel`'s work counters (plain Python without the JIT,
+# where `threads()` is 1): the intrinsic itself, not an inlined overload of a Python
+# function, which numba 0.68's IR inliner mixed up with `clip._emit` inlined after it in
+# the same loop (measured: set-up rows left unwritten).
+_add = _fetch_add_python if numba.config.DISABLE_JIT else _fetch_add  # type: ignore[attr-defined]
+
 
 KERNELS: list = []
 """Every kernel compiled under this policy (a test checks that phong has no other)."""
 
 
-def kernel(fn=None, *, parallel: bool = False, inline: bool = False, counted: bool = True,
+def kernel(fn=None, *, inline: bool = False, counted: bool = True,
            llvm_inline: bool = False):
     """Compile `fn` with the project's numba settings (``cache=True``, one fastmath policy).
 
@@ -193,7 +282,7 @@ def kernel(fn=None, *, parallel: bool = False, inline: bool = False, counted: bo
     """
 
     def wrap(f):
-        k = numba.njit(cache=True, nogil=True, fastmath=FASTMATH, parallel=parallel,
+        k = numba.njit(cache=True, nogil=True, fastmath=FASTMATH,
                        error_model="numpy",
                        inline="always" if inline else "never",
                        **({} if counted else {"_nrt": False}),
@@ -256,4 +345,13 @@ def by_type(generic: Callable) -> Any:
     return dispatch
 
 
-prange = numba.prange
+@kernel(counted=False)
+def claim(work):
+    """The next chunk number of a `run_parallel` call, for the calling thread."""
+    return _add(work, 0)
+
+
+@kernel(counted=False)
+def thread_slot(work):
+    """This thread's row of the call's `per_thread` arrays (one per thread, taken once)."""
+    return _add(work, 1)

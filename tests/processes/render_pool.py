@@ -1,7 +1,7 @@
 """Renders in a parent, then in a multiprocessing.Pool(2) of each start method, then from 4
 threads at once: `python tests/processes/render_pool.py`. Prints one line per check; run
-by tests/test_processes.py in a subprocess with a timeout, so that a hung child (GNU
-OpenMP after fork) fails the test instead of hanging it.
+by tests/test_processes.py in a subprocess with a timeout, so that a hung child fails
+the test instead of hanging it.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ import numpy as np
 
 import phong
 from phong import Light, Object, Scene
-from phong._jit import threading_layer
+from phong._jit import threads as kernel_threads
 from phong.scene.shapes import sphere
 
 SCENE = Scene(lights=[Light(), Light(type="point", position=(2.0, 2.0, 3.0))],
@@ -27,7 +27,7 @@ def job(k: int) -> np.ndarray:
 
 def main() -> None:
     parent = [job(0), job(1)]
-    print(f"layer {threading_layer()}", flush=True)
+    print(f"threads {kernel_threads()}", flush=True)
     for method in sys.argv[1:] or ("fork", "spawn", "forkserver"):
         with mp.get_context(method).Pool(2) as pool:
             images = pool.map_async(job, range(4)).get(timeout=180)

@@ -11,7 +11,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from phong._jit import kernel, prange
+from phong._jit import claim, kernel, run_parallel
 
 TILE = 64
 
@@ -41,36 +41,54 @@ def tile_rect(bins, tile):
     return x0, y0, min(x0 + TILE, bins.width), min(y0 + TILE, bins.height)
 
 
-@kernel(parallel=True)
-def bin_triangles(face, bbox, tiles_x, tiles_y, n_chunks):
+def bin_triangles(face, bbox, tiles_x, tiles_y, n_chunks) -> tuple[np.ndarray, np.ndarray]:
     """Per-tile triangle lists: (start (tiles+1,) int64, items (N,) int32).
 
     face, bbox : `SetupTriangles` columns (face -1: nothing to draw). Triangles are split
     into n_chunks contiguous chunks counted in parallel; the prefix sum over (tile, chunk)
     keeps each tile's list in submission order.
     """
-    n = face.shape[0]
     n_tiles = tiles_x * tiles_y
     counts = np.zeros((n_chunks, n_tiles), dtype=np.int64)
+    run_parallel(_count_chunks, n_chunks, face, bbox, tiles_x, counts)
+    # where chunk c's triangles start in tile k's list: a prefix sum in (tile, chunk) order
+    ends = np.cumsum(counts.T.ravel())
+    cursor = (ends - counts.T.ravel()).reshape(n_tiles, n_chunks).T.copy()
+    start = np.empty(n_tiles + 1, dtype=np.int64)
+    start[:n_tiles] = cursor[0]
+    start[n_tiles] = ends[-1] if ends.size else 0
+    items = np.empty(start[n_tiles], dtype=np.int32)
+    run_parallel(_fill_chunks, n_chunks, face, bbox, tiles_x, cursor, items)
+    return start, items
+
+
+@kernel(counted=False)
+def _count_chunks(face, bbox, tiles_x, counts, work):
+    """counts[c, tile]: how many of chunk c's triangles touch the tile, for the chunks c
+    that this thread claims from `work`."""
+    n = face.shape[0]
+    n_chunks = counts.shape[0]
     step = (n + n_chunks - 1) // n_chunks
-    for c in prange(n_chunks):
+    c = claim(work)
+    while c < n_chunks:
         for t in range(c * step, min(n, (c + 1) * step)):
             if face[t] < 0:
                 continue
             for ty in range(bbox[t, 2] // TILE, bbox[t, 3] // TILE + 1):
                 for tx in range(bbox[t, 0] // TILE, bbox[t, 1] // TILE + 1):
                     counts[c, ty * tiles_x + tx] += 1
-    start = np.zeros(n_tiles + 1, dtype=np.int64)
-    cursor = np.zeros((n_chunks, n_tiles), dtype=np.int64)
-    total = 0
-    for tile in range(n_tiles):
-        start[tile] = total
-        for c in range(n_chunks):
-            cursor[c, tile] = total
-            total += counts[c, tile]
-    start[n_tiles] = total
-    items = np.empty(total, dtype=np.int32)
-    for c in prange(n_chunks):
+        c = claim(work)
+
+
+@kernel(counted=False)
+def _fill_chunks(face, bbox, tiles_x, cursor, items, work):
+    """Chunk c's triangles into the lists from cursor[c, tile] on, for the chunks c that this
+    thread claims from `work`."""
+    n = face.shape[0]
+    n_chunks = cursor.shape[0]
+    step = (n + n_chunks - 1) // n_chunks
+    c = claim(work)
+    while c < n_chunks:
         for t in range(c * step, min(n, (c + 1) * step)):
             if face[t] < 0:
                 continue
@@ -79,4 +97,4 @@ def bin_triangles(face, bbox, tiles_x, tiles_y, n_chunks):
                     k = ty * tiles_x + tx
                     items[cursor[c, k]] = t
                     cursor[c, k] += 1
-    return start, items
+        c = claim(work)

@@ -11,7 +11,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from phong._jit import kernel, prange
+from phong._jit import claim, kernel, per_thread, run_parallel, thread_slot
 from phong._kernels.interpolate import IDENTITY, SWAPPED
 from phong._kernels.state import CULL_BACK, CULL_FRONT
 
@@ -143,41 +143,80 @@ def _gather(clip, faces, f, c):
             c[k, j] = clip[v, j]
 
 
-@kernel
-def _clip_face(clip, faces, f, guard):
-    """Face f clipped by the 6 planes: (vertex count n, polygon (MAX_POLY, 4) clip
-    coordinates, weights (MAX_POLY, 3) of the face's vertices); n < 3 when nothing is left."""
-    c = np.empty((3, 4), dtype=np.float64)
-    _gather(clip, faces, f, c)
-    poly = np.empty((MAX_POLY, 4), dtype=np.float64)
-    bary = np.zeros((MAX_POLY, 3), dtype=np.float64)
-    tp = np.empty((MAX_POLY, 4), dtype=np.float64)
-    tb = np.empty((MAX_POLY, 3), dtype=np.float64)
-    n = _clip_polygon(c, guard, poly, bary, tp, tb)
-    return n, poly, bary
+class ClipScratch(NamedTuple):
+    """A thread's clipping buffers (allocated once per call of a loop, which then runs
+    uncounted): the face's corners (3, 4), the polygon (MAX_POLY, 4) and its weights
+    (MAX_POLY, 3), and the same two for Sutherland-Hodgman's other side."""
+
+    corners: np.ndarray
+    poly: np.ndarray
+    bary: np.ndarray
+    tmp_poly: np.ndarray
+    tmp_bary: np.ndarray
 
 
-@kernel(parallel=True)
-def count_clipped(clip, faces, guard):
+def clip_scratch() -> ClipScratch:
+    """Every thread's `ClipScratch`, stacked (a row per thread: `phong._jit.per_thread`)."""
+    return ClipScratch(per_thread((3, 4), np.float64), per_thread((MAX_POLY, 4), np.float64),
+                       per_thread((MAX_POLY, 3), np.float64),
+                       per_thread((MAX_POLY, 4), np.float64),
+                       per_thread((MAX_POLY, 3), np.float64))
+
+
+@kernel(inline=True)
+def _row(scratch, k):
+    """Row k of the stacked `clip_scratch`, handed to a loop as its argument (see
+    `targets._row`)."""
+    return ClipScratch(scratch.corners[k], scratch.poly[k], scratch.bary[k], scratch.tmp_poly[k],
+                       scratch.tmp_bary[k])
+
+
+@kernel(counted=False)
+def _clip_face(clip, faces, f, guard, sc):
+    """Face f clipped by the 6 planes into sc.poly (clip coordinates) and sc.bary (weights
+    of the face's vertices): returns the vertex count, below 3 when nothing is left."""
+    _gather(clip, faces, f, sc.corners)
+    return _clip_polygon(sc.corners, guard, sc.poly, sc.bary, sc.tmp_poly, sc.tmp_bary)
+
+
+CHUNK = 1024  # faces a thread takes at a time in the clip stage's loops
+
+
+def count_clipped(clip, faces, guard) -> np.ndarray:
     """Number of triangles each face becomes after clipping: (F,) int64."""
-    n_faces = faces.shape[0]
-    counts = np.zeros(n_faces, dtype=np.int64)
-    for f in prange(n_faces):
-        cls = _classify(clip, faces, f, guard)
-        if cls == 1:
-            counts[f] = 1
-        elif cls == 2:
-            n, _poly, _bary = _clip_face(clip, faces, f, guard)
-            counts[f] = max(n - 2, 0)
+    counts = np.empty(faces.shape[0], dtype=np.int64)
+    run_parallel(_count_chunks, -(-faces.shape[0] // CHUNK), clip, faces, guard, counts,
+                 clip_scratch())
     return counts
+
+
+@kernel(counted=False)
+def _count_chunks(clip, faces, guard, counts, scratch, work):
+    """The chunks of `count_clipped` that this thread claims from `work`."""
+    _count_faces(clip, faces, guard, counts, _row(scratch, thread_slot(work)), work)
+
+
+@kernel(counted=False)
+def _count_faces(clip, faces, guard, counts, sc, work):
+    n_faces = faces.shape[0]
+    chunk = claim(work)
+    while chunk * CHUNK < n_faces:
+        for f in range(chunk * CHUNK, min(n_faces, (chunk + 1) * CHUNK)):
+            counts[f] = 0
+            cls = _classify(clip, faces, f, guard)
+            if cls == 1:
+                counts[f] = 1
+            elif cls == 2:
+                counts[f] = max(_clip_face(clip, faces, f, guard, sc) - 2, 0)
+        chunk = claim(work)
 
 
 @kernel(inline=True)
 def _emit(out, t, f, p, b, i0, i1, i2, state, identity):
     """Perspective divide, viewport, snap and set up triangle t of `out` from rows i0, i1, i2
     of p (clip coordinates) with barycentrics b (identity: the face's own vertices).
-    Inlined into the loop, where a call per triangle would update the arrays' reference
-    counts, which the threads contend on; one exit, as numba's inliner needs."""
+    Inlined into the loop; one exit, as numba's inliner needs. (Compiled apart and inlined
+    by LLVM instead, it cost more to compile, 3.0 s against 2.5 s, measured.)"""
     xy, z, invw, bary, face, back, bbox = out
     vp = state.viewport
     face[t] = -1
@@ -273,35 +312,38 @@ def _offset_depth(z, t, x0, y0, x1, y1, x2, y2, area, state):
         z[t, k] = np.float32(np.float64(z[t, k]) + o)
 
 
-CHUNK = 1024  # faces per task of the parallel set-up loop
-
-
-@kernel
-def _setup_faces(clip, faces, offsets, state, out, lo, hi):
-    """Clip and set up faces lo .. hi - 1 (one task of `clip_and_setup`)."""
-    guard = state.guard
-    for f in range(lo, hi):
-        t = offsets[f]
-        if offsets[f + 1] == t:
-            continue
-        if offsets[f + 1] - t == 1 and _classify(clip, faces, f, guard) == 1:
-            _emit(out, t, f, clip, clip, faces[f, 0], faces[f, 1], faces[f, 2], state, True)
-            continue
-        n, poly, pbary = _clip_face(clip, faces, f, guard)
-        for k in range(1, n - 1):  # fan from vertex 0
-            _emit(out, t, f, poly, pbary, 0, k, k + 1, state, False)
-            t += 1
-
-
-@kernel(parallel=True)
-def clip_and_setup(clip, faces, offsets, state, out):
+def clip_and_setup(clip, faces, offsets, state, out) -> None:
     """Clip every face and set up its triangles at `out` rows offsets[f] .. offsets[f+1]-1.
 
     clip : (V, 4) float64 clip coordinates; faces : (F, 3) int32; offsets : (F+1,) int64
     state : `RasterState` (viewport, guard band, culling, winding); out : `SetupTriangles`
-    Parallel over chunks of faces, each set up by a call (see `phong._jit`: a loop body
-    never writes to an array taken from a tuple).
     """
+    run_parallel(_setup_chunks, -(-faces.shape[0] // CHUNK), clip, faces, offsets, state, out,
+                 clip_scratch())
+
+
+@kernel(counted=False)
+def _setup_chunks(clip, faces, offsets, state, out, scratch, work):
+    """The chunks of `clip_and_setup` that this thread claims from `work`."""
+    _setup_faces(clip, faces, offsets, state, out, _row(scratch, thread_slot(work)), work)
+
+
+@kernel(counted=False)
+def _setup_faces(clip, faces, offsets, state, out, sc, work):
+    guard = state.guard
     n = faces.shape[0]
-    for c in prange((n + CHUNK - 1) // CHUNK):
-        _setup_faces(clip, faces, offsets, state, out, c * CHUNK, min(n, (c + 1) * CHUNK))
+    chunk = claim(work)
+    while chunk * CHUNK < n:
+        for f in range(chunk * CHUNK, min(n, (chunk + 1) * CHUNK)):
+            t = offsets[f]
+            if offsets[f + 1] == t:
+                continue
+            if offsets[f + 1] - t == 1 and _classify(clip, faces, f, guard) == 1:
+                _emit(out, t, f, clip, clip, faces[f, 0], faces[f, 1], faces[f, 2], state,
+                      True)
+                continue
+            n_poly = _clip_face(clip, faces, f, guard, sc)
+            for k in range(1, n_poly - 1):  # fan from vertex 0
+                _emit(out, t, f, sc.poly, sc.bary, 0, k, k + 1, state, False)
+                t += 1
+        chunk = claim(work)

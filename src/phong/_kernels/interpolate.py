@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from phong._jit import kernel, prange
+from phong._jit import claim, kernel, run_parallel
 
 # setup.bary[t, 0] below zero marks an unclipped triangle: its vertices are the face's own,
 # in order (IDENTITY) or with the last two swapped to counter-clockwise (SWAPPED)
@@ -51,32 +51,45 @@ TRI_U, TRI_V, TRI_STEPS = 0, 3, 6
 TRI_UV_SIZE = 10
 
 
-@kernel(parallel=True)
-def triangle_uvs(faces, uvs, setup, out):
+CHUNK = 1024  # triangles a thread takes at a time
+
+
+def triangle_uvs(faces, uvs, setup, out) -> None:
     """out[t] = set-up triangle t's texture-coordinate row (`TRI_*` columns): the vertices'
     (u, v), mapped through the clip from the face's (U_k = sum_j bary[k, j]·uv_j), and
     d(w1, w2)/dx, d(w1, w2)/dy per sample (w1 = ((x - x0)(y2 - y0) - (y - y0)(x2 - x0)) / A,
     w2 likewise, window xy in 1/256 sample units). Set up once per draw, so that a sample's
     (u, v) costs one perspective division (`triangle_uv`)."""
-    for t in prange(setup.face.shape[0]):
-        f = setup.face[t]
-        if f < 0:
-            continue
-        i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
-        for k in range(3):
-            o0, o1, o2 = face_weights(setup, t, 1.0 if k == 0 else 0.0,
-                                      1.0 if k == 1 else 0.0, 1.0 if k == 2 else 0.0)
-            out[t, TRI_U + k] = o0 * uvs[i0, 0] + o1 * uvs[i1, 0] + o2 * uvs[i2, 0]
-            out[t, TRI_V + k] = o0 * uvs[i0, 1] + o1 * uvs[i1, 1] + o2 * uvs[i2, 1]
-        x0, y0 = np.float64(setup.xy[t, 0]), np.float64(setup.xy[t, 1])
-        x1, y1 = np.float64(setup.xy[t, 2]), np.float64(setup.xy[t, 3])
-        x2, y2 = np.float64(setup.xy[t, 4]), np.float64(setup.xy[t, 5])
-        a = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
-        s = 256.0 / a if a != 0.0 else 0.0
-        out[t, TRI_STEPS] = (y2 - y0) * s
-        out[t, TRI_STEPS + 1] = -(x2 - x0) * s
-        out[t, TRI_STEPS + 2] = -(y1 - y0) * s
-        out[t, TRI_STEPS + 3] = (x1 - x0) * s
+    run_parallel(_triangle_uv_chunks, -(-setup.face.shape[0] // CHUNK), faces, uvs, setup, out)
+
+
+@kernel(counted=False)
+def _triangle_uv_chunks(faces, uvs, setup, out, work):
+    """The chunks of `triangle_uvs` that this thread claims from `work`."""
+    n = setup.face.shape[0]
+    while True:
+        chunk = claim(work)
+        if chunk * CHUNK >= n:
+            break
+        for t in range(chunk * CHUNK, min(n, (chunk + 1) * CHUNK)):
+            f = setup.face[t]
+            if f < 0:
+                continue
+            i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+            for k in range(3):
+                o0, o1, o2 = face_weights(setup, t, 1.0 if k == 0 else 0.0,
+                                          1.0 if k == 1 else 0.0, 1.0 if k == 2 else 0.0)
+                out[t, TRI_U + k] = o0 * uvs[i0, 0] + o1 * uvs[i1, 0] + o2 * uvs[i2, 0]
+                out[t, TRI_V + k] = o0 * uvs[i0, 1] + o1 * uvs[i1, 1] + o2 * uvs[i2, 1]
+            x0, y0 = np.float64(setup.xy[t, 0]), np.float64(setup.xy[t, 1])
+            x1, y1 = np.float64(setup.xy[t, 2]), np.float64(setup.xy[t, 3])
+            x2, y2 = np.float64(setup.xy[t, 4]), np.float64(setup.xy[t, 5])
+            a = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+            s = 256.0 / a if a != 0.0 else 0.0
+            out[t, TRI_STEPS] = (y2 - y0) * s
+            out[t, TRI_STEPS + 1] = -(x2 - x0) * s
+            out[t, TRI_STEPS + 2] = -(y1 - y0) * s
+            out[t, TRI_STEPS + 3] = (x1 - x0) * s
 
 
 @kernel(inline=True)

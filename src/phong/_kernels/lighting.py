@@ -15,7 +15,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from phong._jit import by_type, kernel, prange
+from phong._jit import by_type, claim, kernel, run_parallel
 from phong._kernels.shadows import ShadowMaps, shadow_factor
 from phong.lighting.layout import (
     LIGHT_AMBIENT,
@@ -251,9 +251,11 @@ def clamp01(c):
     return min(max(c, F0), F1)
 
 
-@kernel(parallel=True)
+CHUNK = 512  # points a thread takes at a time: fewer than this are lit on the calling thread
+
+
 def light_vertices(points, normals, surfaces, lights, model, visibility, sides, normalize,
-                   clamp, out):
+                   clamp, out) -> None:
     """Light many points: out[i, side] = shade_point at points[i] with ±normals[i].
 
     points : (N, 3) float32 view space; normals : (N, 3) float32 view space
@@ -267,26 +269,26 @@ def light_vertices(points, normals, surfaces, lights, model, visibility, sides, 
         the vertex colour's where colour material tracks the diffuse colour), secondary rgb,
         and a zero.
     """
+    run_parallel(_light_chunks, -(-points.shape[0] // CHUNK), points, normals, surfaces, lights,
+                 model, visibility, sides, normalize, clamp, out)
+
+
+@kernel(counted=False)
+def _light_chunks(points, normals, surfaces, lights, model, visibility, sides, normalize,
+                  clamp, out, work):
+    """The chunks of `light_vertices` that this thread claims from `work`."""
     mats, rows, colors, tracking = surfaces
-    for i in prange(points.shape[0]):
-        _light_point(i, points, normals, mats, rows, colors, tracking, lights, model,
-                     visibility, sides, normalize, clamp, out)
+    n = points.shape[0]
+    chunk = claim(work)
+    while chunk * CHUNK < n:
+        for i in range(chunk * CHUNK, min(n, (chunk + 1) * CHUNK)):
+            _light_point(i, points, normals, mats, rows, colors, tracking, lights, model,
+                         visibility, sides, normalize, clamp, out)
+        chunk = claim(work)
 
 
-@kernel
-def light_vertices_serial(points, normals, surfaces, lights, model, visibility, sides,
-                          normalize, clamp, out):
-    """`light_vertices` on one thread, for small batches (a GL draw call's vertices): there
-    starting the parallel loop's threads costs more than the lighting (~100 us against a
-    few us for 128 vertices, measured in a GL program's frame)."""
-    mats, rows, colors, tracking = surfaces
-    for i in range(points.shape[0]):
-        _light_point(i, points, normals, mats, rows, colors, tracking, lights, model,
-                     visibility, sides, normalize, clamp, out)
-
-
-# compiled once, uncounted, and called by both loops: inlined into each, the lighting equation
-# was typed and compiled twice (a GL program's first frame: 8.8 s of its compile, measured)
+# compiled once, uncounted, and called per point: inlined into the two loops there were, the
+# lighting equation was typed and compiled twice (a GL program's first frame: 8.8 s, measured)
 @kernel(counted=False)
 def _light_point(i, points, normals, mats, rows, colors, tracking, lights, model, visibility,
                  sides, normalize, clamp, out):

@@ -124,7 +124,11 @@ def triangle_edges(xy, t, bx0, by0):
             (X2 - X1) * SUBPIXEL, (X0 - X2) * SUBPIXEL, (X1 - X0) * SUBPIXEL)
 
 
-@kernel(inline=True)
+# compiled once and inlined by LLVM at both of rasterize_tile's calls, where the constant
+# depth state folds (an IR inline typed the loop twice: 1.5 s of the first render's compile)
+# compiled once and inlined by LLVM at both of rasterize_tile's calls, where the constant
+# depth state folds (an IR inline typed the loop twice: 1.5 s of the first render's compile)
+@kernel(counted=False, llvm_inline=True)
 def _rasterize(setup, items, lo, hi, x0, y0, x1, y1, depth, tri, bw, depth_func, write_depth,
                zquant, clamp_depth, maps, two_side):
     xy, z, bbox = setup.xy, setup.z, setup.bbox

@@ -17,7 +17,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from phong._jit import by_type, kernel, prange
+from phong._jit import by_type, claim, kernel, run_parallel
 from phong._kernels.interpolate import interpolation_weights
 from phong._kernels.texture import (
     ENV_SPHERE,
@@ -123,8 +123,10 @@ def _mirror(env, setup, t, w1, w2, side, c):
     return c[0], c[1], c[2], c[3], c[4] + r, c[5] + g, c[6] + b
 
 
-@kernel(parallel=True)
-def paint_sky(rgb, coverage, env, ray, world_from_view, perspective):
+_PAINT_SKY_CHUNK = 4  # items a thread takes at a time
+
+
+def paint_sky(rgb, coverage, env, ray, world_from_view, perspective) -> None:
     """rgb[r, c] += (1 - coverage[r, c])·env(d) for each pixel's ray d (top row first).
 
     ray : (4, 3) float64: view_from_clip applied to NDC (x, y, 1, 1) is ray @ (x, y, 1), whose
@@ -133,24 +135,36 @@ def paint_sky(rgb, coverage, env, ray, world_from_view, perspective):
     world_from_view : (3, 3) float64; env : `EnvironmentData` (its directions in world space,
         or in view space for a sphere map: then pass the identity)
     """
+    run_parallel(_paint_sky_chunks, -(-coverage.shape[0] // _PAINT_SKY_CHUNK), rgb, coverage, env,
+                 ray, world_from_view, perspective)
+
+
+@kernel
+def _paint_sky_chunks(rgb, coverage, env, ray, world_from_view, perspective, work):
+    """The chunks of `paint_sky` that this thread claims from `work`."""
     h, w = coverage.shape
-    for r in prange(h):
-        y = 1.0 - (r + 0.5) / h * 2.0
-        for c in range(w):
-            k = 1.0 - coverage[r, c]
-            if k <= 0.0:
-                continue
-            dx, dy, dz = 0.0, 0.0, -1.0
-            if perspective:
-                x = (c + 0.5) / w * 2.0 - 1.0
-                q = ray[3, 0] * x + ray[3, 1] * y + ray[3, 2]
-                dx = (ray[0, 0] * x + ray[0, 1] * y + ray[0, 2]) / q
-                dy = (ray[1, 0] * x + ray[1, 1] * y + ray[1, 2]) / q
-                dz = (ray[2, 0] * x + ray[2, 1] * y + ray[2, 2]) / q
-            m = world_from_view
-            sx, sy, sz = sample_environment(env, m[0, 0] * dx + m[0, 1] * dy + m[0, 2] * dz,
-                                            m[1, 0] * dx + m[1, 1] * dy + m[1, 2] * dz,
-                                            m[2, 0] * dx + m[2, 1] * dy + m[2, 2] * dz)
-            rgb[r, c, 0] += k * sx
-            rgb[r, c, 1] += k * sy
-            rgb[r, c, 2] += k * sz
+    n_items = h
+    while True:
+        lo = claim(work) * _PAINT_SKY_CHUNK
+        if lo >= n_items:
+            break
+        for r in range(lo, min(n_items, lo + _PAINT_SKY_CHUNK)):
+            y = 1.0 - (r + 0.5) / h * 2.0
+            for c in range(w):
+                k = 1.0 - coverage[r, c]
+                if k <= 0.0:
+                    continue
+                dx, dy, dz = 0.0, 0.0, -1.0
+                if perspective:
+                    x = (c + 0.5) / w * 2.0 - 1.0
+                    q = ray[3, 0] * x + ray[3, 1] * y + ray[3, 2]
+                    dx = (ray[0, 0] * x + ray[0, 1] * y + ray[0, 2]) / q
+                    dy = (ray[1, 0] * x + ray[1, 1] * y + ray[1, 2]) / q
+                    dz = (ray[2, 0] * x + ray[2, 1] * y + ray[2, 2]) / q
+                m = world_from_view
+                sx, sy, sz = sample_environment(env, m[0, 0] * dx + m[0, 1] * dy + m[0, 2] * dz,
+                                                m[1, 0] * dx + m[1, 1] * dy + m[1, 2] * dz,
+                                                m[2, 0] * dx + m[2, 1] * dy + m[2, 2] * dz)
+                rgb[r, c, 0] += k * sx
+                rgb[r, c, 1] += k * sy
+                rgb[r, c, 2] += k * sz

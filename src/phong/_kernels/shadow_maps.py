@@ -24,7 +24,7 @@ import math
 
 import numpy as np
 
-from phong._jit import kernel, prange
+from phong._jit import claim, kernel, run_parallel
 from phong._kernels.clip import HALF, SUBPIXEL
 from phong._kernels.interpolate import IDENTITY, SWAPPED
 from phong._kernels.state import CULL_BACK, CULL_FRONT
@@ -37,18 +37,32 @@ CLIPPED = 64
 FACE_CULLED, FACE_SET_UP, FACE_CLIPPED = 0, 1, 2
 
 
-@kernel(parallel=True)
-def clip_coordinates(view_pos, clip_from_view, out):
+_CLIP_COORDINATES_CHUNK = 4096  # items a thread takes at a time
+
+
+def clip_coordinates(view_pos, clip_from_view, out) -> None:
     """out[v] = clip_from_view·(p_v, 1): a map's clip coordinates of the frame's view-space
     vertices. view_pos : (V, 3) float32; clip_from_view : (4, 4) float64; out : (V, 4)
     float64."""
+    run_parallel(_clip_coordinates_chunks, -(-view_pos.shape[0] // _CLIP_COORDINATES_CHUNK),
+                 view_pos, clip_from_view, out)
+
+
+@kernel(counted=False)
+def _clip_coordinates_chunks(view_pos, clip_from_view, out, work):
+    """The chunks of `clip_coordinates` that this thread claims from `work`."""
     m = clip_from_view
-    for v in prange(view_pos.shape[0]):
-        x = np.float64(view_pos[v, 0])
-        y = np.float64(view_pos[v, 1])
-        z = np.float64(view_pos[v, 2])
-        for k in range(4):
-            out[v, k] = m[k, 0] * x + m[k, 1] * y + m[k, 2] * z + m[k, 3]
+    n_items = view_pos.shape[0]
+    while True:
+        lo = claim(work) * _CLIP_COORDINATES_CHUNK
+        if lo >= n_items:
+            break
+        for v in range(lo, min(n_items, lo + _CLIP_COORDINATES_CHUNK)):
+            x = np.float64(view_pos[v, 0])
+            y = np.float64(view_pos[v, 1])
+            z = np.float64(view_pos[v, 2])
+            for k in range(4):
+                out[v, k] = m[k, 0] * x + m[k, 1] * y + m[k, 2] * z + m[k, 3]
 
 
 @kernel
@@ -63,35 +77,49 @@ def bounds(view_pos):
     return lo, hi
 
 
-@kernel(parallel=True)
-def project_vertices(clip, state, xy, z, invw, code):
+_PROJECT_VERTICES_CHUNK = 4096  # items a thread takes at a time
+
+
+def project_vertices(clip, state, xy, z, invw, code) -> None:
     """Per vertex, as the clip stage's `_emit` computes a corner: window x, y snapped to
     1/SUBPIXEL (xy (V, 2) int32), depth in [0, 1] (z (V,) float32), 1 / w (invw (V,)
     float32); and its outcode (code (V,) uint8, the OUT_PLANES bits and CLIPPED).
 
     clip : (V, 4) float64; state : `RasterState` (viewport, depth range, guard band)
     """
+    run_parallel(_project_vertices_chunks, -(-clip.shape[0] // _PROJECT_VERTICES_CHUNK), clip,
+                 state, xy, z, invw, code)
+
+
+@kernel(counted=False)
+def _project_vertices_chunks(clip, state, xy, z, invw, code, work):
+    """The chunks of `project_vertices` that this thread claims from `work`."""
     vp = state.viewport
     g = state.guard
-    for v in prange(clip.shape[0]):
-        x, y, zc, w = clip[v, 0], clip[v, 1], clip[v, 2], clip[v, 3]
-        c = ((1 if x < -w else 0) | (2 if x > w else 0) | (4 if y < -w else 0)
-             | (8 if y > w else 0) | (16 if zc < -w else 0) | (32 if zc > w else 0))
-        # the clip stage's planes (`clip._plane_distance`: inside when >= 0)
-        if (not w > 0.0 or w + zc < 0.0 or w - zc < 0.0 or g * w + x < 0.0
-                or g * w - x < 0.0 or g * w + y < 0.0 or g * w - y < 0.0):
-            c |= CLIPPED
-        code[v] = c
-        if w > 0.0:
-            iw = 1.0 / w
-            xw = (x * iw + 1.0) * 0.5 * vp[2] + vp[0]
-            yw = (y * iw + 1.0) * 0.5 * vp[3] + vp[1]
-            zw = (zc * iw + 1.0) * 0.5 * (state.depth_far - state.depth_near) \
-                + state.depth_near
-            xy[v, 0] = np.int32(math.floor(xw * SUBPIXEL + 0.5))
-            xy[v, 1] = np.int32(math.floor(yw * SUBPIXEL + 0.5))
-            z[v] = min(max(zw, 0.0), 1.0)
-            invw[v] = iw
+    n_items = clip.shape[0]
+    while True:
+        lo = claim(work) * _PROJECT_VERTICES_CHUNK
+        if lo >= n_items:
+            break
+        for v in range(lo, min(n_items, lo + _PROJECT_VERTICES_CHUNK)):
+            x, y, zc, w = clip[v, 0], clip[v, 1], clip[v, 2], clip[v, 3]
+            c = ((1 if x < -w else 0) | (2 if x > w else 0) | (4 if y < -w else 0)
+                 | (8 if y > w else 0) | (16 if zc < -w else 0) | (32 if zc > w else 0))
+            # the clip stage's planes (`clip._plane_distance`: inside when >= 0)
+            if (not w > 0.0 or w + zc < 0.0 or w - zc < 0.0 or g * w + x < 0.0
+                    or g * w - x < 0.0 or g * w + y < 0.0 or g * w - y < 0.0):
+                c |= CLIPPED
+            code[v] = c
+            if w > 0.0:
+                iw = 1.0 / w
+                xw = (x * iw + 1.0) * 0.5 * vp[2] + vp[0]
+                yw = (y * iw + 1.0) * 0.5 * vp[3] + vp[1]
+                zw = (zc * iw + 1.0) * 0.5 * (state.depth_far - state.depth_near) \
+                    + state.depth_near
+                xy[v, 0] = np.int32(math.floor(xw * SUBPIXEL + 0.5))
+                xy[v, 1] = np.int32(math.floor(yw * SUBPIXEL + 0.5))
+                z[v] = min(max(zw, 0.0), 1.0)
+                invw[v] = iw
 
 
 @kernel
@@ -117,19 +145,25 @@ def classify_faces(faces, code, kind, rows):
     return n_set_up, n_clipped
 
 
-CHUNK = 1024  # faces per task of the parallel set-up loop
+CHUNK = 1024  # faces a thread takes at a time
 
 
-@kernel(parallel=True)
-def setup_faces(faces, kind, rows, xy, z, invw, state, out):
+def setup_faces(faces, kind, rows, xy, z, invw, state, out) -> None:
     """Set up each FACE_SET_UP face f at row rows[f] of `out` (`SetupTriangles`), from its
-    corners' `project_vertices`: what the clip stage writes for a face it need not clip.
-    Parallel over chunks of faces, each set up by a call (see `phong._jit`: a loop body
-    never writes to an array taken from a tuple)."""
+    corners' `project_vertices`: what the clip stage writes for a face it need not clip."""
+    run_parallel(_setup_faces_chunks, -(-faces.shape[0] // CHUNK), faces, kind, rows, xy, z, invw,
+                 state, out)
+
+
+@kernel
+def _setup_faces_chunks(faces, kind, rows, xy, z, invw, state, out, work):
+    """The chunks of `setup_faces` that this thread claims from `work`."""
     n = faces.shape[0]
-    for c in prange((n + CHUNK - 1) // CHUNK):
-        _setup_chunk(faces, kind, rows, xy, z, invw, state, out, c * CHUNK,
-                     min(n, (c + 1) * CHUNK))
+    while True:
+        lo = claim(work) * CHUNK
+        if lo >= n:
+            break
+        _setup_chunk(faces, kind, rows, xy, z, invw, state, out, lo, min(n, lo + CHUNK))
 
 
 @kernel

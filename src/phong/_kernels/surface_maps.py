@@ -37,7 +37,6 @@ from typing import NamedTuple
 import numpy as np
 
 from phong._jit import by_type, kernel
-from phong._kernels.bin import TILE
 from phong._kernels.cube_texture import sample_cube
 from phong._kernels.interpolate import (
     TRI_STEPS,
@@ -160,24 +159,23 @@ def _sample(maps, setup, t, w1, w2, tex):
 
 
 @by_type
-def tile_texels(maps, setup, tri, bw, x0, y0, x1, y1, two_side):
+def tile_texels(maps, setup, tri, bw, x0, y0, x1, y1, two_side, out, quads):
     """The diffuse-map texel (RGBA) of every sample of the rasterized tile [x0, x1) x
-    [y0, y1) whose material has a diffuse map, (TILE, TILE, 4) float32 indexed as the tile's
-    `TileVisibility`; None without maps. Sampled tile by tile, in one compiled loop, so that
-    the fragment code reads a texel instead of calling the sampler per sample."""
+    [y0, y1) whose material has a diffuse map, written to out (TILE, TILE, 4) float32 indexed
+    as the tile's `TileVisibility` and returned; None without maps. quads : (TILE // 2 + 1,
+    3) float64 scratch. Sampled tile by tile, in one compiled loop, so that the fragment
+    code reads a texel instead of calling the sampler per sample."""
 
 
 @tile_texels.register(type(None))
 @kernel(inline=True)
-def _no_tile_texels(maps, setup, tri, bw, x0, y0, x1, y1, two_side):
+def _no_tile_texels(maps, setup, tri, bw, x0, y0, x1, y1, two_side, out, quads):
     return None
 
 
 @tile_texels.register(SurfaceMaps)
 @kernel(inline=True)
-def _tile_texels(maps, setup, tri, bw, x0, y0, x1, y1, two_side):
-    out = np.empty((TILE, TILE, 4), dtype=np.float32)
-    quads = np.empty((TILE // 2 + 1, 3), dtype=np.float64)  # the per-quad LOD cache
+def _tile_texels(maps, setup, tri, bw, x0, y0, x1, y1, two_side, out, quads):
     _diffuse_texels(maps, setup, tri, bw, x0, y0, x1, y1, two_side, out, quads)
     return out
 

@@ -11,8 +11,9 @@ and every visible sample shaded once (`shade_sample`) and stored:
     VisibilityTarget   phong.raster.rasterize: the visible face and its barycentrics
     DepthTarget        shadow maps: the nearest depth only
 
-Each loop unpacks its target before the parallel loop (see `phong._jit` on writes through
-tuples) and allocates the tile's buffers inside it, where their shape is known. Points and
+Each loop is run on every thread at once (`phong._jit.run_parallel`), each thread taking
+the next tile that none has claimed, and allocates the tile's buffers inside it, where
+their shape is known. Points and
 lines, when they come, rasterize into the same `TileVisibility` and reach the same targets.
 """
 
@@ -22,13 +23,56 @@ from typing import NamedTuple
 
 import numpy as np
 
-from phong._jit import kernel, prange
+from phong._jit import claim, kernel, per_thread, run_parallel, thread_slot
 from phong._kernels.bin import TILE, tile_rect
 from phong._kernels.depth_raster import rasterize_depth_tile
 from phong._kernels.fragment import shade_sample
 from phong._kernels.interpolate import interpolation_weights
 from phong._kernels.rasterize import TileVisibility, rasterize_tile
 from phong._kernels.surface_maps import tile_texels
+
+
+class TileBuffers(NamedTuple):
+    """A thread's tile buffers, allocated once per draw and reused tile after tile: the tile
+    loops allocate nothing, so that they run uncounted (``kernel(counted=False)``: compiled
+    counted, reference counting per sample made the Gouraud sphere's tile loop 1.8x slower on
+    one thread, measured).
+
+    zbuf : (TILE, TILE) float32 depth; tri, bw : the tile's `TileVisibility`
+    texels : (TILE, TILE, 4) float32 and quads : (TILE // 2 + 1, 3) float64, `tile_texels`'
+    """
+
+    zbuf: np.ndarray
+    tri: np.ndarray
+    bw: np.ndarray
+    texels: np.ndarray
+    quads: np.ndarray
+
+
+def tile_buffers() -> TileBuffers:
+    """Every thread's `TileBuffers`, stacked (a row per thread: `phong._jit.per_thread`)."""
+    return TileBuffers(per_thread((TILE, TILE), np.float32), per_thread((TILE, TILE), np.int32),
+                       per_thread((TILE, TILE, 2), np.float32),
+                       per_thread((TILE, TILE, 4), np.float32),
+                       per_thread((TILE // 2 + 1, 3), np.float64))
+
+
+@kernel(inline=True)
+def _row(buffers, k):
+    """Row k of the stacked `tile_buffers`, to hand to a tile loop as its argument. (A tile
+    loop that took its rows from a tuple it built itself drew wrong images, compiled: its
+    writes through the tuple were lost, measured with numba 0.68; see `phong._jit`.)"""
+    return TileBuffers(buffers.zbuf[k], buffers.tri[k], buffers.bw[k], buffers.texels[k],
+                       buffers.quads[k])
+
+
+@kernel(inline=True)
+def _clear(buf, z):
+    """The tile's depth to z, its samples to none covered."""
+    for ly in range(TILE):
+        for lx in range(TILE):
+            buf.zbuf[ly, lx] = z
+            buf.tri[ly, lx] = -1
 
 
 class ResolveTarget(NamedTuple):
@@ -132,40 +176,72 @@ def _resolve_tile(rgb, depth, coverage, s, bg, x0, y0, x1, y1, zbuf, tri, bw, se
 
 @kernel(inline=True)
 def _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
-                   two_side):
+                   two_side, work, buf):
     rgb, depth, coverage, s, bg = target
     height = rgb.shape[0]
-    for tile in prange(tile_lo, tile_hi):
-        x0, y0, x1, y1 = tile_rect(bins, tile)
-        if bins.start[tile] == bins.start[tile + 1]:  # nothing binned: background only
-            for py in range(y0 // s, y1 // s):
-                row = height - 1 - py
-                for px in range(x0 // s, x1 // s):
-                    rgb[row, px, 0] = bg[0]
-                    rgb[row, px, 1] = bg[1]
-                    rgb[row, px, 2] = bg[2]
-                    depth[row, px] = 1.0
-                    if coverage.shape[0] > 0:
-                        coverage[row, px] = 0.0
-            continue
-        zbuf = np.ones((TILE, TILE), dtype=np.float32)  # a render starts cleared
-        tri = np.full((TILE, TILE), -1, dtype=np.int32)
-        bw = np.empty((TILE, TILE, 2), dtype=np.float32)
-        rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw),
-                       maps)
-        texels = tile_texels(maps, setup, tri, bw, x0, y0, x1, y1, two_side)
-        _resolve_tile(rgb, depth, coverage, s, bg, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs,
-                      maps, texels, env, two_side, state.clamp)
+    per = tiles_per_claim(bins, tile_lo, tile_hi)
+    while True:
+        first = tile_lo + claim(work) * per
+        if first >= tile_hi:
+            break
+        for tile in range(first, min(tile_hi, first + per)):
+            x0, y0, x1, y1 = tile_rect(bins, tile)
+            if bins.start[tile] == bins.start[tile + 1]:  # nothing binned: background only
+                for py in range(y0 // s, y1 // s):
+                    row = height - 1 - py
+                    for px in range(x0 // s, x1 // s):
+                        rgb[row, px, 0] = bg[0]
+                        rgb[row, px, 1] = bg[1]
+                        rgb[row, px, 2] = bg[2]
+                        depth[row, px] = 1.0
+                        if coverage.shape[0] > 0:
+                            coverage[row, px] = 0.0
+                continue
+            _clear(buf, np.float32(1.0))  # a render starts cleared
+            rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, buf.zbuf,
+                           TileVisibility(buf.tri, buf.bw), maps)
+            texels = tile_texels(maps, setup, buf.tri, buf.bw, x0, y0, x1, y1, two_side,
+                                 buf.texels, buf.quads)
+            _resolve_tile(rgb, depth, coverage, s, bg, x0, y0, x1, y1, buf.zbuf, buf.tri, buf.bw,
+                          setup, inputs, maps, texels, env, two_side, state.clamp)
 
 
-@kernel(parallel=True)
-def _draw_resolve_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env):
-    _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, False)
+@kernel(inline=True)
+def tiles_per_claim(bins, tile_lo, tile_hi):
+    """How many consecutive tiles a thread takes at a time: a row of tiles, or fewer where
+    the frame has few rows (about 16 claims a draw, so that threads finish together).
+    Consecutive tiles, because two threads drawing neighbouring tiles write the same cache
+    lines of the image (a 64-sample row of float RGB is 12 cache lines but for an image
+    that is 64-byte aligned): tile by tile, 1.4x slower, measured."""
+    return max(1, min(bins.tiles_x, (tile_hi - tile_lo + 15) // 16))
 
 
-@kernel(parallel=True)
-def _draw_resolve_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env):
-    _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, True)
+@kernel(counted=False)
+def _draw_resolve_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
+                            buffers, work):
+    _resolve_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
+                      _row(buffers, thread_slot(work)), work)
+
+
+@kernel(counted=False)
+def _resolve_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, buf,
+                      work):
+    _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, False, work,
+                   buf)
+
+
+@kernel(counted=False)
+def _draw_resolve_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
+                            buffers, work):
+    _resolve_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
+                      _row(buffers, thread_slot(work)), work)
+
+
+@kernel(counted=False)
+def _resolve_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, buf,
+                      work):
+    _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, True, work,
+                   buf)
 
 
 # --------------------------------------------------------------------------- FramebufferTarget
@@ -191,61 +267,94 @@ def _store_tile(fb_color, fb_depth, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs
 
 @kernel(inline=True)
 def _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
-                       two_side):
+                       two_side, work, buf):
     fb_color, fb_depth = target
-    for tile in prange(tile_lo, tile_hi):
-        x0, y0, x1, y1 = tile_rect(bins, tile)
-        if bins.start[tile] == bins.start[tile + 1]:
-            continue
-        zbuf = np.empty((TILE, TILE), dtype=np.float32)
-        for sy in range(y0, y1):  # fragments are tested against the framebuffer's depth
-            for sx in range(x0, x1):
-                zbuf[sy - y0, sx - x0] = fb_depth[sy, sx]
-        tri = np.full((TILE, TILE), -1, dtype=np.int32)
-        bw = np.empty((TILE, TILE, 2), dtype=np.float32)
-        rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw),
-                       maps)
-        texels = tile_texels(maps, setup, tri, bw, x0, y0, x1, y1, two_side)
-        _store_tile(fb_color, fb_depth, x0, y0, x1, y1, zbuf, tri, bw, setup, inputs, maps,
-                    texels, env, state.depth_write, two_side)
+    per = tiles_per_claim(bins, tile_lo, tile_hi)
+    while True:
+        first = tile_lo + claim(work) * per
+        if first >= tile_hi:
+            break
+        for tile in range(first, min(tile_hi, first + per)):
+            x0, y0, x1, y1 = tile_rect(bins, tile)
+            if bins.start[tile] == bins.start[tile + 1]:
+                continue
+            _clear(buf, np.float32(1.0))
+            for sy in range(y0, y1):  # fragments are tested against the framebuffer's depth
+                for sx in range(x0, x1):
+                    buf.zbuf[sy - y0, sx - x0] = fb_depth[sy, sx]
+            rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, buf.zbuf,
+                           TileVisibility(buf.tri, buf.bw), maps)
+            texels = tile_texels(maps, setup, buf.tri, buf.bw, x0, y0, x1, y1, two_side,
+                                 buf.texels, buf.quads)
+            _store_tile(fb_color, fb_depth, x0, y0, x1, y1, buf.zbuf, buf.tri, buf.bw, setup,
+                        inputs, maps, texels, env, state.depth_write, two_side)
 
 
-@kernel(parallel=True)
-def _draw_framebuffer_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env):
-    _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, False)
+@kernel(counted=False)
+def _draw_framebuffer_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
+                                buffers, work):
+    _framebuffer_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
+                          _row(buffers, thread_slot(work)), work)
 
 
-@kernel(parallel=True)
-def _draw_framebuffer_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env):
-    _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, True)
+@kernel(counted=False)
+def _framebuffer_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, buf,
+                          work):
+    _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, False,
+                       work, buf)
+
+
+@kernel(counted=False)
+def _draw_framebuffer_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
+                                buffers, work):
+    _framebuffer_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
+                          _row(buffers, thread_slot(work)), work)
+
+
+@kernel(counted=False)
+def _framebuffer_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, buf,
+                          work):
+    _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, True,
+                       work, buf)
 
 
 # --------------------------------------------------------------------------- VisibilityTarget
-@kernel(parallel=True)
-def _draw_visibility(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env):
+@kernel(counted=False)
+def _draw_visibility(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
+                     buffers, work):
+    _visibility_tiles(target, tile_lo, tile_hi, setup, bins, state, maps,
+                      _row(buffers, thread_slot(work)), work)
+
+
+@kernel(counted=False)
+def _visibility_tiles(target, tile_lo, tile_hi, setup, bins, state, maps, buf, work):
     face_id, depth, bary = target
+    zbuf, tri, bw = buf.zbuf, buf.tri, buf.bw
     hs = face_id.shape[0]
-    for tile in prange(tile_lo, tile_hi):
-        x0, y0, x1, y1 = tile_rect(bins, tile)
-        zbuf = np.ones((TILE, TILE), dtype=np.float32)
-        tri = np.full((TILE, TILE), -1, dtype=np.int32)
-        bw = np.empty((TILE, TILE, 2), dtype=np.float32)
-        rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw),
-                       maps)
-        for sy in range(y0, y1):
-            row = hs - 1 - sy
-            for sx in range(x0, x1):
-                t = tri[sy - y0, sx - x0]
-                depth[row, sx] = zbuf[sy - y0, sx - x0]
-                if t < 0:
-                    face_id[row, sx] = -1
-                    continue
-                face_id[row, sx] = setup.face[t]
-                o0, o1, o2 = interpolation_weights(setup, t, bw[sy - y0, sx - x0, 0],
-                                                   bw[sy - y0, sx - x0, 1])
-                bary[row, sx, 0] = o0
-                bary[row, sx, 1] = o1
-                bary[row, sx, 2] = o2
+    per = tiles_per_claim(bins, tile_lo, tile_hi)
+    while True:
+        first = tile_lo + claim(work) * per
+        if first >= tile_hi:
+            break
+        for tile in range(first, min(tile_hi, first + per)):
+            x0, y0, x1, y1 = tile_rect(bins, tile)
+            _clear(buf, np.float32(1.0))
+            rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf, TileVisibility(tri, bw),
+                           maps)
+            for sy in range(y0, y1):
+                row = hs - 1 - sy
+                for sx in range(x0, x1):
+                    t = tri[sy - y0, sx - x0]
+                    depth[row, sx] = zbuf[sy - y0, sx - x0]
+                    if t < 0:
+                        face_id[row, sx] = -1
+                        continue
+                    face_id[row, sx] = setup.face[t]
+                    o0, o1, o2 = interpolation_weights(setup, t, bw[sy - y0, sx - x0, 0],
+                                                       bw[sy - y0, sx - x0, 1])
+                    bary[row, sx, 0] = o0
+                    bary[row, sx, 1] = o1
+                    bary[row, sx, 2] = o2
 
 
 # --------------------------------------------------------------------------- DepthTarget
@@ -256,37 +365,46 @@ def _fill(view, value):
             view[ly, lx] = value
 
 
-@kernel(parallel=True)
-def _draw_depth(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env):
+@kernel(counted=False)
+def _draw_depth(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
+                buffers, work):
+    _depth_tiles(target, tile_lo, tile_hi, setup, bins, state, maps,
+                 _row(buffers, thread_slot(work)), work)
+
+
+@kernel(counted=False)
+def _depth_tiles(target, tile_lo, tile_hi, setup, bins, state, maps, buf, work):
     """Each tile drawn in place, in the map's own texels: emptied to +inf where it held
-    depth, then rasterized (GL_LESS), with no tile buffer, copy or conversion after."""
-    # bound by name: numba 0.68 drops this loop's writes to arrays unpacked from the tuple
-    # (`a, b = target`), measured
+    depth, then rasterized (GL_LESS), with no tile buffer, copy or conversion after (a
+    buffer only for alpha-mapped materials)."""
     depth = target.depth
     drawn = target.drawn
     inf = np.float32(np.inf)
     # as `rasterize_tile`: a polygon offset can take depth out of [0, 1], which is clamped
     clamp = state.offset_factor != 0.0 or state.offset_units != 0.0
-    for tile in prange(tile_lo, tile_hi):
-        x0, y0, x1, y1 = tile_rect(bins, tile)
-        view = depth[y0:y1, x0:x1]
-        if drawn[tile] != 0:  # what the last frame drew goes
-            _fill(view, inf)
-        covered = False
-        if bins.start[tile] < bins.start[tile + 1]:
-            if maps is None:  # no alpha maps (compiled apart): depth only
-                covered = rasterize_depth_tile(setup, bins, tile, x0, y0, x1, y1, view, clamp)
-            else:
-                zbuf = np.full((TILE, TILE), inf, dtype=np.float32)
-                tri = np.full((TILE, TILE), -1, dtype=np.int32)
-                bw = np.empty((TILE, TILE, 2), dtype=np.float32)
-                rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, zbuf,
-                               TileVisibility(tri, bw), maps)
-                for ly in range(y1 - y0):
-                    for lx in range(x1 - x0):
-                        view[ly, lx] = zbuf[ly, lx]
-                        covered = covered or tri[ly, lx] >= 0
-        drawn[tile] = 1 if covered else 0
+    per = tiles_per_claim(bins, tile_lo, tile_hi)
+    while True:
+        first = tile_lo + claim(work) * per
+        if first >= tile_hi:
+            break
+        for tile in range(first, min(tile_hi, first + per)):
+            x0, y0, x1, y1 = tile_rect(bins, tile)
+            view = depth[y0:y1, x0:x1]
+            if drawn[tile] != 0:  # what the last frame drew goes
+                _fill(view, inf)
+            covered = False
+            if bins.start[tile] < bins.start[tile + 1]:
+                if maps is None:  # no alpha maps (compiled apart): depth only
+                    covered = rasterize_depth_tile(setup, bins, tile, x0, y0, x1, y1, view, clamp)
+                else:
+                    _clear(buf, inf)
+                    rasterize_tile(setup, bins, tile, x0, y0, x1, y1, state, buf.zbuf,
+                                   TileVisibility(buf.tri, buf.bw), maps)
+                    for ly in range(y1 - y0):
+                        for lx in range(x1 - x0):
+                            view[ly, lx] = buf.zbuf[ly, lx]
+                            covered = covered or buf.tri[ly, lx] >= 0
+            drawn[tile] = 1 if covered else 0
 
 
 # one tile loop per target, compiled apart for one- and two-sided faces, so that the per-sample
@@ -313,5 +431,6 @@ def draw_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps=None,
     maps : the frame's `SurfaceMaps` (`phong._kernels.surface_maps`), or None
     env : the frame's `EnvironmentLighting` (`phong._kernels.reflection`), or None
     """
-    _TILE_LOOPS[type(target), bool(state.two_side)](target, tile_lo, tile_hi, setup, bins,
-                                                    state, inputs, maps, env)
+    claims = -(-(tile_hi - tile_lo) // tiles_per_claim(bins, tile_lo, tile_hi))
+    run_parallel(_TILE_LOOPS[type(target), bool(state.two_side)], claims, target, tile_lo,
+                 tile_hi, setup, bins, state, inputs, maps, env, tile_buffers())

@@ -27,7 +27,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from phong._jit import kernel, prange
+from phong._jit import claim, kernel, run_parallel
 
 # wrap modes, per axis
 WRAP_REPEAT, WRAP_CLAMP_TO_EDGE, WRAP_MIRRORED_REPEAT, WRAP_CLAMP_TO_BORDER, WRAP_CLAMP = range(5)
@@ -394,22 +394,44 @@ def sample_environment(env, dx, dy, dz):
     return sample_environment_lod(env, dx, dy, dz, LOD_FLOOR)
 
 
-@kernel(parallel=True)
-def sample_texture_many(atlas, tex, uv, lod):
+CHUNK = 4096  # samples a thread takes at a time
+
+
+def sample_texture_many(atlas, tex, uv, lod) -> np.ndarray:
     """(N, 4) float32 RGBA of entry tex at each row of uv (N, 2) with lod (N,)."""
     out = np.empty((uv.shape[0], 4), np.float32)
-    for k in prange(uv.shape[0]):
-        r, g, b, a = sample_texture(atlas, tex, uv[k, 0], uv[k, 1], lod[k])
-        out[k, 0], out[k, 1], out[k, 2], out[k, 3] = r, g, b, a
+    run_parallel(_texture_chunks, -(-uv.shape[0] // CHUNK), atlas, tex, uv, lod, out)
     return out
 
 
-@kernel(parallel=True)
-def sample_environment_many(env, directions, lod):
+@kernel
+def _texture_chunks(atlas, tex, uv, lod, out, work):
+    """The chunks of `sample_texture_many` that this thread claims from `work`."""
+    while True:
+        lo = claim(work) * CHUNK
+        if lo >= uv.shape[0]:
+            break
+        for k in range(lo, min(uv.shape[0], lo + CHUNK)):
+            r, g, b, a = sample_texture(atlas, tex, uv[k, 0], uv[k, 1], lod[k])
+            out[k, 0], out[k, 1], out[k, 2], out[k, 3] = r, g, b, a
+
+
+def sample_environment_many(env, directions, lod) -> np.ndarray:
     """(N, 3) float32 RGB of `env` along each row of directions (N, 3) with lod (N,)."""
     out = np.empty((directions.shape[0], 3), np.float32)
-    for k in prange(directions.shape[0]):
-        r, g, b = sample_environment_lod(env, directions[k, 0], directions[k, 1],
-                                         directions[k, 2], lod[k])
-        out[k, 0], out[k, 1], out[k, 2] = r, g, b
+    run_parallel(_environment_chunks, -(-directions.shape[0] // CHUNK), env, directions, lod,
+                 out)
     return out
+
+
+@kernel
+def _environment_chunks(env, directions, lod, out, work):
+    """The chunks of `sample_environment_many` that this thread claims from `work`."""
+    while True:
+        lo = claim(work) * CHUNK
+        if lo >= directions.shape[0]:
+            break
+        for k in range(lo, min(directions.shape[0], lo + CHUNK)):
+            r, g, b = sample_environment_lod(env, directions[k, 0], directions[k, 1],
+                                             directions[k, 2], lod[k])
+            out[k, 0], out[k, 1], out[k, 2] = r, g, b

@@ -22,7 +22,7 @@ import math
 
 import numpy as np
 
-from phong._jit import kernel, prange
+from phong._jit import claim, kernel, run_parallel
 from phong._kernels.area_lights import AREA_SAMPLES, area_point
 from phong._kernels.lighting import (
     eye_direction,
@@ -56,9 +56,11 @@ REC_SIZE = 21
 FAR = np.float32(1e30)  # the end of a ray that has none (a directional light's shadow ray)
 
 
-@kernel(parallel=True)
+_CAMERA_RAYS_CHUNK = 1024  # items a thread takes at a time
+
+
 def camera_rays(view_from_clip, width, height, grid, jitter, first, origins, directions, tmax,
-                cone):
+                cone) -> None:
     """Camera rays first .. first + N - 1 of the frame's, grid x grid samples per pixel
     (sample k of pixel r·W + c is ray (r·W + c)·grid² + k), pixel rows top first.
 
@@ -70,54 +72,81 @@ def camera_rays(view_from_clip, width, height, grid, jitter, first, origins, dir
         W_0 + γ·t): a pixel's height on the near plane and its growth to the far plane's
         (`trace_maps`' level of detail; γ = 0 for an orthographic camera)
     """
+    run_parallel(_camera_rays_chunks, -(-origins.shape[0] // _CAMERA_RAYS_CHUNK), view_from_clip,
+                 width, height, grid, jitter, first, origins, directions, tmax, cone)
+
+
+@kernel
+def _camera_rays_chunks(view_from_clip, width, height, grid, jitter, first, origins, directions,
+                        tmax, cone, work):
+    """The chunks of `camera_rays` that this thread claims from `work`."""
     m = view_from_clip
     per = grid * grid
-    for row in prange(origins.shape[0]):
-        ray = first + row
-        pixel = ray // per
-        k = ray - pixel * per
-        r = pixel // width
-        c = pixel - r * width
-        x = (c + jitter[k, 0]) / width * 2.0 - 1.0
-        y = 1.0 - (r + jitter[k, 1]) / height * 2.0
-        near = _unproject(m, x, y, -1.0)
-        far = _unproject(m, x, y, 1.0)
-        dx, dy, dz = far[0] - near[0], far[1] - near[1], far[2] - near[2]
-        length = math.sqrt(dx * dx + dy * dy + dz * dz)
-        origins[row, 0] = near[0]
-        origins[row, 1] = near[1]
-        origins[row, 2] = near[2]
-        directions[row, 0] = dx / length
-        directions[row, 1] = dy / length
-        directions[row, 2] = dz / length
-        tmax[row] = length
-        dy = 2.0 / height
-        a = _unproject(m, x, y + dy, -1.0)
-        b = _unproject(m, x, y + dy, 1.0)
-        w_near = math.sqrt((a[0] - near[0]) ** 2 + (a[1] - near[1]) ** 2
-                           + (a[2] - near[2]) ** 2)
-        w_far = math.sqrt((b[0] - far[0]) ** 2 + (b[1] - far[1]) ** 2 + (b[2] - far[2]) ** 2)
-        cone[row, 0] = w_near
-        cone[row, 1] = (w_far - w_near) / length
+    n_items = origins.shape[0]
+    while True:
+        lo = claim(work) * _CAMERA_RAYS_CHUNK
+        if lo >= n_items:
+            break
+        for row in range(lo, min(n_items, lo + _CAMERA_RAYS_CHUNK)):
+            ray = first + row
+            pixel = ray // per
+            k = ray - pixel * per
+            r = pixel // width
+            c = pixel - r * width
+            x = (c + jitter[k, 0]) / width * 2.0 - 1.0
+            y = 1.0 - (r + jitter[k, 1]) / height * 2.0
+            near = _unproject(m, x, y, -1.0)
+            far = _unproject(m, x, y, 1.0)
+            dx, dy, dz = far[0] - near[0], far[1] - near[1], far[2] - near[2]
+            length = math.sqrt(dx * dx + dy * dy + dz * dz)
+            origins[row, 0] = near[0]
+            origins[row, 1] = near[1]
+            origins[row, 2] = near[2]
+            directions[row, 0] = dx / length
+            directions[row, 1] = dy / length
+            directions[row, 2] = dz / length
+            tmax[row] = length
+            dy = 2.0 / height
+            a = _unproject(m, x, y + dy, -1.0)
+            b = _unproject(m, x, y + dy, 1.0)
+            w_near = math.sqrt((a[0] - near[0]) ** 2 + (a[1] - near[1]) ** 2
+                               + (a[2] - near[2]) ** 2)
+            w_far = math.sqrt((b[0] - far[0]) ** 2 + (b[1] - far[1]) ** 2 + (b[2] - far[2]) ** 2)
+            cone[row, 0] = w_near
+            cone[row, 1] = (w_far - w_near) / length
 
 
-@kernel(parallel=True)
-def ray_distances(origins, directions, face, u, v, view_pos, faces, t):
+_RAY_DISTANCES_CHUNK = 1024  # items a thread takes at a time
+
+
+def ray_distances(origins, directions, face, u, v, view_pos, faces, t) -> None:
     """t[k]: the distance along ray k to the point of `face` at barycentrics (u, v) (p =
     (1 - u - v)·p0 + u·p1 + v·p2), (p - o)·d; inf where face < 0."""
-    for k in prange(face.shape[0]):
-        f = face[k]
-        if f < 0:
-            t[k] = np.inf
-            continue
-        b1, b2 = np.float64(u[k]), np.float64(v[k])
-        b0 = 1.0 - b1 - b2
-        s = 0.0
-        for j in range(3):
-            p = (b0 * view_pos[faces[f, 0], j] + b1 * view_pos[faces[f, 1], j]
-                 + b2 * view_pos[faces[f, 2], j])
-            s += (p - origins[k, j]) * directions[k, j]
-        t[k] = np.float32(s)
+    run_parallel(_ray_distances_chunks, -(-face.shape[0] // _RAY_DISTANCES_CHUNK), origins,
+                 directions, face, u, v, view_pos, faces, t)
+
+
+@kernel
+def _ray_distances_chunks(origins, directions, face, u, v, view_pos, faces, t, work):
+    """The chunks of `ray_distances` that this thread claims from `work`."""
+    n_items = face.shape[0]
+    while True:
+        lo = claim(work) * _RAY_DISTANCES_CHUNK
+        if lo >= n_items:
+            break
+        for k in range(lo, min(n_items, lo + _RAY_DISTANCES_CHUNK)):
+            f = face[k]
+            if f < 0:
+                t[k] = np.inf
+                continue
+            b1, b2 = np.float64(u[k]), np.float64(v[k])
+            b0 = 1.0 - b1 - b2
+            s = 0.0
+            for j in range(3):
+                p = (b0 * view_pos[faces[f, 0], j] + b1 * view_pos[faces[f, 1], j]
+                     + b2 * view_pos[faces[f, 2], j])
+                s += (p - origins[k, j]) * directions[k, j]
+            t[k] = np.float32(s)
 
 
 @kernel(inline=True)
@@ -128,9 +157,11 @@ def _unproject(m, x, y, z):
             (m[2, 0] * x + m[2, 1] * y + m[2, 2] * z + m[2, 3]) / w)
 
 
-@kernel(parallel=True)
+_HIT_RECORDS_CHUNK = 1024  # items a thread takes at a time
+
+
 def hit_records(origins, directions, t, face, u, v, view_pos, view_nrm, faces, face_obj,
-                obj_mat, obj_mirror, colors, two_side, scale, rec, eps):
+                obj_mat, obj_mirror, colors, two_side, scale, rec, eps) -> None:
     """The surface at each hit (face >= 0): rec (K, REC_SIZE) float32, and eps[k], how far
     the rays it spawns start off the surface: 1e-5 of the scene's size `scale` and of the
     hit's distance from the origin, so that float32 rounding of p cannot put a spawned
@@ -145,61 +176,75 @@ def hit_records(origins, directions, t, face, u, v, view_pos, view_nrm, faces, f
         mesh's medium), 0 where it leaves
     colors : (V, 4) or (1, 4) vertex colours, interpolated
     """
+    run_parallel(_hit_records_chunks, -(-face.shape[0] // _HIT_RECORDS_CHUNK), origins,
+                 directions, t, face, u, v, view_pos, view_nrm, faces, face_obj, obj_mat,
+                 obj_mirror, colors, two_side, scale, rec, eps)
+
+
+@kernel
+def _hit_records_chunks(origins, directions, t, face, u, v, view_pos, view_nrm, faces, face_obj,
+                        obj_mat, obj_mirror, colors, two_side, scale, rec, eps, work):
+    """The chunks of `hit_records` that this thread claims from `work`."""
     n_colors = colors.shape[0]
-    for k in prange(face.shape[0]):
-        f = face[k]
-        if f < 0:
-            continue
-        i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
-        b1 = np.float32(u[k])
-        b2 = np.float32(v[k])
-        b0 = F1 - b1 - b2
-        for j in range(3):
-            rec[k, REC_P + j] = origins[k, j] + t[k] * directions[k, j]
-        a = max(abs(rec[k, REC_P]), abs(rec[k, REC_P + 1]), abs(rec[k, REC_P + 2]))
-        eps[k] = np.float32(1e-5) * scale + np.float32(1e-5) * a
-        ax = view_pos[i1, 0] - view_pos[i0, 0]
-        ay = view_pos[i1, 1] - view_pos[i0, 1]
-        az = view_pos[i1, 2] - view_pos[i0, 2]
-        bx = view_pos[i2, 0] - view_pos[i0, 0]
-        by = view_pos[i2, 1] - view_pos[i0, 1]
-        bz = view_pos[i2, 2] - view_pos[i0, 2]
-        gx, gy, gz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
-        o = face_obj[f]
-        if obj_mirror[o]:  # a mirroring transform reverses the winding
-            gx, gy, gz = -gx, -gy, -gz
-        gl = math.sqrt(gx * gx + gy * gy + gz * gz)
-        if gl > 0.0:
-            gx, gy, gz = gx / gl, gy / gl, gz / gl
-        front = (gx * directions[k, 0] + gy * directions[k, 1] + gz * directions[k, 2]) <= 0.0
-        sign = F1 if front else -F1
-        rec[k, REC_NG] = sign * gx
-        rec[k, REC_NG + 1] = sign * gy
-        rec[k, REC_NG + 2] = sign * gz
-        rec[k, REC_ENTER] = F1 if front else F0
-        nx = b0 * view_nrm[i0, 0] + b1 * view_nrm[i1, 0] + b2 * view_nrm[i2, 0]
-        ny = b0 * view_nrm[i0, 1] + b1 * view_nrm[i1, 1] + b2 * view_nrm[i2, 1]
-        nz = b0 * view_nrm[i0, 2] + b1 * view_nrm[i1, 2] + b2 * view_nrm[i2, 2]
-        nl = math.sqrt(nx * nx + ny * ny + nz * nz)
-        nl = F1 / nl if nl > 0.0 else F1
-        rec[k, REC_NS] = sign * nx * nl
-        rec[k, REC_NS + 1] = sign * ny * nl
-        rec[k, REC_NS + 2] = sign * nz * nl
-        _lifted(rec, k, view_pos, view_nrm, i0, i1, i2, b0, b1, b2, sign)
-        side = 0
-        if two_side and not front:
-            side = 1
-            nl = -nl
-        rec[k, REC_N] = nx * nl
-        rec[k, REC_N + 1] = ny * nl
-        rec[k, REC_N + 2] = nz * nl
-        rec[k, REC_MAT] = obj_mat[o, side]
-        for j in range(4):
-            if n_colors == 1:
-                rec[k, REC_COLOR + j] = colors[0, j]
-            else:
-                rec[k, REC_COLOR + j] = (b0 * colors[i0, j] + b1 * colors[i1, j]
-                                         + b2 * colors[i2, j])
+    n_items = face.shape[0]
+    while True:
+        lo = claim(work) * _HIT_RECORDS_CHUNK
+        if lo >= n_items:
+            break
+        for k in range(lo, min(n_items, lo + _HIT_RECORDS_CHUNK)):
+            f = face[k]
+            if f < 0:
+                continue
+            i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+            b1 = np.float32(u[k])
+            b2 = np.float32(v[k])
+            b0 = F1 - b1 - b2
+            for j in range(3):
+                rec[k, REC_P + j] = origins[k, j] + t[k] * directions[k, j]
+            a = max(abs(rec[k, REC_P]), abs(rec[k, REC_P + 1]), abs(rec[k, REC_P + 2]))
+            eps[k] = np.float32(1e-5) * scale + np.float32(1e-5) * a
+            ax = view_pos[i1, 0] - view_pos[i0, 0]
+            ay = view_pos[i1, 1] - view_pos[i0, 1]
+            az = view_pos[i1, 2] - view_pos[i0, 2]
+            bx = view_pos[i2, 0] - view_pos[i0, 0]
+            by = view_pos[i2, 1] - view_pos[i0, 1]
+            bz = view_pos[i2, 2] - view_pos[i0, 2]
+            gx, gy, gz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+            o = face_obj[f]
+            if obj_mirror[o]:  # a mirroring transform reverses the winding
+                gx, gy, gz = -gx, -gy, -gz
+            gl = math.sqrt(gx * gx + gy * gy + gz * gz)
+            if gl > 0.0:
+                gx, gy, gz = gx / gl, gy / gl, gz / gl
+            front = (gx * directions[k, 0] + gy * directions[k, 1] + gz * directions[k, 2]) <= 0.0
+            sign = F1 if front else -F1
+            rec[k, REC_NG] = sign * gx
+            rec[k, REC_NG + 1] = sign * gy
+            rec[k, REC_NG + 2] = sign * gz
+            rec[k, REC_ENTER] = F1 if front else F0
+            nx = b0 * view_nrm[i0, 0] + b1 * view_nrm[i1, 0] + b2 * view_nrm[i2, 0]
+            ny = b0 * view_nrm[i0, 1] + b1 * view_nrm[i1, 1] + b2 * view_nrm[i2, 1]
+            nz = b0 * view_nrm[i0, 2] + b1 * view_nrm[i1, 2] + b2 * view_nrm[i2, 2]
+            nl = math.sqrt(nx * nx + ny * ny + nz * nz)
+            nl = F1 / nl if nl > 0.0 else F1
+            rec[k, REC_NS] = sign * nx * nl
+            rec[k, REC_NS + 1] = sign * ny * nl
+            rec[k, REC_NS + 2] = sign * nz * nl
+            _lifted(rec, k, view_pos, view_nrm, i0, i1, i2, b0, b1, b2, sign)
+            side = 0
+            if two_side and not front:
+                side = 1
+                nl = -nl
+            rec[k, REC_N] = nx * nl
+            rec[k, REC_N + 1] = ny * nl
+            rec[k, REC_N + 2] = nz * nl
+            rec[k, REC_MAT] = obj_mat[o, side]
+            for j in range(4):
+                if n_colors == 1:
+                    rec[k, REC_COLOR + j] = colors[0, j]
+                else:
+                    rec[k, REC_COLOR + j] = (b0 * colors[i0, j] + b1 * colors[i1, j]
+                                             + b2 * colors[i2, j])
 
 
 @kernel(inline=True)
@@ -270,52 +315,81 @@ def _shadow_ray(rec, k, lights, i, eps):
             dist - np.float32(2.0) * eps[k] if dist < FAR else FAR)
 
 
-@kernel(parallel=True)
-def count_shadow_rays(rec, face, lights, area, casting, eps, counts):
+_COUNT_SHADOW_RAYS_CHUNK = 1024  # items a thread takes at a time
+
+
+def count_shadow_rays(rec, face, lights, area, casting, eps, counts) -> None:
     """counts[k]: the shadow rays hit k needs (`_shadow_ray`): per casting light, one, or
     an area light's n (area[i, AREA_SAMPLES])."""
-    for k in prange(face.shape[0]):
-        c = 0
-        if face[k] >= 0:
-            for i in range(lights.shape[0]):
-                if casting[i] and _shadow_ray(rec, k, lights, i, eps)[0]:
-                    c += np.int64(area[i, AREA_SAMPLES])
-        counts[k] = c
+    run_parallel(_count_shadow_rays_chunks, -(-face.shape[0] // _COUNT_SHADOW_RAYS_CHUNK), rec,
+                 face, lights, area, casting, eps, counts)
 
 
-@kernel(parallel=True)
+@kernel
+def _count_shadow_rays_chunks(rec, face, lights, area, casting, eps, counts, work):
+    """The chunks of `count_shadow_rays` that this thread claims from `work`."""
+    n_items = face.shape[0]
+    while True:
+        lo = claim(work) * _COUNT_SHADOW_RAYS_CHUNK
+        if lo >= n_items:
+            break
+        for k in range(lo, min(n_items, lo + _COUNT_SHADOW_RAYS_CHUNK)):
+            c = 0
+            if face[k] >= 0:
+                for i in range(lights.shape[0]):
+                    if casting[i] and _shadow_ray(rec, k, lights, i, eps)[0]:
+                        c += np.int64(area[i, AREA_SAMPLES])
+            counts[k] = c
+
+
+_SHADOW_RAYS_CHUNK = 1024  # items a thread takes at a time
+
+
 def shadow_rays(rec, face, lights, area, casting, eps, seed, start, origins, directions, tmax,
-                target, share):
+                target, share) -> None:
     """The shadow rays `count_shadow_rays` counted, hit k's from row start[k]: origin, unit
     direction, tmax, target = k·L + i, the entry of the (K, L) visibility it decides, and
     share = 1/n, its part of S_i. An area light's n rays run to the points
     `area_point(..., s, seed)` of its area (s = 0 .. n-1; the seed from seed[k], the hit's
     sample, and i: the same points for the same sample on every render), each moved off the
     surface to its own side; the lighting direction stays the light's position's."""
+    run_parallel(_shadow_rays_chunks, -(-face.shape[0] // _SHADOW_RAYS_CHUNK), rec, face, lights,
+                 area, casting, eps, seed, start, origins, directions, tmax, target, share)
+
+
+@kernel
+def _shadow_rays_chunks(rec, face, lights, area, casting, eps, seed, start, origins, directions,
+                        tmax, target, share, work):
+    """The chunks of `shadow_rays` that this thread claims from `work`."""
     n_l = lights.shape[0]
-    for k in prange(face.shape[0]):
-        if face[k] < 0:
-            continue
-        row = start[k]
-        for i in range(n_l):
-            if not casting[i]:
+    n_items = face.shape[0]
+    while True:
+        lo = claim(work) * _SHADOW_RAYS_CHUNK
+        if lo >= n_items:
+            break
+        for k in range(lo, min(n_items, lo + _SHADOW_RAYS_CHUNK)):
+            if face[k] < 0:
                 continue
-            ray = _shadow_ray(rec, k, lights, i, eps)
-            if not ray[0]:
-                continue
-            n = np.int64(area[i, AREA_SAMPLES])
-            for smp in range(n):
-                if n == 1:  # to the light's position
-                    origins[row, 0], origins[row, 1], origins[row, 2] = ray[1], ray[2], ray[3]
-                    directions[row, 0], directions[row, 1], directions[row, 2] = (
-                        ray[4], ray[5], ray[6])
-                    tmax[row] = ray[7]
-                else:
-                    _area_ray(rec, k, lights, area, i, eps, smp, seed[k] * n_l + i, origins,
-                              directions, tmax, row)
-                target[row] = k * n_l + i
-                share[row] = F1 / np.float32(n)
-                row += 1
+            row = start[k]
+            for i in range(n_l):
+                if not casting[i]:
+                    continue
+                ray = _shadow_ray(rec, k, lights, i, eps)
+                if not ray[0]:
+                    continue
+                n = np.int64(area[i, AREA_SAMPLES])
+                for smp in range(n):
+                    if n == 1:  # to the light's position
+                        origins[row, 0], origins[row, 1], origins[row, 2] = ray[1], ray[2], ray[3]
+                        directions[row, 0], directions[row, 1], directions[row, 2] = (
+                            ray[4], ray[5], ray[6])
+                        tmax[row] = ray[7]
+                    else:
+                        _area_ray(rec, k, lights, area, i, eps, smp, seed[k] * n_l + i, origins,
+                                  directions, tmax, row)
+                    target[row] = k * n_l + i
+                    share[row] = F1 / np.float32(n)
+                    row += 1
 
 
 @kernel(inline=True)
@@ -349,17 +423,31 @@ def set_visibility(vis, target, share, passed):
         flat[target[r]] += share[r] * passed[r]
 
 
-@kernel(parallel=True)
-def window_depth(rec, face, clip_from_view, depth):
+_WINDOW_DEPTH_CHUNK = 1024  # items a thread takes at a time
+
+
+def window_depth(rec, face, clip_from_view, depth) -> None:
     """depth[k]: the window depth of hit k, (z_clip / w_clip + 1) / 2; left where none."""
+    run_parallel(_window_depth_chunks, -(-face.shape[0] // _WINDOW_DEPTH_CHUNK), rec, face,
+                 clip_from_view, depth)
+
+
+@kernel
+def _window_depth_chunks(rec, face, clip_from_view, depth, work):
+    """The chunks of `window_depth` that this thread claims from `work`."""
     m = clip_from_view
-    for k in prange(face.shape[0]):
-        if face[k] < 0:
-            continue
-        x, y, z = rec[k, REC_P], rec[k, REC_P + 1], rec[k, REC_P + 2]
-        zc = m[2, 0] * x + m[2, 1] * y + m[2, 2] * z + m[2, 3]
-        wc = m[3, 0] * x + m[3, 1] * y + m[3, 2] * z + m[3, 3]
-        depth[k] = np.float32((zc / wc + 1.0) * 0.5)
+    n_items = face.shape[0]
+    while True:
+        lo = claim(work) * _WINDOW_DEPTH_CHUNK
+        if lo >= n_items:
+            break
+        for k in range(lo, min(n_items, lo + _WINDOW_DEPTH_CHUNK)):
+            if face[k] < 0:
+                continue
+            x, y, z = rec[k, REC_P], rec[k, REC_P + 1], rec[k, REC_P + 2]
+            zc = m[2, 0] * x + m[2, 1] * y + m[2, 2] * z + m[2, 3]
+            wc = m[3, 0] * x + m[3, 1] * y + m[3, 2] * z + m[3, 3]
+            depth[k] = np.float32((zc / wc + 1.0) * 0.5)
 
 
 @kernel
@@ -411,11 +499,13 @@ def fresnel(cos_i, eta, mode):
     return 0.5 * (rs * rs + rp * rp)
 
 
-@kernel(parallel=True)
+_SHADE_HITS_CHUNK = 256  # items a thread takes at a time
+
+
 def shade_hits(rec, face, t, bary_u, bary_v, directions, weight, medium, cone, visibility,
                mats, opt, lights, model, track, face_obj, maps, tc, primary, fresnel_mode,
                cutoff, eps, clamp, background, color, child_org, child_dir, child_weight,
-               child_medium, child_cone, child_ok):
+               child_medium, child_cone, child_ok) -> None:
     """The light each hit sends back along its ray, and the rays it spawns.
 
     color : (K, 3) float32, weight·I_local (the `shade_point` of the hit: primary and
@@ -438,102 +528,119 @@ def shade_hits(rec, face, t, bary_u, bary_v, directions, weight, medium, cone, v
     cone, child_cone : (K, 2) and (2K, 2) float32 ray cones (W_0, γ): a child's starts at
         its parent's width at the hit, with its parent's spread
     """
-    for k in prange(face.shape[0]):
-        child_ok[2 * k] = 0
-        child_ok[2 * k + 1] = 0
-        f = face[k]
-        if f < 0:
+    run_parallel(_shade_hits_chunks, -(-face.shape[0] // _SHADE_HITS_CHUNK), rec, face, t, bary_u,
+                 bary_v, directions, weight, medium, cone, visibility, mats, opt, lights, model,
+                 track, face_obj, maps, tc, primary, fresnel_mode, cutoff, eps, clamp, background,
+                 color, child_org, child_dir, child_weight, child_medium, child_cone, child_ok)
+
+
+@kernel
+def _shade_hits_chunks(rec, face, t, bary_u, bary_v, directions, weight, medium, cone, visibility,
+                       mats, opt, lights, model, track, face_obj, maps, tc, primary, fresnel_mode,
+                       cutoff, eps, clamp, background, color, child_org, child_dir, child_weight,
+                       child_medium, child_cone, child_ok, work):
+    """The chunks of `shade_hits` that this thread claims from `work`."""
+    n_items = face.shape[0]
+    while True:
+        lo = claim(work) * _SHADE_HITS_CHUNK
+        if lo >= n_items:
+            break
+        for k in range(lo, min(n_items, lo + _SHADE_HITS_CHUNK)):
+            child_ok[2 * k] = 0
+            child_ok[2 * k + 1] = 0
+            f = face[k]
+            if f < 0:
+                for j in range(3):
+                    color[k, j] = weight[k, j] * background[j]
+                continue
+            inside = medium[k]
+            w0, w1, w2 = weight[k, 0], weight[k, 1], weight[k, 2]
+            if inside != AIR:
+                w0 *= np.float32(math.exp(-opt[inside, OPT_ABSORPTION] * t[k]))
+                w1 *= np.float32(math.exp(-opt[inside, OPT_ABSORPTION + 1] * t[k]))
+                w2 *= np.float32(math.exp(-opt[inside, OPT_ABSORPTION + 2] * t[k]))
+            w = (w0, w1, w2)
+            p = (rec[k, REC_P], rec[k, REC_P + 1], rec[k, REC_P + 2])
+            n = (rec[k, REC_N], rec[k, REC_N + 1], rec[k, REC_N + 2])
+            dx, dy, dz = directions[k, 0], directions[k, 1], directions[k, 2]
+            v = eye_direction(p, model) if primary else (-dx, -dy, -dz)
+            m = np.int64(rec[k, REC_MAT])
+            surface = material_surface(mats, m)
+            bits = track[face_obj[f]]
+            if bits != 0:
+                surface = tracked_surface(surface, (rec[k, REC_COLOR], rec[k, REC_COLOR + 1],
+                                                    rec[k, REC_COLOR + 2]), bits)
+            surface, n = hit_surface(maps, tc, k, f, bary_u[k], bary_v[k], m, surface, n)
+            c = shade_point(p, n, v, surface, lights, model, visibility, k)
+            c = hit_textured(maps, tc, k, m, (c[0], c[1], c[2], F1, c[3], c[4], c[5]))
+            lit3 = (np.float32(c[0] + c[4]), np.float32(c[1] + c[5]), np.float32(c[2] + c[6]))
             for j in range(3):
-                color[k, j] = weight[k, j] * background[j]
-            continue
-        inside = medium[k]
-        w0, w1, w2 = weight[k, 0], weight[k, 1], weight[k, 2]
-        if inside != AIR:
-            w0 *= np.float32(math.exp(-opt[inside, OPT_ABSORPTION] * t[k]))
-            w1 *= np.float32(math.exp(-opt[inside, OPT_ABSORPTION + 1] * t[k]))
-            w2 *= np.float32(math.exp(-opt[inside, OPT_ABSORPTION + 2] * t[k]))
-        w = (w0, w1, w2)
-        p = (rec[k, REC_P], rec[k, REC_P + 1], rec[k, REC_P + 2])
-        n = (rec[k, REC_N], rec[k, REC_N + 1], rec[k, REC_N + 2])
-        dx, dy, dz = directions[k, 0], directions[k, 1], directions[k, 2]
-        v = eye_direction(p, model) if primary else (-dx, -dy, -dz)
-        m = np.int64(rec[k, REC_MAT])
-        surface = material_surface(mats, m)
-        bits = track[face_obj[f]]
-        if bits != 0:
-            surface = tracked_surface(surface, (rec[k, REC_COLOR], rec[k, REC_COLOR + 1],
-                                                rec[k, REC_COLOR + 2]), bits)
-        surface, n = hit_surface(maps, tc, k, f, bary_u[k], bary_v[k], m, surface, n)
-        c = shade_point(p, n, v, surface, lights, model, visibility, k)
-        c = hit_textured(maps, tc, k, m, (c[0], c[1], c[2], F1, c[3], c[4], c[5]))
-        lit3 = (np.float32(c[0] + c[4]), np.float32(c[1] + c[5]), np.float32(c[2] + c[6]))
-        for j in range(3):
-            lit = lit3[j]
-            if clamp:
-                lit = min(max(lit, F0), F1)
-            color[k, j] = w[j] * lit
-        # the global terms
-        # R and T about the interpolated normal on the ray's side (the geometric one where
-        # the interpolation turns it away from the ray); origins moved off along the
-        # geometric normal, to the side the child leaves to
-        ngx, ngy, ngz = rec[k, REC_NG], rec[k, REC_NG + 1], rec[k, REC_NG + 2]
-        nsx, nsy, nsz = rec[k, REC_NS], rec[k, REC_NS + 1], rec[k, REC_NS + 2]
-        # the lighting normal (a normal or bump map's), facing the ray as REC_NS does
-        flip = F1 if (n[0] * nsx + n[1] * nsy + n[2] * nsz) >= 0.0 else -F1
-        nsx, nsy, nsz = flip * n[0], flip * n[1], flip * n[2]
-        cos_i = -(dx * nsx + dy * nsy + dz * nsz)
-        if not cos_i > 0.0:
-            nsx, nsy, nsz = ngx, ngy, ngz
+                lit = lit3[j]
+                if clamp:
+                    lit = min(max(lit, F0), F1)
+                color[k, j] = w[j] * lit
+            # the global terms
+            # R and T about the interpolated normal on the ray's side (the geometric one where
+            # the interpolation turns it away from the ray); origins moved off along the
+            # geometric normal, to the side the child leaves to
+            ngx, ngy, ngz = rec[k, REC_NG], rec[k, REC_NG + 1], rec[k, REC_NG + 2]
+            nsx, nsy, nsz = rec[k, REC_NS], rec[k, REC_NS + 1], rec[k, REC_NS + 2]
+            # the lighting normal (a normal or bump map's), facing the ray as REC_NS does
+            flip = F1 if (n[0] * nsx + n[1] * nsy + n[2] * nsz) >= 0.0 else -F1
+            nsx, nsy, nsz = flip * n[0], flip * n[1], flip * n[2]
             cos_i = -(dx * nsx + dy * nsy + dz * nsz)
-        cos_i = min(max(cos_i, 0.0), 1.0)
-        ior = opt[m, OPT_IOR]
-        eta = 1.0 / ior if rec[k, REC_ENTER] != 0.0 else ior  # n1 / n2
-        sin2_t = eta * eta * (1.0 - cos_i * cos_i)
-        tir = sin2_t >= 1.0
-        kt_any = (opt[m, OPT_TRANSMISSIVE] > 0.0 or opt[m, OPT_TRANSMISSIVE + 1] > 0.0
-                  or opt[m, OPT_TRANSMISSIVE + 2] > 0.0)
-        mode = fresnel_mode
-        if mode == FRESNEL_NONE and opt[m, OPT_FRESNEL] != 0.0:
-            mode = FRESNEL_EXACT  # the material asks for it
-        weighted = mode != FRESNEL_NONE and (kt_any or opt[m, OPT_FRESNEL] != 0.0)
-        fr = 1.0
-        if weighted:
-            fr = fresnel(cos_i, eta, mode)
-        ok_r = False
-        ok_t = False
-        for j in range(3):
-            kr = opt[m, OPT_REFLECTIVE + j]
-            kt = opt[m, OPT_TRANSMISSIVE + j]
+            if not cos_i > 0.0:
+                nsx, nsy, nsz = ngx, ngy, ngz
+                cos_i = -(dx * nsx + dy * nsy + dz * nsz)
+            cos_i = min(max(cos_i, 0.0), 1.0)
+            ior = opt[m, OPT_IOR]
+            eta = 1.0 / ior if rec[k, REC_ENTER] != 0.0 else ior  # n1 / n2
+            sin2_t = eta * eta * (1.0 - cos_i * cos_i)
+            tir = sin2_t >= 1.0
+            kt_any = (opt[m, OPT_TRANSMISSIVE] > 0.0 or opt[m, OPT_TRANSMISSIVE + 1] > 0.0
+                      or opt[m, OPT_TRANSMISSIVE + 2] > 0.0)
+            mode = fresnel_mode
+            if mode == FRESNEL_NONE and opt[m, OPT_FRESNEL] != 0.0:
+                mode = FRESNEL_EXACT  # the material asks for it
+            weighted = mode != FRESNEL_NONE and (kt_any or opt[m, OPT_FRESNEL] != 0.0)
+            fr = 1.0
             if weighted:
-                kr = fr * (kr if kr > 0.0 else kt)  # a glass's reflection: F·C_r, C_t if none
-                kt = (1.0 - fr) * kt
-            if tir:  # all of the transmitted light is reflected
-                kr += kt
-                kt = 0.0
-            wr = w[j] * kr
-            wt = w[j] * kt
-            child_weight[2 * k, j] = wr
-            child_weight[2 * k + 1, j] = wt
-            ok_r = ok_r or wr >= cutoff
-            ok_t = ok_t or wt >= cutoff
-        e = eps[k]
-        child_medium[2 * k] = inside
-        child_medium[2 * k + 1] = m if rec[k, REC_ENTER] != 0.0 else AIR
-        width = cone[k, 0] + cone[k, 1] * t[k]
-        for row in (2 * k, 2 * k + 1):
-            child_cone[row, 0] = width
-            child_cone[row, 1] = cone[k, 1]
-        if ok_r:  # R = D + 2 cos θ1 N (N facing the ray)
-            s = 2.0 * cos_i
-            _child(child_org, child_dir, 2 * k, p, dx + s * nsx, dy + s * nsy, dz + s * nsz,
-                   ngx, ngy, ngz, e)
-            child_ok[2 * k] = 1
-        if ok_t:  # T = eta·D + (eta cos θ1 - cos θ2) N
-            cos_t = math.sqrt(1.0 - sin2_t)
-            s = eta * cos_i - cos_t
-            _child(child_org, child_dir, 2 * k + 1, p, eta * dx + s * nsx, eta * dy + s * nsy,
-                   eta * dz + s * nsz, ngx, ngy, ngz, e)
-            child_ok[2 * k + 1] = 1
+                fr = fresnel(cos_i, eta, mode)
+            ok_r = False
+            ok_t = False
+            for j in range(3):
+                kr = opt[m, OPT_REFLECTIVE + j]
+                kt = opt[m, OPT_TRANSMISSIVE + j]
+                if weighted:
+                    kr = fr * (kr if kr > 0.0 else kt)  # a glass's reflection: F·C_r, C_t if none
+                    kt = (1.0 - fr) * kt
+                if tir:  # all of the transmitted light is reflected
+                    kr += kt
+                    kt = 0.0
+                wr = w[j] * kr
+                wt = w[j] * kt
+                child_weight[2 * k, j] = wr
+                child_weight[2 * k + 1, j] = wt
+                ok_r = ok_r or wr >= cutoff
+                ok_t = ok_t or wt >= cutoff
+            e = eps[k]
+            child_medium[2 * k] = inside
+            child_medium[2 * k + 1] = m if rec[k, REC_ENTER] != 0.0 else AIR
+            width = cone[k, 0] + cone[k, 1] * t[k]
+            for row in (2 * k, 2 * k + 1):
+                child_cone[row, 0] = width
+                child_cone[row, 1] = cone[k, 1]
+            if ok_r:  # R = D + 2 cos θ1 N (N facing the ray)
+                s = 2.0 * cos_i
+                _child(child_org, child_dir, 2 * k, p, dx + s * nsx, dy + s * nsy, dz + s * nsz,
+                       ngx, ngy, ngz, e)
+                child_ok[2 * k] = 1
+            if ok_t:  # T = eta·D + (eta cos θ1 - cos θ2) N
+                cos_t = math.sqrt(1.0 - sin2_t)
+                s = eta * cos_i - cos_t
+                _child(child_org, child_dir, 2 * k + 1, p, eta * dx + s * nsx, eta * dy + s * nsy,
+                       eta * dz + s * nsz, ngx, ngy, ngz, e)
+                child_ok[2 * k + 1] = 1
 
 
 @kernel(inline=True)

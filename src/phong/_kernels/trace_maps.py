@@ -24,7 +24,7 @@ import math
 
 import numpy as np
 
-from phong._jit import by_type, kernel, prange
+from phong._jit import by_type, claim, kernel, run_parallel
 from phong._kernels.lighting import Surface
 from phong._kernels.surface_maps import (
     MAP_ALPHA,
@@ -48,39 +48,53 @@ TC_S, TC_T, TC_LOD = 0, 1, 2
 TC_SIZE = 3
 
 
-@kernel(parallel=True)
-def hit_texcoords(directions, t, face, u, v, cone, uvs, view_pos, faces, tc):
+_HIT_TEXCOORDS_CHUNK = 1024  # items a thread takes at a time
+
+
+def hit_texcoords(directions, t, face, u, v, cone, uvs, view_pos, faces, tc) -> None:
     """tc (K, TC_SIZE) float32 at each hit (face >= 0): (s, t) at barycentrics (u, v) of
     vertices 1 and 2, and log2(W / |n_g·d|) + 1/2·log2(A_uv / A) (LOD_FLOOR where the
     footprint or the UV area is zero); cone (K, 2) float32: W_0 and γ of each ray."""
-    for k in prange(face.shape[0]):
-        f = face[k]
-        if f < 0:
-            continue
-        i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
-        b1, b2 = u[k], v[k]
-        b0 = np.float32(1.0) - b1 - b2
-        tc[k, TC_S] = b0 * uvs[i0, 0] + b1 * uvs[i1, 0] + b2 * uvs[i2, 0]
-        tc[k, TC_T] = b0 * uvs[i0, 1] + b1 * uvs[i1, 1] + b2 * uvs[i2, 1]
-        us, vs = uvs[i1, 0] - uvs[i0, 0], uvs[i1, 1] - uvs[i0, 1]
-        ut, vt = uvs[i2, 0] - uvs[i0, 0], uvs[i2, 1] - uvs[i0, 1]
-        a_uv = abs(np.float64(us) * vt - np.float64(vs) * ut)
-        ax = np.float64(view_pos[i1, 0]) - view_pos[i0, 0]
-        ay = np.float64(view_pos[i1, 1]) - view_pos[i0, 1]
-        az = np.float64(view_pos[i1, 2]) - view_pos[i0, 2]
-        bx = np.float64(view_pos[i2, 0]) - view_pos[i0, 0]
-        by = np.float64(view_pos[i2, 1]) - view_pos[i0, 1]
-        bz = np.float64(view_pos[i2, 2]) - view_pos[i0, 2]
-        gx, gy, gz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
-        a = math.sqrt(gx * gx + gy * gy + gz * gz)
-        width = np.float64(cone[k, 0]) + np.float64(cone[k, 1]) * t[k]
-        cos = abs(gx * directions[k, 0] + gy * directions[k, 1] + gz * directions[k, 2])
-        if a_uv > 0.0 and width > 0.0 and cos > 0.0 and a > 0.0:
-            cos = max(cos / a, 1e-6)
-            tc[k, TC_LOD] = np.float32(max(math.log2(width / cos) + 0.5 * math.log2(a_uv / a),
-                                           LOD_FLOOR))
-        else:
-            tc[k, TC_LOD] = np.float32(LOD_FLOOR)
+    run_parallel(_hit_texcoords_chunks, -(-face.shape[0] // _HIT_TEXCOORDS_CHUNK), directions, t,
+                 face, u, v, cone, uvs, view_pos, faces, tc)
+
+
+@kernel
+def _hit_texcoords_chunks(directions, t, face, u, v, cone, uvs, view_pos, faces, tc, work):
+    """The chunks of `hit_texcoords` that this thread claims from `work`."""
+    n_items = face.shape[0]
+    while True:
+        lo = claim(work) * _HIT_TEXCOORDS_CHUNK
+        if lo >= n_items:
+            break
+        for k in range(lo, min(n_items, lo + _HIT_TEXCOORDS_CHUNK)):
+            f = face[k]
+            if f < 0:
+                continue
+            i0, i1, i2 = faces[f, 0], faces[f, 1], faces[f, 2]
+            b1, b2 = u[k], v[k]
+            b0 = np.float32(1.0) - b1 - b2
+            tc[k, TC_S] = b0 * uvs[i0, 0] + b1 * uvs[i1, 0] + b2 * uvs[i2, 0]
+            tc[k, TC_T] = b0 * uvs[i0, 1] + b1 * uvs[i1, 1] + b2 * uvs[i2, 1]
+            us, vs = uvs[i1, 0] - uvs[i0, 0], uvs[i1, 1] - uvs[i0, 1]
+            ut, vt = uvs[i2, 0] - uvs[i0, 0], uvs[i2, 1] - uvs[i0, 1]
+            a_uv = abs(np.float64(us) * vt - np.float64(vs) * ut)
+            ax = np.float64(view_pos[i1, 0]) - view_pos[i0, 0]
+            ay = np.float64(view_pos[i1, 1]) - view_pos[i0, 1]
+            az = np.float64(view_pos[i1, 2]) - view_pos[i0, 2]
+            bx = np.float64(view_pos[i2, 0]) - view_pos[i0, 0]
+            by = np.float64(view_pos[i2, 1]) - view_pos[i0, 1]
+            bz = np.float64(view_pos[i2, 2]) - view_pos[i0, 2]
+            gx, gy, gz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+            a = math.sqrt(gx * gx + gy * gy + gz * gz)
+            width = np.float64(cone[k, 0]) + np.float64(cone[k, 1]) * t[k]
+            cos = abs(gx * directions[k, 0] + gy * directions[k, 1] + gz * directions[k, 2])
+            if a_uv > 0.0 and width > 0.0 and cos > 0.0 and a > 0.0:
+                cos = max(cos / a, 1e-6)
+                tc[k, TC_LOD] = np.float32(max(math.log2(width / cos) + 0.5 * math.log2(a_uv / a),
+                                               LOD_FLOOR))
+            else:
+                tc[k, TC_LOD] = np.float32(LOD_FLOOR)
 
 
 @kernel(inline=True)
@@ -162,15 +176,29 @@ def _textured_color(maps, tc, k, m, c):
     return texture_env(maps, m, r, g, b, a, c)
 
 
-@kernel(parallel=True)
-def cut_hits(maps, face, rows, tc, out):
+_CUT_HITS_CHUNK = 1024  # items a thread takes at a time
+
+
+def cut_hits(maps, face, rows, tc, out) -> None:
     """out[k] = 1 where hit k (face >= 0, material row rows[k]) is cut out by its
     material's alpha map (`surface_maps.alpha_cuts`): the ray goes on through it."""
-    for k in prange(face.shape[0]):
-        out[k] = 0
-        if face[k] < 0:
-            continue
-        m = rows[k]
-        tex = maps.mat_maps[m, MAP_ALPHA]
-        if tex >= 0 and alpha_cuts(maps, m, _texel(maps, tc, k, tex)):
-            out[k] = 1
+    run_parallel(_cut_hits_chunks, -(-face.shape[0] // _CUT_HITS_CHUNK), maps, face, rows, tc,
+                 out)
+
+
+@kernel
+def _cut_hits_chunks(maps, face, rows, tc, out, work):
+    """The chunks of `cut_hits` that this thread claims from `work`."""
+    n_items = face.shape[0]
+    while True:
+        lo = claim(work) * _CUT_HITS_CHUNK
+        if lo >= n_items:
+            break
+        for k in range(lo, min(n_items, lo + _CUT_HITS_CHUNK)):
+            out[k] = 0
+            if face[k] < 0:
+                continue
+            m = rows[k]
+            tex = maps.mat_maps[m, MAP_ALPHA]
+            if tex >= 0 and alpha_cuts(maps, m, _texel(maps, tc, k, tex)):
+                out[k] = 1

@@ -11,7 +11,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from phong._jit import kernel, prange
+from phong._jit import claim, kernel, run_parallel
 
 
 class VertexTransform(NamedTuple):
@@ -45,8 +45,10 @@ class VertexOutput(NamedTuple):
     clip: np.ndarray
 
 
-@kernel(parallel=True)
-def transform_vertices(positions, normals, xf, out, base):
+CHUNK = 4096  # vertices a thread takes at a time: a GL draw call's few run on one thread
+
+
+def transform_vertices(positions, normals, xf, out, base) -> None:
     """Write rows base .. base + n of `out` (a `VertexOutput`) for n object-space vertices.
 
     positions : (n, 2..4) object coordinates (z = 0 and w = 1 where absent)
@@ -60,22 +62,22 @@ def transform_vertices(positions, normals, xf, out, base):
     x, y, z undivided, as Mesa does (the spec divides by w; only projective modelviews, such
     as the planar-shadow matrix, tell the two apart).
     """
-    m, q, c, scale, normalize = xf
-    view_pos, view_nrm, clip = out
-    for i in prange(positions.shape[0]):
-        _transform_vertex(i, positions, normals, m, q, c, scale, normalize, view_pos, view_nrm,
-                          clip, base)
+    run_parallel(_transform_chunks, -(-positions.shape[0] // CHUNK), positions, normals, xf,
+                 out, base)
 
 
-@kernel
-def transform_vertices_serial(positions, normals, xf, out, base):
-    """`transform_vertices` on one thread, for small batches (a GL draw call's vertices),
-    where starting the parallel loop costs more than the work."""
+@kernel(counted=False)
+def _transform_chunks(positions, normals, xf, out, base, work):
+    """The chunks of `transform_vertices` that this thread claims from `work`."""
     m, q, c, scale, normalize = xf
     view_pos, view_nrm, clip = out
-    for i in range(positions.shape[0]):
-        _transform_vertex(i, positions, normals, m, q, c, scale, normalize, view_pos, view_nrm,
-                          clip, base)
+    n = positions.shape[0]
+    chunk = claim(work)
+    while chunk * CHUNK < n:
+        for i in range(chunk * CHUNK, min(n, (chunk + 1) * CHUNK)):
+            _transform_vertex(i, positions, normals, m, q, c, scale, normalize, view_pos,
+                              view_nrm, clip, base)
+        chunk = claim(work)
 
 
 @kernel(inline=True)

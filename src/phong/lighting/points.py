@@ -9,13 +9,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from phong._kernels.lighting import VertexSurfaces, light_vertices, light_vertices_serial
+from phong._kernels.lighting import VertexSurfaces, light_vertices
 from phong._kernels.shadows import ShadowMaps
 
 __all__ = ["VertexSurfaces", "light_points"]
-
-SERIAL_BELOW = 512  # points lit on one thread: fewer cost less than the parallel loop's start
-
 
 def light_points(points: np.ndarray, normals: np.ndarray, surfaces: VertexSurfaces,
                  lights: np.ndarray, model: np.ndarray, *, two_sided: bool, normalize: bool,
@@ -33,7 +30,6 @@ def light_points(points: np.ndarray, normals: np.ndarray, surfaces: VertexSurfac
     vis = visibility
     if isinstance(visibility, np.ndarray):
         vis = np.ascontiguousarray(visibility, dtype=np.float32)
-    run = light_vertices_serial if points.shape[0] < SERIAL_BELOW else light_vertices
-    run(np.ascontiguousarray(points), np.ascontiguousarray(normals), surfaces, lights, model,
-        vis, 2 if two_sided else 1, normalize, clamp, out)
+    light_vertices(np.ascontiguousarray(points), np.ascontiguousarray(normals), surfaces, lights,
+                   model, vis, 2 if two_sided else 1, normalize, clamp, out)
     return out

@@ -2,8 +2,7 @@
 
 from __future__ import annotations
 
-import numba
-
+from phong._jit import threads
 from phong._kernels.bin import TILE, TileBins, bin_triangles
 from phong._kernels.clip import SetupTriangles
 
@@ -13,7 +12,7 @@ def bin_stage(setup: SetupTriangles, width: int, height: int) -> TileBins:
     tiles_x = (width + TILE - 1) // TILE
     tiles_y = (height + TILE - 1) // TILE
     start, items = bin_triangles(setup.face, setup.bbox, tiles_x, tiles_y,
-                                 max(1, numba.get_num_threads() * 4))
+                                 threads() * 4)
     return TileBins(start=start, items=items, tiles_x=tiles_x, width=width, height=height)
 
 

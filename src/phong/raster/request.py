@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import os
 
-import numba
 import numpy as np
 
+from phong._jit import threads
 from phong._kernels.bin import TILE
 from phong.errors import InputError, ResourceError
 from phong.lighting.layout import SPECULAR_FORMS
@@ -19,7 +19,7 @@ SAMPLES = {1: 1, 4: 2, 16: 4}  # samples per pixel -> samples per axis (ordered 
 def estimate_bytes(n_faces: int, n_vertices: int, width: int, height: int) -> int:
     """Peak working memory of a render, roughly: output, geometry, set-up triangles, bins."""
     return (width * height * 16 + n_vertices * (12 + 12 + 32 + 4 + 64) + n_faces * (12 + 4)
-            + int(n_faces * 1.3) * (129 + 8 * 2) + numba.get_num_threads() * TILE * TILE * 16)
+            + int(n_faces * 1.3) * (129 + 8 * 2) + threads() * TILE * TILE * 16)
 
 
 # below this, a hot path (a GLUT shape, a glReadPixels) goes on without reading free memory,

@@ -12,7 +12,6 @@ from phong._kernels.vertex import (
     VertexOutput,
     VertexTransform,
     transform_vertices,
-    transform_vertices_serial,
 )
 from phong.errors import InputError
 from phong.scene.mesh import mesh_with_normals
@@ -134,9 +133,6 @@ def inverse_upper3(m: np.ndarray) -> np.ndarray:
         return np.eye(3)
 
 
-SERIAL_BELOW = 4096  # vertices moved on one thread: fewer cost less than the parallel start
-
-
 def transform(positions: np.ndarray, normals: np.ndarray, xf: VertexTransform) -> VertexOutput:
     """One batch of vertices through `xf`, into new arrays.
 
@@ -154,11 +150,9 @@ def transform(positions: np.ndarray, normals: np.ndarray, xf: VertexTransform) -
 def transform_into(positions: np.ndarray, normals: np.ndarray, xf: VertexTransform,
                    out: VertexOutput, base: int) -> None:
     """Rows base .. base + n of `out` for n vertices through `xf` (on one thread below
-    SERIAL_BELOW vertices); floating-point errors give IEEE values under the caller's
-    np.errstate."""
-    n = positions.shape[0]
-    run = transform_vertices_serial if n < SERIAL_BELOW else transform_vertices
-    run(positions, normals, xf, out, base)
+    `phong._kernels.vertex.CHUNK` vertices); floating-point errors give IEEE values under
+    the caller's np.errstate."""
+    transform_vertices(positions, normals, xf, out, base)
 
 
 def _check_finite(obj, out: VertexOutput, base: int, n: int) -> None:
