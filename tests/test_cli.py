@@ -401,7 +401,7 @@ def test_help(capsys):
     for word in ("render", "info", "Examples:"):
         assert word in out
     for line in out.splitlines():  # the examples name files that exist
-        if line.strip().startswith("phong "):
+        if line.strip().startswith("phong ") and line.split()[1] != "warmup":
             scene = line.split()[2]
             assert (ROOT / scene).is_file(), line
 

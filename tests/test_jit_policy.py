@@ -187,6 +187,7 @@ def test_the_first_compile_is_announced_once_from_the_api(monkeypatch, capsys):
     monkeypatch.setattr(jit, "compiled_before", lambda: not marked == [] and marked[-1])
     monkeypatch.setattr(jit, "mark_compiled", lambda: marked.append(True))
     monkeypatch.setattr(jit, "_announced", False)
+    monkeypatch.setattr(jit, "ANNOUNCE", True)  # a CLI test's -q may have turned it off
     scene = Scene(lights=[Light()], objects=[Object(sphere(8, 4))])
     phong.render(scene, 8, 8)
     assert "compiling the renderer's kernels on first use" in capsys.readouterr().err

@@ -6,6 +6,7 @@
 """
 
 import os
+from collections.abc import Callable, Iterable
 
 from phong.errors import InputError, PhongError, ResourceError
 from phong.image import Image
@@ -29,8 +30,18 @@ __all__ = [
     "Camera", "Environment", "Image", "InputError", "Light", "LightModel", "Material", "Mesh",
     "Object", "PhongError", "RenderSettings", "ResourceError", "SHADING_MODELS", "Scene",
     "ShadowSettings", "Texture", "TraceSettings", "render", "transform_matrix", "load_mesh",
-    "load_scene", "compare", "overlay", "probe", "profile", "show", "terms", "__version__",
+    "load_scene", "compare", "overlay", "probe", "profile", "show", "terms", "warmup",
+    "__version__",
 ]
+
+
+def warmup(parts: Iterable[str] = ("render", "gl"),
+           report: Callable[[str, float], None] | None = None) -> dict[str, float]:
+    """Compile the kernels of `parts` into numba's cache now (`phong.precompile.warmup`):
+    'render', 'gl', 'textures', 'shadows', 'trace', or 'all'; the seconds each took."""
+    from phong.precompile import warmup as _warmup
+
+    return _warmup(parts, report)
 
 
 def load_scene(path: str | os.PathLike) -> Scene:

@@ -90,7 +90,7 @@ _announced = False
 
 def first_use() -> bool:
     """True when this installation has not compiled its kernels yet (the first render
-    compiles them: 30-60 s); then says so once per process on stderr, so that the wait does
+    compiles them: 15-60 s); then says so once per process on stderr, so that the wait does
     not look like a hang. The caller marks them compiled after its render (`mark_compiled`).
     """
     global _announced
@@ -101,7 +101,8 @@ def first_use() -> bool:
         import sys
 
         print("phong: compiling the renderer's kernels on first use (once per installation, "
-              "30-60 s; NUMBA_CACHE_DIR sets where they are kept)", file=sys.stderr, flush=True)
+              "15-60 s; `phong warmup` compiles them ahead; NUMBA_CACHE_DIR sets where they "
+              "are kept)", file=sys.stderr, flush=True)
     return True
 
 

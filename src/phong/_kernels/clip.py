@@ -338,12 +338,13 @@ def _setup_faces(clip, faces, offsets, state, out, sc, work):
             t = offsets[f]
             if offsets[f + 1] == t:
                 continue
-            if offsets[f + 1] - t == 1 and _classify(clip, faces, f, guard) == 1:
-                _emit(out, t, f, clip, clip, faces[f, 0], faces[f, 1], faces[f, 2], state,
-                      True)
-                continue
-            n_poly = _clip_face(clip, faces, f, guard, sc)
-            for k in range(1, n_poly - 1):  # fan from vertex 0
-                _emit(out, t, f, sc.poly, sc.bary, 0, k, k + 1, state, False)
-                t += 1
+            whole = offsets[f + 1] - t == 1 and _classify(clip, faces, f, guard) == 1
+            n_tri = 1 if whole else _clip_face(clip, faces, f, guard, sc) - 2
+            for k in range(n_tri):  # the face itself, or the clipped polygon's fan from vertex 0
+                # one call of the inlined _emit (two cost 1.3 s more of the first compile)
+                if whole:
+                    p, b, i0, i1, i2 = clip, clip, faces[f, 0], faces[f, 1], faces[f, 2]
+                else:
+                    p, b, i0, i1, i2 = sc.poly, sc.bary, 0, k + 1, k + 2
+                _emit(out, t + k, f, p, b, i0, i1, i2, state, whole)
         chunk = claim(work)

@@ -19,7 +19,7 @@ def face_normals_angles(pos, faces) -> tuple[np.ndarray, np.ndarray]:
     return fn, ang
 
 
-@kernel
+@kernel(counted=False)
 def _face_chunks(pos, faces, fn, ang, work):
     """The chunks of `face_normals_angles` that this thread claims from `work`."""
     n_faces = faces.shape[0]
@@ -69,7 +69,7 @@ def corner_normals(fn, ang, corner_start, corner_list, cos_crease, n_corners) ->
     return out
 
 
-@kernel
+@kernel(counted=False)
 def _corner_chunks(fn, ang, corner_start, corner_list, cos_crease, out, work):
     """The chunks of `corner_normals` that this thread claims from `work`."""
     n_vertices = corner_start.shape[0] - 1

@@ -41,7 +41,7 @@ def fill_passes(face_id, bary, faces, view_pos, view_nrm, face_obj, obj_mat, obj
                  material_id)
 
 
-@kernel
+@kernel(counted=False)
 def _fill_passes_chunks(face_id, bary, faces, view_pos, view_nrm, face_obj, obj_mat, obj_mirror,
                         row_diffuse, row_id, world_from_view, flat, two_side, ortho, linear_depth,
                         normals, albedo, object_id, material_id, work):

@@ -139,7 +139,7 @@ def paint_sky(rgb, coverage, env, ray, world_from_view, perspective) -> None:
                  ray, world_from_view, perspective)
 
 
-@kernel
+@kernel(counted=False)
 def _paint_sky_chunks(rgb, coverage, env, ray, world_from_view, perspective, work):
     """The chunks of `paint_sky` that this thread claims from `work`."""
     h, w = coverage.shape

@@ -155,7 +155,7 @@ def setup_faces(faces, kind, rows, xy, z, invw, state, out) -> None:
                  state, out)
 
 
-@kernel
+@kernel(counted=False)
 def _setup_faces_chunks(faces, kind, rows, xy, z, invw, state, out, work):
     """The chunks of `setup_faces` that this thread claims from `work`."""
     n = faces.shape[0]

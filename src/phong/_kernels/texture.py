@@ -248,13 +248,16 @@ def _filter_border(atlas, tex, lvl, i0, i1, j0, j1, a, b):
     entry's border colour where i or j is outside the level."""
     w, h = np.int64(atlas.level_w[lvl]), np.int64(atlas.level_h[lvl])
     base = atlas.level_offset[lvl]
-    return (_border_blend(atlas, tex, lvl, base, w, h, i0, i1, j0, j1, a, b, 0),
-            _border_blend(atlas, tex, lvl, base, w, h, i0, i1, j0, j1, a, b, 1),
-            _border_blend(atlas, tex, lvl, base, w, h, i0, i1, j0, j1, a, b, 2),
-            _border_blend(atlas, tex, lvl, base, w, h, i0, i1, j0, j1, a, b, 3))
+    r = g = bl = al = F1
+    for c in range(4):  # a loop over the channels: one inlined copy of the blend to compile
+        x = np.float32(_border_blend(atlas, tex, lvl, base, w, h, i0, i1, j0, j1, a, b, c))
+        r, g, bl, al = (x, g, bl, al) if c == 0 else (r, x, bl, al) if c == 1 else (
+            (r, g, x, al) if c == 2 else (r, g, bl, x))
+    return r, g, bl, al
 
 
-@kernel(inline=True)
+# compiled once and inlined by LLVM at sample_texture's two calls (see sample_texture)
+@kernel(counted=False, llvm_inline=True)
 def _filter_level(atlas, tex, lvl, s, t, wrap_s, wrap_t, linear):
     """RGBA (float32) of level lvl at (s, t) (`_coordinate`'s): bilinear, or nearest (one
     texel four times, weight 1: one code path, so that inlining stays small)."""
@@ -267,15 +270,16 @@ def _filter_level(atlas, tex, lvl, s, t, wrap_s, wrap_t, linear):
     k00, k10 = np.uint64(base + j0 * w + i0), np.uint64(base + j0 * w + i1)
     k01, k11 = np.uint64(base + j1 * w + i0), np.uint64(base + j1 * w + i1)
     w00, w10, w01, w11 = (F1 - a) * (F1 - b), a * (F1 - b), (F1 - a) * b, a * b
-    if atlas.level_u8[lvl]:
-        return (_blend8(atlas, k00, k10, k01, k11, w00, w10, w01, w11, 0),
-                _blend8(atlas, k00, k10, k01, k11, w00, w10, w01, w11, 1),
-                _blend8(atlas, k00, k10, k01, k11, w00, w10, w01, w11, 2),
-                _blend8(atlas, k00, k10, k01, k11, w00, w10, w01, w11, 3))
-    return (_blend(atlas, k00, k10, k01, k11, w00, w10, w01, w11, 0),
-            _blend(atlas, k00, k10, k01, k11, w00, w10, w01, w11, 1),
-            _blend(atlas, k00, k10, k01, k11, w00, w10, w01, w11, 2),
-            _blend(atlas, k00, k10, k01, k11, w00, w10, w01, w11, 3))
+    u8 = atlas.level_u8[lvl]
+    r = g = bl = al = F1
+    for c in range(4):  # a loop over the channels: one inlined copy of each blend to compile
+        if u8:
+            x = np.float32(_blend8(atlas, k00, k10, k01, k11, w00, w10, w01, w11, c))
+        else:
+            x = np.float32(_blend(atlas, k00, k10, k01, k11, w00, w10, w01, w11, c))
+        r, g, bl, al = (x, g, bl, al) if c == 0 else (r, x, bl, al) if c == 1 else (
+            (r, g, x, al) if c == 2 else (r, g, bl, x))
+    return r, g, bl, al
 
 
 @kernel(inline=True)
@@ -305,7 +309,11 @@ def _levels(atlas, tex, lod):
     return d1, d1 + 1, lam - d1, linear
 
 
-@kernel(inline=True)
+# compiled once per atlas type, uncounted, and inlined by LLVM where it is called: inlined
+# by numba (a copy typed at each of its ten calls, each with two levels of eight blends), it
+# was most of a textured scene's first compile (Spot: 243 s, a bump-mapped normal's four
+# samples alone 116 s, measured)
+@kernel(counted=False, llvm_inline=True)
 def sample_texture(atlas, tex, u, v, lod):
     """RGBA (float32) of entry tex of `atlas` (a `TextureData`) at texture coordinates (u, v)
     with level of detail lod (lambda: `texture_lod`, or a constant), filtered by the entry's
@@ -404,7 +412,7 @@ def sample_texture_many(atlas, tex, uv, lod) -> np.ndarray:
     return out
 
 
-@kernel
+@kernel(counted=False)
 def _texture_chunks(atlas, tex, uv, lod, out, work):
     """The chunks of `sample_texture_many` that this thread claims from `work`."""
     while True:
@@ -424,7 +432,7 @@ def sample_environment_many(env, directions, lod) -> np.ndarray:
     return out
 
 
-@kernel
+@kernel(counted=False)
 def _environment_chunks(env, directions, lod, out, work):
     """The chunks of `sample_environment_many` that this thread claims from `work`."""
     while True:

@@ -76,7 +76,7 @@ def camera_rays(view_from_clip, width, height, grid, jitter, first, origins, dir
                  width, height, grid, jitter, first, origins, directions, tmax, cone)
 
 
-@kernel
+@kernel(counted=False)
 def _camera_rays_chunks(view_from_clip, width, height, grid, jitter, first, origins, directions,
                         tmax, cone, work):
     """The chunks of `camera_rays` that this thread claims from `work`."""
@@ -126,7 +126,7 @@ def ray_distances(origins, directions, face, u, v, view_pos, faces, t) -> None:
                  directions, face, u, v, view_pos, faces, t)
 
 
-@kernel
+@kernel(counted=False)
 def _ray_distances_chunks(origins, directions, face, u, v, view_pos, faces, t, work):
     """The chunks of `ray_distances` that this thread claims from `work`."""
     n_items = face.shape[0]
@@ -181,7 +181,7 @@ def hit_records(origins, directions, t, face, u, v, view_pos, view_nrm, faces, f
                  obj_mirror, colors, two_side, scale, rec, eps)
 
 
-@kernel
+@kernel(counted=False)
 def _hit_records_chunks(origins, directions, t, face, u, v, view_pos, view_nrm, faces, face_obj,
                         obj_mat, obj_mirror, colors, two_side, scale, rec, eps, work):
     """The chunks of `hit_records` that this thread claims from `work`."""
@@ -325,7 +325,7 @@ def count_shadow_rays(rec, face, lights, area, casting, eps, counts) -> None:
                  face, lights, area, casting, eps, counts)
 
 
-@kernel
+@kernel(counted=False)
 def _count_shadow_rays_chunks(rec, face, lights, area, casting, eps, counts, work):
     """The chunks of `count_shadow_rays` that this thread claims from `work`."""
     n_items = face.shape[0]
@@ -357,7 +357,7 @@ def shadow_rays(rec, face, lights, area, casting, eps, seed, start, origins, dir
                  area, casting, eps, seed, start, origins, directions, tmax, target, share)
 
 
-@kernel
+@kernel(counted=False)
 def _shadow_rays_chunks(rec, face, lights, area, casting, eps, seed, start, origins, directions,
                         tmax, target, share, work):
     """The chunks of `shadow_rays` that this thread claims from `work`."""
@@ -432,7 +432,7 @@ def window_depth(rec, face, clip_from_view, depth) -> None:
                  clip_from_view, depth)
 
 
-@kernel
+@kernel(counted=False)
 def _window_depth_chunks(rec, face, clip_from_view, depth, work):
     """The chunks of `window_depth` that this thread claims from `work`."""
     m = clip_from_view
@@ -534,7 +534,7 @@ def shade_hits(rec, face, t, bary_u, bary_v, directions, weight, medium, cone, v
                  color, child_org, child_dir, child_weight, child_medium, child_cone, child_ok)
 
 
-@kernel
+@kernel(counted=False)
 def _shade_hits_chunks(rec, face, t, bary_u, bary_v, directions, weight, medium, cone, visibility,
                        mats, opt, lights, model, track, face_obj, maps, tc, primary, fresnel_mode,
                        cutoff, eps, clamp, background, color, child_org, child_dir, child_weight,

@@ -59,7 +59,7 @@ def hit_texcoords(directions, t, face, u, v, cone, uvs, view_pos, faces, tc) -> 
                  face, u, v, cone, uvs, view_pos, faces, tc)
 
 
-@kernel
+@kernel(counted=False)
 def _hit_texcoords_chunks(directions, t, face, u, v, cone, uvs, view_pos, faces, tc, work):
     """The chunks of `hit_texcoords` that this thread claims from `work`."""
     n_items = face.shape[0]
@@ -186,7 +186,7 @@ def cut_hits(maps, face, rows, tc, out) -> None:
                  out)
 
 
-@kernel
+@kernel(counted=False)
 def _cut_hits_chunks(maps, face, rows, tc, out, work):
     """The chunks of `cut_hits` that this thread claims from `work`."""
     n_items = face.shape[0]

@@ -64,7 +64,8 @@ def _parser() -> argparse.ArgumentParser:
                "  phong profile examples/cylinder.toml --row 200 -o profile.png\n"
                "  phong terms examples/teapot.toml -o terms.png\n"
                "  phong probe examples/teapot.toml 400 300 --shading gouraud\n"
-               "  phong run examples/glut/teapots.py -o teapots.png",
+               "  phong run examples/glut/teapots.py -o teapots.png\n"
+               "  phong warmup all",
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     from phong import __version__
@@ -113,6 +114,15 @@ def _parser() -> argparse.ArgumentParser:
                        description="Describe SCENE: its render settings, camera, objects, "
                                    "triangles, bounds, lights and materials.")
     i.add_argument("scene", metavar="SCENE", help="scene file (.toml or .json)")
+    from phong.precompile import DEFAULT_PARTS, PARTS
+
+    w = sub.add_parser("warmup", help="compile the kernels now, so that first renders are fast",
+                       description="Compile the renderer's kernels into numba's cache (once "
+                                   "per installation; a container image or CI job runs it "
+                                   "after pip install): PART is " + ", ".join(PARTS)
+                                   + " or all (default: " + " ".join(DEFAULT_PARTS) + ").")
+    w.add_argument("parts", nargs="*", metavar="PART", choices=[*PARTS, "all"],
+                   default=list(DEFAULT_PARTS), help="what to compile")
     from phong.apps.pictures import add_commands
     from phong.apps.runner import add_command
 
@@ -308,6 +318,18 @@ def _info(args) -> int:
     return 0
 
 
+def _warmup(args) -> int:
+    from phong.precompile import warmup
+
+    def report(part: str, seconds: float) -> None:
+        print(f"phong: {part}: {seconds:.1f} s", file=sys.stderr, flush=True)
+
+    print("phong: compiling the kernels into the cache (a minute or a few, once)",
+          file=sys.stderr, flush=True)
+    warmup(args.parts, report)
+    return 0
+
+
 def _one_line(text: str) -> str:
     """`text` with line breaks and other control characters escaped: one line on stderr."""
     return "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
@@ -346,6 +368,8 @@ def _run(args) -> int:
             from phong.apps import runner
 
             return runner.run(args)
+        if args.command == "warmup":
+            return _warmup(args)
         return _render(args) if args.command == "render" else _info(args)
     except PhongError as e:
         print(f"phong: error: {_one_line(str(e))}", file=sys.stderr)
