@@ -21,10 +21,10 @@ def test_an_unknown_part_is_refused_by_name():
 
 
 def test_the_cli_refuses_an_unknown_part(capsys):
-    with pytest.raises(SystemExit) as e:
-        main(["warmup", "everything"])
-    assert e.value.code == 2
-    assert "invalid choice: 'everything'" in capsys.readouterr().err
+    assert main(["warmup", "everything"]) == 2
+    assert capsys.readouterr().err.endswith(
+        "phong: error: unknown warm-up part 'everything'; expected one of render, gl, "
+        "textures, shadows, trace or all\n")
 
 
 def test_each_part_is_reported_and_the_notice_restored(capsys):
@@ -35,6 +35,9 @@ def test_each_part_is_reported_and_the_notice_restored(capsys):
     assert seconds["gl"] >= 0.0 and _jit.ANNOUNCE == before
     assert main(["warmup", "gl"]) == 0
     assert "phong: gl: " in capsys.readouterr().err
+    assert main(["warmup"]) == 0  # the default parts
+    err = capsys.readouterr().err
+    assert "phong: render: " in err and "phong: gl: " in err
 
 
 @pytest.mark.skipif(not _jit.STAMPED_CACHE or _jit.numba.config.DISABLE_JIT,

@@ -146,6 +146,18 @@ _PARTS: dict[str, Callable[[], None]] = {"render": _render, "gl": _gl, "textures
                                          "shadows": _shadows, "trace": _trace}
 
 
+def part_names(parts: Iterable[str]) -> list[str]:
+    """The parts named, 'all' expanded, each once; InputError for an unknown name."""
+    from phong.errors import InputError
+
+    names = list(parts)
+    unknown = [n for n in names if n not in _PARTS and n != "all"]
+    if unknown:
+        raise InputError(f"unknown warm-up part {unknown[0]!r}; expected one of "
+                         f"{', '.join(PARTS)} or all")
+    return list(PARTS) if "all" in names else list(dict.fromkeys(names))
+
+
 def warmup(parts: Iterable[str] = DEFAULT_PARTS,
            report: Callable[[str, float], None] | None = None) -> dict[str, float]:
     """Compile the kernels of `parts` into numba's cache; returns the seconds each took.
@@ -155,20 +167,13 @@ def warmup(parts: Iterable[str] = DEFAULT_PARTS,
     Parts already compiled take well under a second. Raises InputError for an unknown name.
     """
     from phong import _jit
-    from phong.errors import InputError
 
-    names = list(parts)
-    if "all" in names:
-        names = list(PARTS)
-    unknown = [n for n in names if n not in _PARTS]
-    if unknown:
-        raise InputError(f"unknown warm-up part {unknown[0]!r}; expected one of "
-                         f"{', '.join(PARTS)} or all")
+    names = part_names(parts)
     announce = _jit.ANNOUNCE
     _jit.ANNOUNCE = False  # the warm-up is the announced wait
     seconds: dict[str, float] = {}
     try:
-        for name in dict.fromkeys(names):
+        for name in names:
             t = time.perf_counter()
             _PARTS[name]()
             seconds[name] = time.perf_counter() - t

@@ -121,8 +121,8 @@ def _parser() -> argparse.ArgumentParser:
                                    "per installation; a container image or CI job runs it "
                                    "after pip install): PART is " + ", ".join(PARTS)
                                    + " or all (default: " + " ".join(DEFAULT_PARTS) + ").")
-    w.add_argument("parts", nargs="*", metavar="PART", choices=[*PARTS, "all"],
-                   default=list(DEFAULT_PARTS), help="what to compile")
+    # checked by warmup, not by argparse's choices, which refuse an empty list of PARTs
+    w.add_argument("parts", nargs="*", metavar="PART", help="what to compile")
     from phong.apps.pictures import add_commands
     from phong.apps.runner import add_command
 
@@ -319,14 +319,16 @@ def _info(args) -> int:
 
 
 def _warmup(args) -> int:
-    from phong.precompile import warmup
+    from phong.precompile import DEFAULT_PARTS, part_names, warmup
+
+    parts = part_names(args.parts or DEFAULT_PARTS)
 
     def report(part: str, seconds: float) -> None:
         print(f"phong: {part}: {seconds:.1f} s", file=sys.stderr, flush=True)
 
     print("phong: compiling the kernels into the cache (a minute or a few, once)",
           file=sys.stderr, flush=True)
-    warmup(args.parts, report)
+    warmup(parts, report)
     return 0
 
 
