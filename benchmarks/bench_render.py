@@ -6,7 +6,8 @@
 Rows: the Stanford bunny (../shared/models) at 1920x1080 with 1 and 8 lights, Gouraud
 (Mesa: fixed-function GL_SMOOTH) and Phong shading (Mesa: per-pixel GLSL); spheres of 20k
 and 1M triangles; a 4K render with 16 samples (time and peak memory, in a subprocess); and
-whole-process `phong render` of the teapot example, cold (empty compile cache) and warm.
+whole-process `phong render` of the teapot example, cold (empty compile cache) and warm, and
+after `phong warmup`.
 Ratio = phong / Mesa: below 1.0 phong is faster.
 """
 
@@ -160,6 +161,12 @@ def main() -> None:
             warm = min(process_time(cmd, env) for _ in range(3))
             print(f"| examples/{name} {' '.join(extra) or '(800x600, 4 samples)'} | "
                   f"{cold:.2f} | {warm:.2f} |", flush=True)
+        shutil.rmtree(env["NUMBA_CACHE_DIR"], ignore_errors=True)
+        ahead = process_time([cli, "warmup"], env)  # issue 12, target 7: compiled ahead
+        first = process_time([cli, "render", str(ROOT / "examples" / "teapot.toml"), "-o", out,
+                              "-q"], env)
+        print(f"\n`phong warmup` (render, gl) in an empty cache: {ahead:.1f} s; the teapot's "
+              f"first render after it: {first:.2f} s", flush=True)
         shutil.rmtree(env["NUMBA_CACHE_DIR"], ignore_errors=True)
     print(f"peak RSS of this process: "
           f"{resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 2**20:.2f} GiB")
