@@ -13,11 +13,17 @@ import pytest
 import phong
 from phong import _jit
 from phong.apps.cli import main
+from phong.precompile import PARTS, part_names
 
 
 def test_an_unknown_part_is_refused_by_name():
     with pytest.raises(phong.InputError, match="'shading'.*render, gl, textures"):
         phong.warmup(["shading"])
+    with pytest.raises(phong.InputError, match="part 3; expected"):
+        phong.warmup([3])
+    with pytest.raises(phong.InputError, match="parts = 5; expected names"):
+        phong.warmup(5)  # type: ignore[arg-type]
+    assert part_names("gl") == ["gl"] and part_names(["gl", "all"]) == list(PARTS)
 
 
 def test_the_cli_refuses_an_unknown_part(capsys):

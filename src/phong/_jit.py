@@ -141,7 +141,7 @@ FASTMATH = {"contract", "arcp", "reassoc", "afn", "nsz"}
 #    names before the loop), never through a tuple it built itself: numba 0.68 loses such
 #    writes without a word (a tile loop that made its buffers' tuple from per-thread rows
 #    drew wrong images; prange loop bodies likewise, numba issues #5872, #7135). Build the
-#    tuple in the caller and pass it (`targets._row`).
+#    tuple in the caller and pass it (`run_parallel`'s rows).
 # 2. In per-sample code, read arrays as ``inputs.colors[i, k]``; an array bound to a local
 #    name across a branch is reference-counted per sample, atomics that the threads contend
 #    on (a third slower, measured). Straight-line bindings are pruned by numba.
@@ -151,7 +151,7 @@ FASTMATH = {"contract", "arcp", "reassoc", "afn", "nsz"}
 #    of its arrays' counts change per call; it must not allocate). Textured Spot in
 #    phong.gl: 383 ms with two threads counting on the same arrays, 113 ms uncounted. The
 #    loops that run on every thread (`run_parallel`) are uncounted for the same reason,
-#    their buffers made in Python (`per_thread`).
+#    their buffers made in Python (`per_thread`, `run_parallel`'s rows).
 
 
 def _thread_count() -> int:
@@ -196,26 +196,31 @@ if hasattr(os, "register_at_fork"):
     os.register_at_fork(after_in_child=_forget_pool)
 
 
-def run_parallel(part: Callable, chunks: int, *args) -> None:
+def run_parallel(part: Callable, chunks: int, *args, rows: Any = None) -> None:
     """Run ``part(*args, work)`` on min(threads(), chunks) threads, the caller's among them.
 
     part : a kernel that takes chunk numbers from `work` with `claim` until they reach
         `chunks` (it computes the same count itself) and does each chunk's share; the
         threads share the chunks as they go (a thread that is slowed takes fewer), and a
-        chunk's result does not depend on the thread that did it. A kernel that needs
-        buffers of its own per thread takes them from arrays of `per_thread` rows, at the
-        row `thread_slot(work)` gives it (each thread a different one, below threads()).
+        chunk's result does not depend on the thread that did it.
+    rows : a NamedTuple of `per_thread` arrays, or None: thread i is called as
+        ``part(*args, row_i, work)``, row_i the same NamedTuple of each array's row i (its
+        buffers, handed as an argument: see rule 1 above).
     Errors raised in any thread are raised here, after every thread has stopped.
     """
-    work = np.zeros(2, dtype=np.int64)  # the next chunk, the next thread slot
+    work = np.zeros(1, dtype=np.int64)  # the next chunk
     n = min(threads(), chunks)
+
+    def own(i: int) -> tuple:
+        return () if rows is None else (type(rows)(*(a[i] for a in rows)),)
+
     if n <= 1:
-        part(*args, work)
+        part(*args, *own(0), work)
         return
     pool = _workers()
-    helpers = [pool.submit(part, *args, work) for _ in range(n - 1)]
+    helpers = [pool.submit(part, *args, *own(i), work) for i in range(1, n)]
     try:
-        part(*args, work)
+        part(*args, *own(0), work)
     finally:
         for h in helpers:  # one still queued would find every chunk taken: not started
             h.cancel()
@@ -226,7 +231,7 @@ def run_parallel(part: Callable, chunks: int, *args) -> None:
 
 def per_thread(shape: tuple[int, ...], dtype) -> np.ndarray:
     """An uninitialised array of shape (threads(), *shape): a row for each thread of a
-    `run_parallel` call (`thread_slot`)."""
+    `run_parallel` call (its `rows`)."""
     return np.empty((threads(), *shape), dtype=dtype)
 
 
@@ -351,8 +356,3 @@ def claim(work):
     """The next chunk number of a `run_parallel` call, for the calling thread."""
     return _add(work, 0)
 
-
-@kernel(counted=False)
-def thread_slot(work):
-    """This thread's row of the call's `per_thread` arrays (one per thread, taken once)."""
-    return _add(work, 1)

@@ -150,8 +150,14 @@ def part_names(parts: Iterable[str]) -> list[str]:
     """The parts named, 'all' expanded, each once; InputError for an unknown name."""
     from phong.errors import InputError
 
-    names = list(parts)
-    unknown = [n for n in names if n not in _PARTS and n != "all"]
+    if isinstance(parts, str):
+        parts = [parts]
+    try:
+        names = list(parts)
+    except TypeError:
+        raise InputError(f"parts = {parts!r}; expected names from {', '.join(PARTS)} or "
+                         "all") from None
+    unknown = [n for n in names if not isinstance(n, str) or (n not in _PARTS and n != "all")]
     if unknown:
         raise InputError(f"unknown warm-up part {unknown[0]!r}; expected one of "
                          f"{', '.join(PARTS)} or all")

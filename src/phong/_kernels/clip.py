@@ -11,7 +11,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from phong._jit import claim, kernel, per_thread, run_parallel, thread_slot
+from phong._jit import claim, kernel, per_thread, run_parallel
 from phong._kernels.interpolate import IDENTITY, SWAPPED
 from phong._kernels.state import CULL_BACK, CULL_FRONT
 
@@ -163,14 +163,6 @@ def clip_scratch() -> ClipScratch:
                        per_thread((MAX_POLY, 3), np.float64))
 
 
-@kernel(inline=True)
-def _row(scratch, k):
-    """Row k of the stacked `clip_scratch`, handed to a loop as its argument (see
-    `targets._row`)."""
-    return ClipScratch(scratch.corners[k], scratch.poly[k], scratch.bary[k], scratch.tmp_poly[k],
-                       scratch.tmp_bary[k])
-
-
 @kernel(counted=False)
 def _clip_face(clip, faces, f, guard, sc):
     """Face f clipped by the 6 planes into sc.poly (clip coordinates) and sc.bary (weights
@@ -186,18 +178,14 @@ def count_clipped(clip, faces, guard) -> np.ndarray:
     """Number of triangles each face becomes after clipping: (F,) int64."""
     counts = np.empty(faces.shape[0], dtype=np.int64)
     run_parallel(_count_chunks, -(-faces.shape[0] // CHUNK), clip, faces, guard, counts,
-                 clip_scratch())
+                 rows=clip_scratch())
     return counts
 
 
 @kernel(counted=False)
-def _count_chunks(clip, faces, guard, counts, scratch, work):
-    """The chunks of `count_clipped` that this thread claims from `work`."""
-    _count_faces(clip, faces, guard, counts, _row(scratch, thread_slot(work)), work)
-
-
-@kernel(counted=False)
-def _count_faces(clip, faces, guard, counts, sc, work):
+def _count_chunks(clip, faces, guard, counts, sc, work):
+    """The chunks of `count_clipped` that this thread claims from `work` (sc: its
+    `ClipScratch`)."""
     n_faces = faces.shape[0]
     chunk = claim(work)
     while chunk * CHUNK < n_faces:
@@ -319,17 +307,13 @@ def clip_and_setup(clip, faces, offsets, state, out) -> None:
     state : `RasterState` (viewport, guard band, culling, winding); out : `SetupTriangles`
     """
     run_parallel(_setup_chunks, -(-faces.shape[0] // CHUNK), clip, faces, offsets, state, out,
-                 clip_scratch())
+                 rows=clip_scratch())
 
 
 @kernel(counted=False)
-def _setup_chunks(clip, faces, offsets, state, out, scratch, work):
-    """The chunks of `clip_and_setup` that this thread claims from `work`."""
-    _setup_faces(clip, faces, offsets, state, out, _row(scratch, thread_slot(work)), work)
-
-
-@kernel(counted=False)
-def _setup_faces(clip, faces, offsets, state, out, sc, work):
+def _setup_chunks(clip, faces, offsets, state, out, sc, work):
+    """The chunks of `clip_and_setup` that this thread claims from `work` (sc: its
+    `ClipScratch`)."""
     guard = state.guard
     n = faces.shape[0]
     chunk = claim(work)

@@ -23,7 +23,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from phong._jit import claim, kernel, per_thread, run_parallel, thread_slot
+from phong._jit import claim, kernel, per_thread, run_parallel
 from phong._kernels.bin import TILE, tile_rect
 from phong._kernels.depth_raster import rasterize_depth_tile
 from phong._kernels.fragment import shade_sample
@@ -55,15 +55,6 @@ def tile_buffers() -> TileBuffers:
                        per_thread((TILE, TILE, 2), np.float32),
                        per_thread((TILE, TILE, 4), np.float32),
                        per_thread((TILE // 2 + 1, 3), np.float64))
-
-
-@kernel(inline=True)
-def _row(buffers, k):
-    """Row k of the stacked `tile_buffers`, to hand to a tile loop as its argument. (A tile
-    loop that took its rows from a tuple it built itself drew wrong images, compiled: its
-    writes through the tuple were lost, measured with numba 0.68; see `phong._jit`.)"""
-    return TileBuffers(buffers.zbuf[k], buffers.tri[k], buffers.bw[k], buffers.texels[k],
-                       buffers.quads[k])
 
 
 @kernel(inline=True)
@@ -217,24 +208,10 @@ def tiles_per_claim(bins, tile_lo, tile_hi):
 
 
 @kernel(counted=False)
-def _draw_resolve_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
-                            buffers, work):
-    _resolve_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
-                      _row(buffers, thread_slot(work)), work)
-
-
-@kernel(counted=False)
 def _resolve_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, buf,
                       work):
     _resolve_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, False, work,
                    buf)
-
-
-@kernel(counted=False)
-def _draw_resolve_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
-                            buffers, work):
-    _resolve_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
-                      _row(buffers, thread_slot(work)), work)
 
 
 @kernel(counted=False)
@@ -291,24 +268,10 @@ def _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, map
 
 
 @kernel(counted=False)
-def _draw_framebuffer_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
-                                buffers, work):
-    _framebuffer_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
-                          _row(buffers, thread_slot(work)), work)
-
-
-@kernel(counted=False)
 def _framebuffer_one_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, buf,
                           work):
     _framebuffer_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, False,
                        work, buf)
-
-
-@kernel(counted=False)
-def _draw_framebuffer_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
-                                buffers, work):
-    _framebuffer_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
-                          _row(buffers, thread_slot(work)), work)
 
 
 @kernel(counted=False)
@@ -320,14 +283,8 @@ def _framebuffer_two_sided(target, tile_lo, tile_hi, setup, bins, state, inputs,
 
 # --------------------------------------------------------------------------- VisibilityTarget
 @kernel(counted=False)
-def _draw_visibility(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
-                     buffers, work):
-    _visibility_tiles(target, tile_lo, tile_hi, setup, bins, state, maps,
-                      _row(buffers, thread_slot(work)), work)
-
-
-@kernel(counted=False)
-def _visibility_tiles(target, tile_lo, tile_hi, setup, bins, state, maps, buf, work):
+def _visibility_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, buf,
+                      work):
     face_id, depth, bary = target
     zbuf, tri, bw = buf.zbuf, buf.tri, buf.bw
     hs = face_id.shape[0]
@@ -366,14 +323,8 @@ def _fill(view, value):
 
 
 @kernel(counted=False)
-def _draw_depth(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env,
-                buffers, work):
-    _depth_tiles(target, tile_lo, tile_hi, setup, bins, state, maps,
-                 _row(buffers, thread_slot(work)), work)
-
-
-@kernel(counted=False)
-def _depth_tiles(target, tile_lo, tile_hi, setup, bins, state, maps, buf, work):
+def _depth_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps, env, buf,
+                 work):
     """Each tile drawn in place, in the map's own texels: emptied to +inf where it held
     depth, then rasterized (GL_LESS), with no tile buffer, copy or conversion after (a
     buffer only for alpha-mapped materials)."""
@@ -410,14 +361,14 @@ def _depth_tiles(target, tile_lo, tile_hi, setup, bins, state, maps, buf, work):
 # one tile loop per target, compiled apart for one- and two-sided faces, so that the per-sample
 # code of one-sided lighting indexes one side (a tenth faster on Gouraud shading, measured)
 _TILE_LOOPS = {
-    (ResolveTarget, False): _draw_resolve_one_sided,
-    (ResolveTarget, True): _draw_resolve_two_sided,
-    (FramebufferTarget, False): _draw_framebuffer_one_sided,
-    (FramebufferTarget, True): _draw_framebuffer_two_sided,
-    (VisibilityTarget, False): _draw_visibility,
-    (VisibilityTarget, True): _draw_visibility,
-    (DepthTarget, False): _draw_depth,
-    (DepthTarget, True): _draw_depth,
+    (ResolveTarget, False): _resolve_one_sided,
+    (ResolveTarget, True): _resolve_two_sided,
+    (FramebufferTarget, False): _framebuffer_one_sided,
+    (FramebufferTarget, True): _framebuffer_two_sided,
+    (VisibilityTarget, False): _visibility_tiles,
+    (VisibilityTarget, True): _visibility_tiles,
+    (DepthTarget, False): _depth_tiles,
+    (DepthTarget, True): _depth_tiles,
 }
 
 
@@ -433,4 +384,4 @@ def draw_tiles(target, tile_lo, tile_hi, setup, bins, state, inputs, maps=None,
     """
     claims = -(-(tile_hi - tile_lo) // tiles_per_claim(bins, tile_lo, tile_hi))
     run_parallel(_TILE_LOOPS[type(target), bool(state.two_side)], claims, target, tile_lo,
-                 tile_hi, setup, bins, state, inputs, maps, env, tile_buffers())
+                 tile_hi, setup, bins, state, inputs, maps, env, rows=tile_buffers())
